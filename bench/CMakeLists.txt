@@ -1,0 +1,38 @@
+# Benchmark (not a test; added with EXCLUDE_FROM_ALL).
+#   cmake --build build --target bench     -> runs bench/run.sh, writes docs/benchmarks.md
+# Use a Release build (CMAKE_BUILD_TYPE=Release: ${CMAKE_C_FLAGS_RELEASE}).
+# VTC_PYTHON must have numpy (inputs); PyEMD is timed when importable.
+find_package(Python3 COMPONENTS Interpreter)
+set(VTC_PYTHON "${Python3_EXECUTABLE}" CACHE FILEPATH
+    "Python interpreter for tests/pyemd and bench (PyEMD is used when importable)")
+set(BENCH_RUNS 3 CACHE STRING "Interleaved runs of bench/run.sh")
+set(BENCH_SIZES "1000 10000 100000 1000000" CACHE STRING "Signal lengths of the benchmark")
+
+if(NOT EMD_WITH_F64 OR NOT EMD_WITH_F32)
+  message(STATUS "bench: needs EMD_WITH_F64 and EMD_WITH_F32")
+  return()
+endif()
+
+add_executable(bench_emd bench_emd.c)
+target_compile_options(bench_emd PRIVATE ${VTC_WARNINGS})
+target_link_libraries(bench_emd PRIVATE emd_static)
+
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(_bench_flags "${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, CMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}: ${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_bt}} (libemd adds -ffreestanding -fno-math-errno)")
+string(STRIP "${_bench_flags}" _bench_flags)
+
+add_custom_target(bench
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run.sh
+          --bench-emd $<TARGET_FILE:bench_emd>
+          --python ${VTC_PYTHON}
+          --out ${PROJECT_SOURCE_DIR}/docs/benchmarks.md
+          --work ${CMAKE_CURRENT_BINARY_DIR}/bench-work
+          --runs ${BENCH_RUNS}
+          --sizes "${BENCH_SIZES}"
+          --flags "${_bench_flags}"
+          --cmd "cmake --build <build> --target bench  (configured with -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DVTC_PYTHON=${VTC_PYTHON})"
+  DEPENDS bench_emd
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "libemd benchmark vs PyEMD -> docs/benchmarks.md")
