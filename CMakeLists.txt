@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(vtc VERSION 0.1.0 LANGUAGES C
+        DESCRIPTION "Vehicle-track coupled dynamics and EMD toolkit")
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(VTC_WERROR "Treat warnings as errors (CI)" OFF)
+option(EMD_ONLY "Build only libemd (firmware builds)" OFF)
+option(EMD_WITH_F32 "Build the float API of libemd" ON)
+option(EMD_WITH_F64 "Build the double API of libemd" ON)
+option(VTC_BUILD_TESTS "Build the test suite" ON)
+
+# libemd version (MAJOR = ABI; SONAME libemd.so.MAJOR)
+set(EMD_VERSION_MAJOR 0)
+set(EMD_VERSION_MINOR 1)
+set(EMD_VERSION_PATCH 0)
+set(EMD_VERSION "${EMD_VERSION_MAJOR}.${EMD_VERSION_MINOR}.${EMD_VERSION_PATCH}")
+
+include(cmake/warnings.cmake)
+include(cmake/sanitize.cmake)   # VTC_SANITIZE=address,undefined (CI sanitizer job)
+
+if(VTC_BUILD_TESTS AND NOT EMD_ONLY)
+  # Interpreter for the Python tests (ctypes smoke test, PyEMD cross-check).
+  # scripts/test passes a venv that has PyEMD; otherwise any python3 will do.
+  if(NOT VTC_PYTHON)
+    find_program(VTC_PYTHON NAMES python3 DOC "Python 3 interpreter used by the tests")
+  endif()
+endif()
+
+add_subdirectory(lib/emd)
+include(cmake/install.cmake)    # headers, libs, emd::emd package, libemd.pc, emd_cdef.h
+if(NOT EMD_ONLY)
+  add_subdirectory(apps)
+  add_subdirectory(man)
+  if(VTC_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  add_subdirectory(bench EXCLUDE_FROM_ALL)
+endif()

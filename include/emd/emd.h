@@ -1,0 +1,232 @@
+/*
+ * libemd -- empirical mode decomposition (EMD) and improved EMD with
+ * generalized intrinsic mode functions (IEMD), allocation-free.
+ *
+ * Freestanding C99: no malloc, no stdio, no globals.  The caller owns all
+ * memory: ask emd_workspace_size_*() for the bytes, hand an EMD_ALIGN-aligned
+ * buffer to emd_init_*(), then either call emd_decompose_*() once or drive
+ * the decomposition one IMF at a time with emd_begin_*() / emd_next_*().
+ *
+ * The workspace holds offsets, never pointers: it may be copied with memcpy
+ * (or moved) at any time between calls; re-attach with emd_attach_*().
+ * Distinct workspaces may be used from distinct threads.
+ *
+ * Status codes: 0 = OK, > 0 information, < 0 error (see enum emd_status).
+ * The reference is libemd(3); this header is the summary.
+ */
+#ifndef EMD_EMD_H
+#define EMD_EMD_H
+
+#ifndef EMD_FFI_CDEF
+#include <stddef.h>
+#include <stdint.h>
+#include "emd/emd_version.h"
+#endif
+
+#if defined(EMD_FFI_CDEF)
+#define EMD_API
+#elif defined(EMD_BUILDING) && (defined(__GNUC__) || defined(__clang__))
+#define EMD_API __attribute__((visibility("default")))
+#else
+#define EMD_API
+#endif
+
+#if defined(__cplusplus) && !defined(EMD_FFI_CDEF)
+extern "C" {
+#endif
+
+/** Required alignment (bytes) of the workspace memory. */
+enum { EMD_ALIGN = 8 };
+
+/** Smallest signal length accepted by emd_init_*(). */
+enum { EMD_MIN_SAMPLES = 4 };
+
+/** Status codes returned by every fallible function. Values never change. */
+enum emd_status {
+    EMD_OK = 0,          /* success */
+    EMD_DONE = 1,        /* emd_next_*: no further IMF; the residue is final */
+    EMD_TRUNCATED = 2,   /* emd_decompose_*: stopped at the row capacity or max_imfs */
+    EMD_EINVAL = -1,     /* NULL pointer, bad option value, ld < n, ... */
+    EMD_ESPACE = -2,     /* workspace or output buffer too small */
+    EMD_EALIGN = -3,     /* workspace not EMD_ALIGN-aligned */
+    EMD_ENONFINITE = -4, /* NaN or infinity in the input */
+    EMD_EMAXSIFT = -5,   /* EMD_F_STRICT: an IMF reached max_sifts */
+    EMD_ESTATE = -6,     /* workspace not initialised, corrupt, or call out of order */
+    EMD_ESHORT = -7      /* fewer than EMD_MIN_SAMPLES samples */
+};
+
+/** opts.method */
+enum emd_method {
+    EMD_METHOD_EMD = 0, /* classic EMD: one segment, no merge */
+    EMD_METHOD_IEMD = 1 /* generalized IMFs: segmentation + scale-consistency merge */
+};
+
+/** opts.mean: the local-mean operator */
+enum emd_mean {
+    EMD_MEAN_ENV = 0, /* mean of the upper and lower cubic-spline envelopes (Huang 1998) */
+    EMD_MEAN_EFM = 1  /* extremum-field mean: spline through half-wave area means */
+};
+
+/** opts.ends: end condition at the two ends of the signal */
+enum emd_ends {
+    EMD_ENDS_MIRROR = 0,    /* mirror opts.mirror_n extrema (Rilling et al. 2003, emd.m) */
+    EMD_ENDS_WU_HUANG = 1,  /* end points as knots, replaced by the line through the two
+                               nearest extrema when more extreme (Wu & Huang 2009) */
+    EMD_ENDS_ENDPOINTS = 2, /* end samples are knots of both envelopes (naive) */
+    EMD_ENDS_NONE = 3       /* no end knots: the splines extrapolate (diverges easily) */
+};
+
+/** opts.spline: end condition of the cubic spline itself */
+enum emd_spline {
+    EMD_SPLINE_NOT_A_KNOT = 0, /* MATLAB spline / SciPy CubicSpline default */
+    EMD_SPLINE_NATURAL = 1     /* zero second derivative at the outer knots */
+};
+
+/** opts.plateau: where a flat extremum x[a] = ... = x[b] is placed */
+enum emd_plateau {
+    EMD_PLATEAU_CENTER = 0, /* (a+b)/2, may be a half-integer (libeemd) */
+    EMD_PLATEAU_ROUND = 1,  /* (a+b)/2 rounded half to even (PyEMD) */
+    EMD_PLATEAU_DROP = 2    /* plateaus are not extrema (strict neighbours only) */
+};
+
+/** opts.stop: the rule that ends the sifting of one IMF */
+enum emd_stop {
+    EMD_STOP_RILLING = 0, /* sigma = |m|/a: mean(sigma > t1) <= alpha and max sigma <= t2 */
+    EMD_STOP_SD = 1,      /* sum (h_old - h)^2 / sum h_old^2 < sd_tol */
+    EMD_STOP_SNUMBER = 2, /* extrema and zero-crossing counts stable for s_number sifts */
+    EMD_STOP_FIXED = 3    /* exactly fixed_sifts sifts */
+};
+
+/** emd_opts_preset() profiles */
+enum emd_preset {
+    EMD_PRESET_IEMD_EFM = 0, /* default: IEMD, extremum-field mean, mirror ends, Rilling */
+    EMD_PRESET_IEMD_ENV = 1, /* IEMD with the envelope mean (identical to EMD when no gap) */
+    EMD_PRESET_EMD = 2,      /* classic EMD: envelope mean, mirror ends, Rilling (emd.m) */
+    EMD_PRESET_PYEMD = 3     /* PyEMD 1.10 conventions: mirror 2, not-a-knot, rounded
+                                plateaus, no refinement, fixed 10 sifts, 3-knot natural */
+};
+
+/** opts.flags bits */
+enum emd_flags {
+    EMD_F_STRICT = 1,       /* an IMF that hits max_sifts fails with EMD_EMAXSIFT */
+    EMD_F_SMALL_NATURAL = 2 /* splines through exactly 3 knots are natural (PyEMD), not
+                               the parabola of not-a-knot */
+};
+
+/**
+ * Options.  Always fill with emd_opts_init() or emd_opts_preset() first, then
+ * change fields.  Append-only: fields beyond the caller's `size` take defaults.
+ * All thresholds are dimensionless (scale- and length-invariant).
+ */
+typedef struct emd_opts {
+    uint32_t size;              /* sizeof(emd_opts), set by emd_opts_init() */
+    int32_t method;             /* enum emd_method             (IEMD)            */
+    int32_t mean;               /* enum emd_mean               (EFM)             */
+    int32_t ends;               /* enum emd_ends               (MIRROR)          */
+    uint32_t mirror_n;          /* extrema mirrored per end, 1..16 (2)           */
+    int32_t spline;             /* enum emd_spline             (NOT_A_KNOT)      */
+    int32_t plateau;            /* enum emd_plateau            (CENTER)          */
+    int32_t refine;             /* 1 = parabolic sub-sample extrema (1)          */
+    int32_t stop;               /* enum emd_stop               (RILLING)         */
+    uint32_t s_number;          /* SNUMBER: S (4)                                */
+    uint32_t fixed_sifts;       /* FIXED: sifts per IMF (10)                     */
+    uint32_t max_sifts;         /* hard cap of sifts per IMF, >= 1 (1000)        */
+    uint32_t max_imfs;          /* 0 = until the residue has < 3 extrema (0)     */
+    uint32_t min_seg_halfwaves; /* IEMD: half-waves of a mode segment, >= 2 (3)  */
+    uint32_t merge;             /* IEMD: 1 = scale-consistency merge (1)         */
+    uint32_t flags;             /* enum emd_flags bits (0)                       */
+    double rilling_t1;          /* RILLING theta1 (0.05)                         */
+    double rilling_t2;          /* RILLING theta2 (0.5)                          */
+    double rilling_alpha;       /* RILLING alpha (0.05)                          */
+    double sd_tol;              /* SD threshold (0.2)                            */
+    double rho;                 /* IEMD scale-jump factor (2.5)                  */
+    double gap_factor;          /* IEMD gap length in units of T (3)             */
+    double fixed_period;        /* IEMD: > 0 = Huang's intermittency test, half-wave
+                                   threshold in samples, first IMF only (0)      */
+    double rho_merge;           /* IEMD merge factor (1.5)                       */
+    double residue_tol;         /* stop when max|r| <= tol * max|x| (1e-10)      */
+} emd_opts;
+
+/** Per-IMF diagnostics written by emd_next_*() (may be NULL there). */
+typedef struct emd_imf_info {
+    uint32_t size;       /* sizeof(emd_imf_info): set by the caller before the call */
+    uint32_t sifts;      /* sifts used (summed over merged candidates) */
+    uint32_t n_segments; /* segments of the generalized IMF (1 = classic IMF) */
+    uint32_t n_merged;   /* candidates merged into this IMF */
+    uint32_t max_sift_hit; /* 1 if a candidate stopped at max_sifts */
+    uint32_t reserved;
+    double scale;        /* median half-wave length on the support, samples (0 = n/a) */
+} emd_imf_info;
+
+typedef struct emd_f32 emd_f32; /* opaque; lives at the start of the caller's memory */
+typedef struct emd_f64 emd_f64;
+
+/** Defaults (IEMD-EFM profile).  Never fails. */
+EMD_API void emd_opts_init(emd_opts *o);
+/** Fill *o with a profile (enum emd_preset).  EMD_OK or EMD_EINVAL. */
+EMD_API int emd_opts_preset(emd_opts *o, int32_t preset);
+/** Validate options.  EMD_OK or EMD_EINVAL. */
+EMD_API int emd_opts_check(const emd_opts *o);
+
+/** Workspace bytes for n samples (0 = invalid arguments or n < EMD_MIN_SAMPLES). */
+EMD_API size_t emd_workspace_size_f32(size_t n, const emd_opts *o);
+EMD_API size_t emd_workspace_size_f64(size_t n, const emd_opts *o);
+
+/** Suggested row capacity for emd_decompose_*: IMFs + residue.  Equals
+ *  max_imfs + 1 when max_imfs > 0, otherwise a bound that real signals do not
+ *  reach (2 floor(log2 n) + 8); decompose reports EMD_TRUNCATED if it is hit. */
+EMD_API size_t emd_max_rows(size_t n, const emd_opts *o);
+
+/** Set up a workspace in mem[bytes] for signals of n samples; *st = handle.
+ *  EMD_OK, EMD_EINVAL, EMD_ESHORT, EMD_ESPACE, EMD_EALIGN.  Nothing is written
+ *  to mem unless the call succeeds. */
+EMD_API int emd_init_f32(emd_f32 **st, void *mem, size_t bytes, size_t n, const emd_opts *o);
+EMD_API int emd_init_f64(emd_f64 **st, void *mem, size_t bytes, size_t n, const emd_opts *o);
+
+/** Re-attach a workspace that was copied or moved to mem[bytes].
+ *  EMD_OK, EMD_EINVAL, EMD_EALIGN, EMD_ESTATE (not a workspace), EMD_ESPACE. */
+EMD_API int emd_attach_f32(emd_f32 **st, void *mem, size_t bytes);
+EMD_API int emd_attach_f64(emd_f64 **st, void *mem, size_t bytes);
+
+/** Number of samples the workspace was initialised for (0 on a bad handle). */
+EMD_API size_t emd_length_f32(const emd_f32 *st);
+EMD_API size_t emd_length_f64(const emd_f64 *st);
+
+/** Start a decomposition of x[n] (copied in).  EMD_OK, EMD_EINVAL,
+ *  EMD_ENONFINITE, EMD_ESTATE. */
+EMD_API int emd_begin_f32(emd_f32 *st, const float *x);
+EMD_API int emd_begin_f64(emd_f64 *st, const double *x);
+
+/** Extract the next IMF into imf[n].  EMD_OK (imf written), EMD_DONE (nothing
+ *  written: the residue is final), EMD_EMAXSIFT (EMD_F_STRICT), EMD_ESTATE,
+ *  EMD_EINVAL.  info may be NULL. */
+EMD_API int emd_next_f32(emd_f32 *st, float *imf, emd_imf_info *info);
+EMD_API int emd_next_f64(emd_f64 *st, double *imf, emd_imf_info *info);
+
+/** Copy the current residue (input minus the IMFs returned so far) to res[n]. */
+EMD_API int emd_residual_f32(const emd_f32 *st, float *res);
+EMD_API int emd_residual_f64(const emd_f64 *st, double *res);
+
+/** One-shot decomposition of x[n] into rows (row-major, leading dimension
+ *  ld >= n): IMF 1, IMF 2, ..., residue last.  On entry *n_rows is the row
+ *  capacity (>= 1), on return the rows written (IMFs + 1).  EMD_OK,
+ *  EMD_TRUNCATED (capacity or max_imfs reached before the residue had fewer
+ *  than 3 extrema; the rows still sum to x), or an error of begin/next.
+ *  info, if not NULL, receives one emd_imf_info per IMF (capacity *n_rows);
+ *  the caller sets info[0].size = sizeof(emd_imf_info), which is the stride. */
+EMD_API int emd_decompose_f32(emd_f32 *st, const float *x, float *rows, size_t ld,
+                              size_t *n_rows, emd_imf_info *info);
+EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t ld,
+                              size_t *n_rows, emd_imf_info *info);
+
+/** Static text for a status code ("unknown status" for others). */
+EMD_API const char *emd_strerror(int status);
+/** MAJOR*10000 + MINOR*100 + PATCH of the library actually loaded. */
+EMD_API uint32_t emd_version_number(void);
+EMD_API const char *emd_version_string(void);
+
+#if defined(__cplusplus) && !defined(EMD_FFI_CDEF)
+}
+#endif
+
+#endif /* EMD_EMD_H */

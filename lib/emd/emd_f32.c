@@ -1,0 +1,13 @@
+/* libemd, single precision: instantiates emd_tmpl.h.  Compiled with
+ * -Wdouble-promotion: no double arithmetic may appear in the inner loops. */
+#include "emd_internal.h"
+
+#define R float
+#define FN(x) x##_f32
+#define ST emd_f32
+#define MAGIC EMDI_MAGIC_F32
+#define R_MIN FLT_MIN
+#define R_MAX FLT_MAX
+#define EMD_R_IS_F32 1
+
+#include "emd_tmpl.h"

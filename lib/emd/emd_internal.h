@@ -1,0 +1,68 @@
+/* libemd internals shared by emd_common.c and the real-type instantiations.
+ * Not installed.  Freestanding: only <stddef.h>, <stdint.h>, <float.h>. */
+#ifndef EMD_EMD_INTERNAL_H
+#define EMD_EMD_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <float.h>
+#include "emd/emd.h"
+
+/* The four functions GCC requires of a freestanding environment; declared
+ * here so that no hosted header is needed. */
+void *memcpy(void *restrict dst, const void *restrict src, size_t n);
+void *memmove(void *dst, const void *src, size_t n);
+void *memset(void *dst, int c, size_t n);
+
+#ifdef EMD_DEBUG
+#define EMD_ASSERT(c) do { if (!(c)) __builtin_trap(); } while (0)
+#else
+#define EMD_ASSERT(c) ((void)0)
+#endif
+
+/* Memory-section hook for firmware (CMSIS ARM_DSP_ATTRIBUTE idea). */
+#ifndef EMD_ATTR
+#define EMD_ATTR
+#endif
+
+#define EMDI_MAGIC_F32 0x454d4433u /* "EMD3" */
+#define EMDI_MAGIC_F64 0x454d4436u /* "EMD6" */
+#define EMDI_ABI 1u
+#define EMDI_MAX_MIRROR 16u
+
+/* Run state of a workspace. */
+enum { EMDI_READY = 1, EMDI_RUNNING = 2, EMDI_FINISHED = 3 };
+
+/* Workspace header: the first bytes of the caller's memory.  Offsets only
+ * (relative to the header), so the block is relocatable. */
+typedef struct emdi_hdr {
+    uint32_t magic;
+    uint32_t abi;
+    uint32_t elem;        /* sizeof(real) */
+    uint32_t state;
+    uint64_t n;
+    uint64_t bytes;       /* bytes actually used */
+    emd_opts o;           /* validated copy of the options */
+    /* run state */
+    uint32_t n_imfs;      /* IMFs returned by emd_next */
+    uint32_t n_extract;   /* candidates extracted (merged ones included) */
+    uint32_t pending;     /* h holds the next IMF candidate (not yet subtracted) */
+    uint32_t pend_sifts, pend_segments, pend_maxhit;
+    uint32_t truncated;   /* stopped by max_imfs while more IMFs were possible */
+    uint32_t exhausted;   /* a look-ahead found no further candidate */
+    double pend_scale;
+    double prev_scale;    /* scale of the last IMF returned (merge rule), <= 0: none */
+    double xmax;          /* max |x| of the input */
+    /* array offsets in bytes from the header, and capacities in elements */
+    uint64_t off_r, off_h, off_m, off_a, off_k[5], off_seg;
+    uint64_t cap_k, cap_seg;
+} emdi_hdr;
+
+size_t emdi_align_up(size_t v);
+/* Layout computation shared by both real types: fills the offsets of *h
+ * (may be NULL) and returns total bytes, 0 on invalid arguments/overflow. */
+size_t emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h);
+/* Copy user options over the defaults honouring o->size; validate. */
+int emdi_opts_load(emd_opts *dst, const emd_opts *src);
+
+#endif

@@ -1,0 +1,10 @@
+# Test suite: every test is a CTest test.  Each subdirectory is owned by one
+# module; add_subdirectory only those that exist.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+
+foreach(sub emd cli man headers abi install ffi pyemd)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
