@@ -1,0 +1,24 @@
+# Programs (style.md B10).  apps/common is a static helper library for the
+# programs only: not installed, no public headers.
+include(CheckIncludeFile)
+check_include_file(sysexits.h VTC_HAVE_SYSEXITS_H)
+
+add_library(vtc_appcommon STATIC
+  common/cli.c
+  common/csv.c
+  common/colname.c)
+target_include_directories(vtc_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_compile_options(vtc_appcommon PRIVATE ${VTC_WARNINGS})
+if(VTC_HAVE_SYSEXITS_H)
+  target_compile_definitions(vtc_appcommon PUBLIC VTC_HAVE_SYSEXITS_H)
+endif()
+find_library(VTC_LIBM m)
+if(VTC_LIBM)
+  target_link_libraries(vtc_appcommon PUBLIC ${VTC_LIBM})
+endif()
+
+add_executable(iemd iemd/iemd.c)
+target_compile_options(iemd PRIVATE ${VTC_WARNINGS})
+target_compile_definitions(iemd PRIVATE VTC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(iemd PRIVATE vtc_appcommon emd)
+install(TARGETS iemd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,109 @@
+#define _POSIX_C_SOURCE 200809L
+#include "cli.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csv.h"
+
+static const char *g_prog = "vtc";
+static const char *g_usage = "";
+
+void vtc_cli_init(const char *prog, const char *usage_line)
+{
+    g_prog = prog;
+    g_usage = usage_line;
+}
+
+const char *vtc_cli_prog(void)
+{
+    return g_prog;
+}
+
+void vtc_diag(const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "%s: ", g_prog);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+void vtc_diag_at(const char *file, unsigned long line, const char *fmt, ...)
+{
+    va_list ap;
+    if (line > 0)
+        fprintf(stderr, "%s: %s:%lu: ", g_prog, file, line);
+    else
+        fprintf(stderr, "%s: %s: ", g_prog, file);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+void vtc_usage_vmsg(const char *fmt, va_list ap)
+{
+    fprintf(stderr, "%s: ", g_prog);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, "\n%s\nTry '%s --help'.\n", g_usage, g_prog);
+}
+
+void vtc_usage_msg(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vtc_usage_vmsg(fmt, ap);
+    va_end(ap);
+}
+
+int vtc_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
+{
+    uint64_t v = 0;
+    const char *p;
+    if (s == NULL || *s == '\0')
+        return -1;
+    for (p = s; *p != '\0'; p++) {
+        if (*p < '0' || *p > '9')
+            return -1;
+        v = v * 10u + (uint64_t)(*p - '0');
+        if (v > UINT32_MAX)
+            return -1;
+    }
+    if (v < lo || v > hi)
+        return -1;
+    *out = (uint32_t)v;
+    return 0;
+}
+
+int vtc_parse_real(const char *s, double *out)
+{
+    return vtc_csv_parse_number(s, out) == VTC_NUM_OK ? 0 : -1;
+}
+
+char *vtc_fmt_real(char *buf, double v)
+{
+    int prec;
+    for (prec = 1; prec < 17; prec++) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            return buf;
+    }
+    snprintf(buf, 32, "%.17g", v);
+    return buf;
+}
+
+int vtc_out_status(FILE *f, int *err)
+{
+    int e = errno;
+    if (!ferror(f))
+        return VTC_OUT_OK;
+    if (e == EPIPE)
+        return VTC_OUT_EPIPE;
+    *err = e;
+    return VTC_OUT_ERROR;
+}

@@ -1,0 +1,54 @@
+/*
+ * cli -- small helpers shared by the vtc programs: program name, one-line
+ * diagnostics, usage errors, strict number parsing of option values and the
+ * end-of-output checks of style.md B10.  Not installed; not a library API.
+ */
+#ifndef VTC_CLI_H
+#define VTC_CLI_H
+
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "exitcodes.h"
+
+#if defined(__GNUC__) || defined(__clang__)
+#define VTC_NORETURN __attribute__((noreturn))
+#define VTC_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define VTC_NORETURN
+#define VTC_PRINTF(f, a)
+#endif
+
+/** Set the program name used by every diagnostic (e.g. "iemd") and the
+ *  one-line usage synopsis printed by vtc_usage_error(). */
+void vtc_cli_init(const char *prog, const char *usage_line);
+const char *vtc_cli_prog(void);
+
+/** "prog: message\n" on stderr. */
+void vtc_diag(const char *fmt, ...) VTC_PRINTF(1, 2);
+/** "prog: file:line: message\n" on stderr (line 0: "prog: file: message"). */
+void vtc_diag_at(const char *file, unsigned long line, const char *fmt, ...) VTC_PRINTF(3, 4);
+
+/** Print "prog: message", the usage line and "Try 'prog --help'." to stderr. */
+void vtc_usage_msg(const char *fmt, ...) VTC_PRINTF(1, 2);
+void vtc_usage_vmsg(const char *fmt, va_list ap) VTC_PRINTF(1, 0);
+
+/** Strict unsigned integer: decimal digits only, whole string, lo..hi.
+ *  0 on success, -1 otherwise. */
+int vtc_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out);
+/** Strict finite decimal number (vtc-csv(5) number syntax).  0 or -1. */
+int vtc_parse_real(const char *s, double *out);
+
+/** Shortest "%.Ng" text (N = 1..17) of v that reads back as v exactly;
+ *  buf must hold 32 bytes.  Returns buf.  For diagnostics and listings. */
+char *vtc_fmt_real(char *buf, double v);
+
+/** Outcome of writing to a stream, see vtc_out_status(). */
+enum { VTC_OUT_OK = 0, VTC_OUT_EPIPE = 1, VTC_OUT_ERROR = -1 };
+/** Classify the state of an output stream after writes: VTC_OUT_OK, or
+ *  VTC_OUT_EPIPE (the reader went away: a quiet success), or VTC_OUT_ERROR
+ *  with *err set to the errno value seen.  The stream is not closed. */
+int vtc_out_status(FILE *f, int *err);
+
+#endif /* VTC_CLI_H */

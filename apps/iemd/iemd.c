@@ -1,0 +1,1240 @@
+/*
+ * iemd -- decompose columns of a CSV stream into intrinsic mode functions
+ * with libemd.  The contract is cli.md and iemd(1); the CSV dialect is
+ * vtc-csv(5).  Retains all records: the whole input is read, validated and
+ * decomposed before the first byte of output is written.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <emd/emd.h>
+
+#include <errno.h>
+#include <float.h>
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "colname.h"
+#include "csv.h"
+
+#ifndef VTC_VERSION
+#define VTC_VERSION "0.0.0"
+#endif
+
+static const char usage_line[] =
+    "usage: iemd [-hV] [-c column]... [-m method] [-n max_imfs] [-o file] [-x axis] "
+    "[--ends rule] [--float] [--max-sifts n] [--no-refine] [--plateau rule] [--show-opts] "
+    "[--spline type] [--stats] [--stop rule] [--strict] [file | -]";
+
+static const char help_text[] =
+    "\n"
+    "Decompose columns of a CSV stream into intrinsic mode functions (IMFs) and a\n"
+    "residue with libemd.  Reads FILE, or standard input when FILE is missing or\n"
+    "'-', completely; writes CSV to standard output.  See iemd(1) and vtc-csv(5).\n"
+    "\n"
+    "Input and output:\n"
+    "  -x, --axis AXIS       independent variable, name or 1-based index\n"
+    "                        (default: the first column); must increase strictly\n"
+    "  -c, --column COLUMN   column to decompose, name or 1-based index;\n"
+    "                        repeatable (default: the second column)\n"
+    "  -o, --output FILE     write to FILE, replaced only when iemd succeeds\n"
+    "      --stats           one row per IMF and residue instead of the samples\n"
+    "      --float           decompose in single precision (libemd _f32 API)\n"
+    "\n"
+    "Method (each method's defaults are listed in iemd(1)):\n"
+    "  -m, --method METHOD   iemd (default), iemd-env, emd, pyemd\n"
+    "  -n, --max-imfs N      at most N IMFs; 0 = until the residue has fewer\n"
+    "                        than 3 extrema (default 0)\n"
+    "      --stop RULE       rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], fixed[:K]\n"
+    "      --ends RULE       mirror[:N], wu-huang, endpoints, none\n"
+    "      --spline TYPE     not-a-knot, natural\n"
+    "      --plateau RULE    center, round, drop\n"
+    "      --no-refine       no parabolic sub-sample refinement of extrema\n"
+    "      --max-sifts N     cap of sifts per IMF, N >= 1\n"
+    "      --strict          fail (exit 1) when an IMF reaches the sift cap\n"
+    "      --show-opts       print the resolved libemd options and exit\n"
+    "\n"
+    "  -h, --help            print this help and exit\n"
+    "  -V, --version         print the versions of iemd and libemd and exit\n"
+    "\n"
+    "Exit status: 0 success, 1 decomposition failed (--strict), 64 usage error,\n"
+    "65 bad data, 66 cannot open input, 70 internal error, 71 out of memory,\n"
+    "73 cannot create output, 74 I/O error.\n";
+
+/* ---------------------------------------------------------------------- */
+/* options */
+
+enum {
+    OPT_STOP = 256,
+    OPT_ENDS,
+    OPT_SPLINE,
+    OPT_PLATEAU,
+    OPT_NO_REFINE,
+    OPT_MAX_SIFTS,
+    OPT_STRICT,
+    OPT_FLOAT,
+    OPT_STATS,
+    OPT_SHOW_OPTS
+};
+
+static const struct option long_opts[] = {
+    {"axis", required_argument, NULL, 'x'},
+    {"column", required_argument, NULL, 'c'},
+    {"method", required_argument, NULL, 'm'},
+    {"max-imfs", required_argument, NULL, 'n'},
+    {"output", required_argument, NULL, 'o'},
+    {"help", no_argument, NULL, 'h'},
+    {"version", no_argument, NULL, 'V'},
+    {"stop", required_argument, NULL, OPT_STOP},
+    {"ends", required_argument, NULL, OPT_ENDS},
+    {"spline", required_argument, NULL, OPT_SPLINE},
+    {"plateau", required_argument, NULL, OPT_PLATEAU},
+    {"no-refine", no_argument, NULL, OPT_NO_REFINE},
+    {"max-sifts", required_argument, NULL, OPT_MAX_SIFTS},
+    {"strict", no_argument, NULL, OPT_STRICT},
+    {"float", no_argument, NULL, OPT_FLOAT},
+    {"stats", no_argument, NULL, OPT_STATS},
+    {"show-opts", no_argument, NULL, OPT_SHOW_OPTS},
+    {NULL, 0, NULL, 0}};
+
+struct name_val {
+    const char *name;
+    int32_t val;
+};
+
+static const struct name_val methods[] = {{"iemd", EMD_PRESET_IEMD_EFM},
+                                          {"iemd-env", EMD_PRESET_IEMD_ENV},
+                                          {"emd", EMD_PRESET_EMD},
+                                          {"pyemd", EMD_PRESET_PYEMD},
+                                          {NULL, 0}};
+static const struct name_val splines[] = {
+    {"not-a-knot", EMD_SPLINE_NOT_A_KNOT}, {"natural", EMD_SPLINE_NATURAL}, {NULL, 0}};
+static const struct name_val plateaus[] = {{"center", EMD_PLATEAU_CENTER},
+                                           {"round", EMD_PLATEAU_ROUND},
+                                           {"drop", EMD_PLATEAU_DROP},
+                                           {NULL, 0}};
+static const struct name_val stops[] = {{"rilling", EMD_STOP_RILLING},
+                                        {"sd", EMD_STOP_SD},
+                                        {"snumber", EMD_STOP_SNUMBER},
+                                        {"fixed", EMD_STOP_FIXED},
+                                        {NULL, 0}};
+static const struct name_val endses[] = {{"mirror", EMD_ENDS_MIRROR},
+                                         {"wu-huang", EMD_ENDS_WU_HUANG},
+                                         {"endpoints", EMD_ENDS_ENDPOINTS},
+                                         {"none", EMD_ENDS_NONE},
+                                         {NULL, 0}};
+static const struct name_val means[] = {{"env", EMD_MEAN_ENV}, {"efm", EMD_MEAN_EFM}, {NULL, 0}};
+static const struct name_val kinds[] = {{"emd", EMD_METHOD_EMD}, {"iemd", EMD_METHOD_IEMD},
+                                        {NULL, 0}};
+
+static int lookup(const struct name_val *t, const char *s, int32_t *v)
+{
+    for (; t->name != NULL; t++) {
+        if (strcmp(t->name, s) == 0) {
+            *v = t->val;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+static const char *rlookup(const struct name_val *t, int32_t v)
+{
+    for (; t->name != NULL; t++)
+        if (t->val == v)
+            return t->name;
+    return NULL;
+}
+
+/* Overrides given on the command line, applied on top of the preset. */
+struct config {
+    const char *axis;     /* -x, NULL = column 1 */
+    const char **cols;    /* -c, repeated */
+    size_t ncols;
+    const char *output;   /* -o */
+    const char *input;    /* operand, NULL or "-" = stdin */
+    int32_t preset;
+    int use_float, stats, show_opts;
+    /* each override: flag, value, and the argument text for messages */
+    int have_max_imfs;
+    uint32_t max_imfs;
+    const char *max_imfs_arg;
+    int have_stop;
+    int32_t stop;
+    int stop_nparams;
+    double stop_p[3];
+    uint32_t stop_u;
+    const char *stop_arg;
+    int have_ends;
+    int32_t ends;
+    int have_mirror_n;
+    uint32_t mirror_n;
+    const char *ends_arg;
+    int have_spline;
+    int32_t spline;
+    int have_plateau;
+    int32_t plateau;
+    int no_refine;
+    int have_max_sifts;
+    uint32_t max_sifts;
+    const char *max_sifts_arg;
+    int strict;
+};
+
+/* ---------------------------------------------------------------------- */
+/* process state, released by cleanup() on every exit path */
+
+struct column {
+    size_t idx;         /* index in the CSV header */
+    const char *name;   /* header name (owned by the reader) */
+    double *x;          /* input samples */
+    double **comp;      /* n_imf IMFs, then the residue */
+    emd_imf_info *info; /* n_imf entries */
+    size_t n_imf, cap;
+};
+
+static struct {
+    struct config cfg;
+    vtc_csv csv;
+    int have_csv;
+    FILE *in;
+    const char *src; /* input name for messages */
+    FILE *out;
+    double *axis;
+    struct column *col;
+    size_t ncol;
+    size_t axis_idx;
+    size_t n, cap;
+} G;
+
+static char g_tmp[4096];
+static volatile sig_atomic_t g_tmp_live;
+
+static void remove_temp(void)
+{
+    if (g_tmp_live) {
+        g_tmp_live = 0;
+        unlink(g_tmp);
+    }
+}
+
+static void cleanup(void)
+{
+    size_t i, k;
+    if (G.out != NULL && G.out != stdout) {
+        fclose(G.out);
+        G.out = NULL;
+    }
+    remove_temp();
+    if (G.have_csv)
+        vtc_csv_free(&G.csv);
+    G.have_csv = 0;
+    if (G.in != NULL && G.in != stdin)
+        fclose(G.in);
+    G.in = NULL;
+    for (i = 0; i < G.ncol; i++) {
+        struct column *c = &G.col[i];
+        free(c->x);
+        if (c->comp != NULL) {
+            for (k = 0; k <= c->n_imf; k++)
+                free(c->comp[k]);
+            free(c->comp);
+        }
+        free(c->info);
+    }
+    free(G.col);
+    G.col = NULL;
+    G.ncol = 0;
+    free(G.axis);
+    G.axis = NULL;
+    free(G.cfg.cols);
+    G.cfg.cols = NULL;
+}
+
+static VTC_NORETURN void die(int code)
+{
+    cleanup();
+    exit(code);
+}
+
+static VTC_NORETURN void die_nomem(void)
+{
+    vtc_diag("out of memory");
+    die(EX_OSERR);
+}
+
+static VTC_NORETURN void die_usage(const char *fmt, ...) VTC_PRINTF(1, 2);
+static void die_usage(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vtc_usage_vmsg(fmt, ap);
+    va_end(ap);
+    die(EX_USAGE);
+}
+
+static void on_signal(int sig)
+{
+    if (g_tmp_live)
+        unlink(g_tmp);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+/* ---------------------------------------------------------------------- */
+/* option parsing */
+
+static void parse_stop(struct config *cfg, const char *arg)
+{
+    char rule[16];
+    const char *colon = strchr(arg, ':');
+    size_t len = colon != NULL ? (size_t)(colon - arg) : strlen(arg);
+    int32_t v;
+
+    if (len >= sizeof rule)
+        goto bad;
+    memcpy(rule, arg, len);
+    rule[len] = '\0';
+    if (lookup(stops, rule, &v) != 0)
+        goto bad;
+    cfg->have_stop = 1;
+    cfg->stop = v;
+    cfg->stop_nparams = 0;
+    cfg->stop_arg = arg;
+    if (colon == NULL)
+        return;
+    if (v == EMD_STOP_RILLING) {
+        char buf[128], *p, *q;
+        int i;
+        if (strlen(colon + 1) >= sizeof buf)
+            goto badval;
+        strcpy(buf, colon + 1);
+        p = buf;
+        for (i = 0; i < 3; i++) {
+            q = strchr(p, ',');
+            if ((q == NULL) != (i == 2))
+                goto badval;
+            if (q != NULL)
+                *q = '\0';
+            if (vtc_parse_real(p, &cfg->stop_p[i]) != 0)
+                goto badval;
+            p = q != NULL ? q + 1 : p;
+        }
+        cfg->stop_nparams = 3;
+    } else if (v == EMD_STOP_SD) {
+        if (vtc_parse_real(colon + 1, &cfg->stop_p[0]) != 0)
+            goto badval;
+        cfg->stop_nparams = 1;
+    } else {
+        if (vtc_parse_u32(colon + 1, 0, UINT32_MAX, &cfg->stop_u) != 0)
+            goto badval;
+        cfg->stop_nparams = 1;
+    }
+    return;
+bad:
+    die_usage("--stop: unknown rule '%s' (rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], "
+              "fixed[:K])",
+              arg);
+badval:
+    die_usage("--stop: bad parameters in '%s'%s", arg,
+              v == EMD_STOP_RILLING ? " (want rilling:T1,T2,ALPHA)"
+              : v == EMD_STOP_SD    ? " (want sd:TOL)"
+              : v == EMD_STOP_FIXED ? " (want fixed:K)"
+                                    : " (want snumber:S)");
+}
+
+static void parse_ends(struct config *cfg, const char *arg)
+{
+    int32_t v;
+    cfg->ends_arg = arg;
+    if (strncmp(arg, "mirror:", 7) == 0) {
+        if (vtc_parse_u32(arg + 7, 0, UINT32_MAX, &cfg->mirror_n) != 0)
+            die_usage("--ends: bad count in '%s' (want mirror:N, N = 1..16)", arg);
+        cfg->have_ends = 1;
+        cfg->ends = EMD_ENDS_MIRROR;
+        cfg->have_mirror_n = 1;
+        return;
+    }
+    if (lookup(endses, arg, &v) != 0)
+        die_usage("--ends: unknown rule '%s' (mirror[:N], wu-huang, endpoints, none)", arg);
+    cfg->have_ends = 1;
+    cfg->ends = v;
+    cfg->have_mirror_n = 0;
+}
+
+static void parse_args(int argc, char **argv, struct config *cfg)
+{
+    int ch;
+    size_t cap = 0;
+    int32_t v;
+
+    opterr = 0;
+    while ((ch = getopt_long(argc, argv, ":c:hm:n:o:Vx:", long_opts, NULL)) != -1) {
+        switch (ch) {
+        case 'x':
+            if (*optarg == '\0' || strcmp(optarg, "0") == 0)
+                die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
+            cfg->axis = optarg;
+            break;
+        case 'c':
+            if (*optarg == '\0' || strspn(optarg, "0") == strlen(optarg))
+                die_usage("-c: bad column '%s' (a name or a 1-based index)", optarg);
+            if (cfg->ncols == cap) {
+                const char **grown;
+                cap = cap != 0 ? 2 * cap : 4;
+                grown = realloc(cfg->cols, cap * sizeof *grown);
+                if (grown == NULL)
+                    die_nomem();
+                cfg->cols = grown;
+            }
+            cfg->cols[cfg->ncols++] = optarg;
+            break;
+        case 'm':
+            if (lookup(methods, optarg, &v) != 0) {
+                if (strcmp(optarg, "eemd") == 0 || strcmp(optarg, "ceemdan") == 0)
+                    die_usage("-m: method '%s' is not available yet", optarg);
+                die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd)", optarg);
+            }
+            cfg->preset = v;
+            break;
+        case 'n':
+            if (vtc_parse_u32(optarg, 0, UINT32_MAX, &cfg->max_imfs) != 0)
+                die_usage("-n: bad number of IMFs '%s' (want an integer >= 0)", optarg);
+            cfg->have_max_imfs = 1;
+            cfg->max_imfs_arg = optarg;
+            break;
+        case 'o':
+            if (*optarg == '\0')
+                die_usage("-o: empty file name");
+            cfg->output = optarg;
+            break;
+        case 'h':
+            fputs(usage_line, stdout);
+            fputs("\n", stdout);
+            fputs(help_text, stdout);
+            if (fflush(stdout) != 0 || ferror(stdout)) {
+                int err = errno;
+                if (err != EPIPE) {
+                    vtc_diag("write error: %s", strerror(err));
+                    die(EX_IOERR);
+                }
+            }
+            die(EX_OK);
+        case 'V':
+            printf("iemd %s (libemd %s)\n", VTC_VERSION, emd_version_string());
+            if (fflush(stdout) != 0 || ferror(stdout)) {
+                int err = errno;
+                if (err != EPIPE) {
+                    vtc_diag("write error: %s", strerror(err));
+                    die(EX_IOERR);
+                }
+            }
+            die(EX_OK);
+        case OPT_STOP:
+            parse_stop(cfg, optarg);
+            break;
+        case OPT_ENDS:
+            parse_ends(cfg, optarg);
+            break;
+        case OPT_SPLINE:
+            if (lookup(splines, optarg, &cfg->spline) != 0)
+                die_usage("--spline: unknown type '%s' (not-a-knot, natural)", optarg);
+            cfg->have_spline = 1;
+            break;
+        case OPT_PLATEAU:
+            if (lookup(plateaus, optarg, &cfg->plateau) != 0)
+                die_usage("--plateau: unknown rule '%s' (center, round, drop)", optarg);
+            cfg->have_plateau = 1;
+            break;
+        case OPT_NO_REFINE:
+            cfg->no_refine = 1;
+            break;
+        case OPT_MAX_SIFTS:
+            if (vtc_parse_u32(optarg, 1, UINT32_MAX, &cfg->max_sifts) != 0)
+                die_usage("--max-sifts: bad count '%s' (want an integer >= 1)", optarg);
+            cfg->have_max_sifts = 1;
+            cfg->max_sifts_arg = optarg;
+            break;
+        case OPT_STRICT:
+            cfg->strict = 1;
+            break;
+        case OPT_FLOAT:
+            cfg->use_float = 1;
+            break;
+        case OPT_STATS:
+            cfg->stats = 1;
+            break;
+        case OPT_SHOW_OPTS:
+            cfg->show_opts = 1;
+            break;
+        case ':':
+            if (strncmp(argv[optind - 1], "--", 2) == 0)
+                die_usage("option '%s' needs an argument", argv[optind - 1]);
+            die_usage("option '-%c' needs an argument", optopt);
+        default:
+            if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
+                strchr(argv[optind - 1], '=') != NULL)
+                die_usage("option '%.*s' takes no argument",
+                          (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
+                          argv[optind - 1]);
+            if (optopt != 0 && optopt < 256)
+                die_usage("unknown option '-%c'", optopt);
+            die_usage("unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (argc - optind > 1)
+        die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
+    if (argc - optind == 1)
+        cfg->input = argv[optind];
+}
+
+/* Preset, then the command-line overrides one by one: emd_opts_check()
+ * after each names the option that made the set invalid. */
+static void build_opts(const struct config *cfg, emd_opts *o)
+{
+    if (emd_opts_preset(o, cfg->preset) != EMD_OK || emd_opts_check(o) != EMD_OK) {
+        vtc_diag("libemd rejects its own preset %d", (int)cfg->preset);
+        die(EX_SOFTWARE);
+    }
+    if (cfg->have_max_imfs) {
+        o->max_imfs = cfg->max_imfs;
+        if (emd_opts_check(o) != EMD_OK)
+            die_usage("-n: value '%s' rejected by libemd", cfg->max_imfs_arg);
+    }
+    if (cfg->have_stop) {
+        o->stop = cfg->stop;
+        if (cfg->stop_nparams > 0) {
+            switch (cfg->stop) {
+            case EMD_STOP_RILLING:
+                o->rilling_t1 = cfg->stop_p[0];
+                o->rilling_t2 = cfg->stop_p[1];
+                o->rilling_alpha = cfg->stop_p[2];
+                break;
+            case EMD_STOP_SD:
+                o->sd_tol = cfg->stop_p[0];
+                break;
+            case EMD_STOP_SNUMBER:
+                o->s_number = cfg->stop_u;
+                break;
+            default:
+                o->fixed_sifts = cfg->stop_u;
+                break;
+            }
+        }
+        if (emd_opts_check(o) != EMD_OK)
+            die_usage("--stop: parameters of '%s' rejected by libemd (see iemd(1))",
+                      cfg->stop_arg);
+    }
+    if (cfg->have_ends) {
+        o->ends = cfg->ends;
+        if (cfg->have_mirror_n)
+            o->mirror_n = cfg->mirror_n;
+        if (emd_opts_check(o) != EMD_OK)
+            die_usage("--ends: '%s' rejected by libemd (mirror:N needs N = 1..16)",
+                      cfg->ends_arg);
+    }
+    if (cfg->have_spline)
+        o->spline = cfg->spline;
+    if (cfg->have_plateau)
+        o->plateau = cfg->plateau;
+    if (cfg->no_refine)
+        o->refine = 0;
+    if (cfg->have_max_sifts) {
+        o->max_sifts = cfg->max_sifts;
+        if (emd_opts_check(o) != EMD_OK)
+            die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
+    }
+    if (cfg->strict)
+        o->flags |= (uint32_t)EMD_F_STRICT;
+    if (emd_opts_check(o) != EMD_OK)
+        die_usage("libemd rejects this combination of options");
+}
+
+static void show_kv(const char *k, const char *v)
+{
+    printf("%s = %s\n", k, v != NULL ? v : "?");
+}
+
+static void show_u(const char *k, uint32_t v)
+{
+    printf("%s = %lu\n", k, (unsigned long)v);
+}
+
+static void show_r(const char *k, double v)
+{
+    char buf[32];
+    printf("%s = %s\n", k, vtc_fmt_real(buf, v));
+}
+
+static void show_opts(const emd_opts *o)
+{
+    show_kv("method", rlookup(kinds, o->method));
+    show_kv("mean", rlookup(means, o->mean));
+    show_kv("ends", rlookup(endses, o->ends));
+    show_u("mirror_n", o->mirror_n);
+    show_kv("spline", rlookup(splines, o->spline));
+    show_kv("plateau", rlookup(plateaus, o->plateau));
+    show_u("refine", (uint32_t)o->refine);
+    show_kv("stop", rlookup(stops, o->stop));
+    show_u("s_number", o->s_number);
+    show_u("fixed_sifts", o->fixed_sifts);
+    show_u("max_sifts", o->max_sifts);
+    show_u("max_imfs", o->max_imfs);
+    show_u("min_seg_halfwaves", o->min_seg_halfwaves);
+    show_u("merge", o->merge);
+    show_u("strict", (o->flags & (uint32_t)EMD_F_STRICT) != 0);
+    show_u("small_natural", (o->flags & (uint32_t)EMD_F_SMALL_NATURAL) != 0);
+    show_r("rilling_t1", o->rilling_t1);
+    show_r("rilling_t2", o->rilling_t2);
+    show_r("rilling_alpha", o->rilling_alpha);
+    show_r("sd_tol", o->sd_tol);
+    show_r("rho", o->rho);
+    show_r("gap_factor", o->gap_factor);
+    show_r("fixed_period", o->fixed_period);
+    show_r("rho_merge", o->rho_merge);
+    show_r("residue_tol", o->residue_tol);
+}
+
+/* ---------------------------------------------------------------------- */
+/* input */
+
+static VTC_NORETURN void die_csv(int rc)
+{
+    switch (rc) {
+    case VTC_CSV_ENOMEM:
+        die_nomem();
+    case VTC_CSV_EIO:
+        vtc_diag_at(G.src, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
+        die(EX_IOERR);
+    default:
+        vtc_diag_at(G.src, G.csv.err_line, "%s", G.csv.msg);
+        die(EX_DATAERR);
+    }
+}
+
+static void open_input(void)
+{
+    const char *path = G.cfg.input;
+    struct stat sb;
+    if (path == NULL || strcmp(path, "-") == 0) {
+        G.in = stdin;
+        G.src = "<stdin>";
+        return;
+    }
+    G.src = path;
+    G.in = fopen(path, "r");
+    if (G.in == NULL) {
+        vtc_diag("%s: cannot open: %s", path, strerror(errno));
+        die(EX_NOINPUT);
+    }
+    if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
+        die(EX_NOINPUT);
+    }
+}
+
+static void select_columns(void)
+{
+    vtc_csv *c = &G.csv;
+    size_t axis = 0, i, j;
+    int rc;
+    size_t nsel = G.cfg.ncols != 0 ? G.cfg.ncols : 1;
+
+    if (G.cfg.axis != NULL && (rc = vtc_csv_find_column(c, G.cfg.axis, &axis)) != VTC_CSV_OK)
+        die_csv(rc);
+    if (!vtc_colname_valid(c->names[axis])) {
+        vtc_csv_fail(c, c->hdr_line, "axis name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
+                     c->names[axis]);
+        die_csv(VTC_CSV_EDATA);
+    }
+    G.col = calloc(nsel, sizeof *G.col);
+    if (G.col == NULL)
+        die_nomem();
+    G.ncol = nsel;
+    for (i = 0; i < nsel; i++) {
+        const char *spec = G.cfg.ncols != 0 ? G.cfg.cols[i] : "2";
+        size_t idx;
+        if ((rc = vtc_csv_find_column(c, spec, &idx)) != VTC_CSV_OK)
+            die_csv(rc);
+        if (!vtc_colname_valid(c->names[idx])) {
+            vtc_csv_fail(c, c->hdr_line,
+                         "column name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
+                         c->names[idx]);
+            die_csv(VTC_CSV_EDATA);
+        }
+        for (j = 0; j < i; j++)
+            if (G.col[j].idx == idx)
+                die_usage("-c: column '%s' is selected twice", c->names[idx]);
+        G.col[i].idx = idx;
+        G.col[i].name = c->names[idx];
+    }
+    G.axis_idx = axis;
+}
+
+static void read_rows(void)
+{
+    vtc_csv *c = &G.csv;
+    size_t i;
+    int rc;
+    const double fmax = (double)FLT_MAX;
+
+    for (;;) {
+        double t;
+        rc = vtc_csv_read_row(c);
+        if (rc == VTC_CSV_EOF)
+            break;
+        if (rc != VTC_CSV_OK)
+            die_csv(rc);
+        if ((rc = vtc_csv_number(c, G.axis_idx, &t)) != VTC_CSV_OK)
+            die_csv(rc);
+        if (G.n > 0 && !(t > G.axis[G.n - 1])) {
+            char a[32], b[32];
+            vtc_csv_fail(c, 0, "axis '%s' is not strictly increasing: %s after %s",
+                         c->names[G.axis_idx], vtc_fmt_real(a, t),
+                         vtc_fmt_real(b, G.axis[G.n - 1]));
+            die_csv(VTC_CSV_EDATA);
+        }
+        if (G.n == G.cap) {
+            size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
+            double *grown;
+            if (cap > SIZE_MAX / sizeof(double))
+                die_nomem();
+            grown = realloc(G.axis, cap * sizeof *grown);
+            if (grown == NULL)
+                die_nomem();
+            G.axis = grown;
+            for (i = 0; i < G.ncol; i++) {
+                grown = realloc(G.col[i].x, cap * sizeof *grown);
+                if (grown == NULL)
+                    die_nomem();
+                G.col[i].x = grown;
+            }
+            G.cap = cap;
+        }
+        G.axis[G.n] = t;
+        for (i = 0; i < G.ncol; i++) {
+            double v;
+            if ((rc = vtc_csv_number(c, G.col[i].idx, &v)) != VTC_CSV_OK)
+                die_csv(rc);
+            if (G.cfg.use_float && fabs(v) > fmax) {
+                vtc_csv_fail(c, 0, "column '%s': out of range for --float: \"%s\"",
+                             G.col[i].name, c->fields[G.col[i].idx]);
+                die_csv(VTC_CSV_EDATA);
+            }
+            G.col[i].x[G.n] = v;
+        }
+        G.n++;
+    }
+    if (G.n == 0) {
+        vtc_csv_fail(c, c->line + 1, "no data rows after the header");
+        die_csv(VTC_CSV_EDATA);
+    }
+    if (G.n < (size_t)EMD_MIN_SAMPLES) {
+        vtc_csv_fail(c, c->line + 1, "%zu data row%s, at least %d needed", G.n,
+                     G.n == 1 ? "" : "s", (int)EMD_MIN_SAMPLES);
+        die_csv(VTC_CSV_EDATA);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+/* decomposition */
+
+static VTC_NORETURN void die_lib(const struct column *col, const char *fn, int rc)
+{
+    if (rc == EMD_EMAXSIFT) {
+        vtc_diag("%s: column '%s': IMF %zu reached the sift cap (--max-sifts) with --strict",
+                 G.src, col->name, col->n_imf + 1);
+        die(EX_FAIL);
+    }
+    vtc_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn, emd_strerror(rc), rc);
+    die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
+}
+
+static void *alloc_workspace(size_t bytes)
+{
+    void *mem = NULL;
+    size_t align = (size_t)EMD_ALIGN;
+    if (align < sizeof(void *))
+        align = sizeof(void *);
+    if (bytes == 0 || posix_memalign(&mem, align, bytes) != 0)
+        return NULL;
+    return mem;
+}
+
+/* Make room for one more component (an IMF or the residue) of col. */
+static double *new_component(struct column *col)
+{
+    double *p;
+    if (col->n_imf + 1 >= col->cap) {
+        size_t cap = col->cap != 0 ? 2 * col->cap : 16;
+        double **gc = realloc(col->comp, cap * sizeof *gc);
+        emd_imf_info *gi;
+        if (gc == NULL)
+            die_nomem();
+        memset(gc + col->cap, 0, (cap - col->cap) * sizeof *gc);
+        col->comp = gc;
+        gi = realloc(col->info, cap * sizeof *gi);
+        if (gi == NULL)
+            die_nomem();
+        col->info = gi;
+        col->cap = cap;
+    }
+    p = malloc(G.n * sizeof *p);
+    if (p == NULL)
+        die_nomem();
+    col->comp[col->n_imf] = p;
+    return p;
+}
+
+/* A guard against a library that never says EMD_DONE. */
+static size_t imf_limit(const emd_opts *o)
+{
+    return 4 * emd_max_rows(G.n, o) + 64;
+}
+
+static void decompose_f64(struct column *col, const emd_opts *o)
+{
+    size_t n = G.n;
+    size_t bytes = emd_workspace_size_f64(n, o);
+    void *mem = alloc_workspace(bytes);
+    emd_f64 *st = NULL;
+    int rc;
+
+    if (bytes == 0) {
+        vtc_diag("%s: column '%s': emd_workspace_size_f64 returned 0", G.src, col->name);
+        die(EX_SOFTWARE);
+    }
+    if (mem == NULL)
+        die_nomem();
+    if ((rc = emd_init_f64(&st, mem, bytes, n, o)) != EMD_OK) {
+        free(mem);
+        die_lib(col, "emd_init_f64", rc);
+    }
+    if ((rc = emd_begin_f64(st, col->x)) != EMD_OK) {
+        free(mem);
+        die_lib(col, "emd_begin_f64", rc);
+    }
+    for (;;) {
+        double *imf = new_component(col);
+        emd_imf_info *info = &col->info[col->n_imf];
+        memset(info, 0, sizeof *info);
+        info->size = (uint32_t)sizeof *info;
+        rc = emd_next_f64(st, imf, info);
+        if (rc == EMD_DONE)
+            break;
+        if (rc != EMD_OK) {
+            free(mem);
+            die_lib(col, "emd_next_f64", rc);
+        }
+        col->n_imf++;
+        if (col->n_imf > imf_limit(o)) {
+            free(mem);
+            vtc_diag("%s: column '%s': emd_next_f64 returned more than %zu IMFs", G.src,
+                     col->name, imf_limit(o));
+            die(EX_SOFTWARE);
+        }
+    }
+    /* the last buffer from new_component() holds the residue */
+    rc = emd_residual_f64(st, col->comp[col->n_imf]);
+    free(mem);
+    if (rc != EMD_OK)
+        die_lib(col, "emd_residual_f64", rc);
+}
+
+static void decompose_f32(struct column *col, const emd_opts *o)
+{
+    size_t n = G.n, i;
+    size_t bytes = emd_workspace_size_f32(n, o);
+    void *mem = alloc_workspace(bytes);
+    float *xf = malloc(n * sizeof *xf);
+    float *buf = malloc(n * sizeof *buf);
+    emd_f32 *st = NULL;
+    const char *fn = "emd_init_f32";
+    int rc;
+
+    if (bytes == 0) {
+        vtc_diag("%s: column '%s': emd_workspace_size_f32 returned 0", G.src, col->name);
+        free(mem);
+        free(xf);
+        free(buf);
+        die(EX_SOFTWARE);
+    }
+    if (mem == NULL || xf == NULL || buf == NULL) {
+        free(mem);
+        free(xf);
+        free(buf);
+        die_nomem();
+    }
+    for (i = 0; i < n; i++)
+        xf[i] = (float)col->x[i];
+    rc = emd_init_f32(&st, mem, bytes, n, o);
+    if (rc == EMD_OK) {
+        fn = "emd_begin_f32";
+        rc = emd_begin_f32(st, xf);
+    }
+    while (rc == EMD_OK) {
+        double *imf = new_component(col);
+        emd_imf_info *info = &col->info[col->n_imf];
+        memset(info, 0, sizeof *info);
+        info->size = (uint32_t)sizeof *info;
+        fn = "emd_next_f32";
+        rc = emd_next_f32(st, buf, info);
+        if (rc != EMD_OK)
+            break;
+        for (i = 0; i < n; i++)
+            imf[i] = (double)buf[i];
+        col->n_imf++;
+        if (col->n_imf > imf_limit(o)) {
+            vtc_diag("%s: column '%s': emd_next_f32 returned more than %zu IMFs", G.src,
+                     col->name, imf_limit(o));
+            free(mem);
+            free(xf);
+            free(buf);
+            die(EX_SOFTWARE);
+        }
+    }
+    if (rc == EMD_DONE) {
+        fn = "emd_residual_f32";
+        rc = emd_residual_f32(st, buf);
+        for (i = 0; i < n; i++)
+            col->comp[col->n_imf][i] = (double)buf[i];
+    }
+    free(mem);
+    free(xf);
+    free(buf);
+    if (rc != EMD_OK)
+        die_lib(col, fn, rc);
+}
+
+static void check_finite(const struct column *col)
+{
+    size_t k, i;
+    for (k = 0; k <= col->n_imf; k++) {
+        const double *c = col->comp[k];
+        for (i = 0; i < G.n; i++) {
+            if (!isfinite(c[i])) {
+                if (k < col->n_imf)
+                    vtc_diag("%s: column '%s': IMF %zu is not finite at %s = %.17g "
+                             "(try another --ends rule)",
+                             G.src, col->name, k + 1, G.csv.names[G.axis_idx], G.axis[i]);
+                else
+                    vtc_diag("%s: column '%s': the residue is not finite at %s = %.17g "
+                             "(try another --ends rule)",
+                             G.src, col->name, G.csv.names[G.axis_idx], G.axis[i]);
+                die(EX_DATAERR);
+            }
+        }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+/* output */
+
+static VTC_NORETURN void write_failed(void)
+{
+    int err = errno;
+    if (G.out == stdout && err == EPIPE)
+        die(EX_OK); /* the reader closed the pipe: a quiet success */
+    vtc_diag("%s: write error: %s", G.cfg.output != NULL ? G.cfg.output : "<stdout>",
+             strerror(err));
+    if (G.out != NULL && G.out != stdout) {
+        fclose(G.out);
+        G.out = NULL;
+    }
+    die(EX_IOERR);
+}
+
+#define PUT(expr)                                                                            \
+    do {                                                                                     \
+        if ((expr) == EOF)                                                                   \
+            write_failed();                                                                  \
+    } while (0)
+
+static void install_handlers(void)
+{
+    static const int sigs[] = {SIGHUP, SIGINT, SIGTERM};
+    size_t i;
+    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+        struct sigaction sa, old;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+            sigaction(sigs[i], &sa, NULL);
+    }
+}
+
+static VTC_NORETURN void die_create(const char *path, int err)
+{
+    vtc_diag("%s: cannot create: %s", path, strerror(err));
+    die(EX_CANTCREAT);
+}
+
+static void create_output(void)
+{
+    const char *path = G.cfg.output;
+    const char *slash;
+    struct stat sb;
+    size_t dirlen;
+    mode_t mask;
+    int fd;
+
+    if (path == NULL) {
+        G.out = stdout;
+        return;
+    }
+    if (stat(path, &sb) == 0) {
+        if (S_ISDIR(sb.st_mode))
+            die_create(path, EISDIR);
+        if (!S_ISREG(sb.st_mode)) {
+            /* a device or a FIFO: write to it directly */
+            G.out = fopen(path, "w");
+            if (G.out == NULL)
+                die_create(path, errno);
+            return;
+        }
+    }
+    slash = strrchr(path, '/');
+    dirlen = slash != NULL ? (size_t)(slash - path) + 1 : 0;
+    if (strlen(path) + 16 >= sizeof g_tmp)
+        die_create(path, ENAMETOOLONG);
+    memcpy(g_tmp, path, dirlen);
+    snprintf(g_tmp + dirlen, sizeof g_tmp - dirlen, ".%s.XXXXXX", path + dirlen);
+    install_handlers();
+    fd = mkstemp(g_tmp);
+    if (fd < 0)
+        die_create(path, errno);
+    g_tmp_live = 1;
+    mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, (mode_t)0666 & ~mask) != 0) {
+        int err = errno;
+        close(fd);
+        die_create(path, err);
+    }
+    G.out = fdopen(fd, "w");
+    if (G.out == NULL) {
+        close(fd);
+        die_nomem();
+    }
+}
+
+static void finish_output(void)
+{
+    if (G.out == stdout) {
+        if (fflush(stdout) == EOF || ferror(stdout))
+            write_failed();
+        G.out = NULL;
+        if (fclose(stdout) == EOF) {
+            G.out = stdout;
+            write_failed();
+        }
+        return;
+    }
+    if (fflush(G.out) == EOF || ferror(G.out))
+        write_failed();
+    if (fclose(G.out) == EOF) {
+        G.out = NULL;
+        write_failed();
+    }
+    G.out = NULL;
+    if (g_tmp_live) {
+        if (rename(g_tmp, G.cfg.output) != 0)
+            die_create(G.cfg.output, errno);
+        g_tmp_live = 0;
+    }
+}
+
+static void write_samples(void)
+{
+    const int digits = G.cfg.use_float ? 9 : 17;
+    size_t i, j, k;
+    char tag[32];
+
+    PUT(vtc_csv_put_text(G.out, G.csv.names[G.axis_idx], 1));
+    for (j = 0; j < G.ncol; j++) {
+        const struct column *c = &G.col[j];
+        const char *unit;
+        size_t base = vtc_colname_split(c->name, &unit);
+        for (k = 0; k <= c->n_imf; k++) {
+            char *name;
+            int rc;
+            if (k < c->n_imf)
+                snprintf(tag, sizeof tag, "imf%zu", k + 1);
+            else
+                strcpy(tag, "res");
+            name = vtc_colname_make(c->name, base, tag, unit);
+            if (name == NULL)
+                die_nomem();
+            rc = vtc_csv_put_text(G.out, name, 0);
+            free(name);
+            PUT(rc);
+        }
+    }
+    PUT(vtc_csv_end_row(G.out));
+    for (i = 0; i < G.n; i++) {
+        PUT(vtc_csv_put_number(G.out, G.axis[i], 17, 1));
+        for (j = 0; j < G.ncol; j++) {
+            const struct column *c = &G.col[j];
+            for (k = 0; k <= c->n_imf; k++)
+                PUT(vtc_csv_put_number(G.out, c->comp[k][i], digits, 0));
+        }
+        PUT(vtc_csv_end_row(G.out));
+    }
+}
+
+/* Sign changes between consecutive samples, exact zeros skipped. */
+static size_t zero_crossings(const double *c, size_t n)
+{
+    size_t i, nzc = 0;
+    int last = 0;
+    for (i = 0; i < n; i++) {
+        int s = c[i] > 0.0 ? 1 : c[i] < 0.0 ? -1 : 0;
+        if (s == 0)
+            continue;
+        if (last != 0 && s != last)
+            nzc++;
+        last = s;
+    }
+    return nzc;
+}
+
+static void write_stats(void)
+{
+    const char *unit;
+    const char *fname;
+    double span;
+    size_t i, j, k;
+
+    vtc_colname_split(G.csv.names[G.axis_idx], &unit);
+    if (strcmp(unit, "s") == 0) {
+        fname = "zc_freq_Hz";
+        span = G.axis[G.n - 1] - G.axis[0];
+    } else if (strcmp(unit, "m") == 0) {
+        fname = "zc_freq_1_m";
+        span = G.axis[G.n - 1] - G.axis[0];
+    } else {
+        fname = "zc_freq_1"; /* cycles per sample */
+        span = (double)(G.n - 1);
+    }
+    PUT(vtc_csv_put_text(G.out, "column_1", 1));
+    PUT(vtc_csv_put_text(G.out, "component_1", 0));
+    PUT(vtc_csv_put_text(G.out, "energy_pct_1", 0));
+    PUT(vtc_csv_put_text(G.out, "sifts_1", 0));
+    PUT(vtc_csv_put_text(G.out, "segments_1", 0));
+    PUT(vtc_csv_put_text(G.out, "merged_1", 0));
+    PUT(vtc_csv_put_text(G.out, "max_sift_hit_1", 0));
+    PUT(vtc_csv_put_text(G.out, fname, 0));
+    PUT(vtc_csv_put_text(G.out, "orthogonality_1", 0));
+    PUT(vtc_csv_end_row(G.out));
+
+    for (j = 0; j < G.ncol; j++) {
+        const struct column *c = &G.col[j];
+        size_t m = c->n_imf + 1;
+        double *energy = calloc(m, sizeof *energy);
+        double total = 0.0, cross = 0.0, xx = 0.0, io;
+        if (energy == NULL)
+            die_nomem();
+        for (i = 0; i < G.n; i++) {
+            xx += c->x[i] * c->x[i];
+            for (k = 0; k < m; k++) {
+                size_t l;
+                double ck = c->comp[k][i];
+                energy[k] += ck * ck;
+                for (l = k + 1; l < m; l++)
+                    cross += ck * c->comp[l][i];
+            }
+        }
+        for (k = 0; k < m; k++)
+            total += energy[k];
+        io = xx > 0.0 ? 2.0 * cross / xx : 0.0;
+        for (k = 0; k < m; k++) {
+            int is_res = k == c->n_imf;
+            const emd_imf_info *inf = is_res ? NULL : &c->info[k];
+            double pct = total > 0.0 ? 100.0 * energy[k] / total : 0.0;
+            double zc = (double)zero_crossings(c->comp[k], G.n) / (2.0 * span);
+            int rc = vtc_csv_put_text(G.out, c->name, 1);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)(k + 1), 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, pct, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->sifts, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_segments, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_merged, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->max_sift_hit, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, zc, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, io, 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_end_row(G.out);
+            if (rc == EOF) {
+                free(energy);
+                write_failed();
+            }
+        }
+        free(energy);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int main(int argc, char **argv)
+{
+    emd_opts o;
+    size_t j;
+    int rc;
+
+    vtc_cli_init("iemd", usage_line);
+    G.cfg.preset = EMD_PRESET_IEMD_EFM;
+    parse_args(argc, argv, &G.cfg);
+    emd_opts_init(&o);
+    build_opts(&G.cfg, &o);
+    if (G.cfg.show_opts) {
+        G.out = stdout;
+        show_opts(&o);
+        if (ferror(stdout))
+            write_failed();
+        finish_output();
+        cleanup();
+        return EX_OK;
+    }
+
+    open_input();
+    create_output();
+    vtc_csv_init(&G.csv, G.in, G.src);
+    G.have_csv = 1;
+    if ((rc = vtc_csv_read_header(&G.csv)) != VTC_CSV_OK)
+        die_csv(rc);
+    select_columns();
+    read_rows();
+
+    for (j = 0; j < G.ncol; j++) {
+        if (G.cfg.use_float)
+            decompose_f32(&G.col[j], &o);
+        else
+            decompose_f64(&G.col[j], &o);
+        check_finite(&G.col[j]);
+    }
+
+    if (G.cfg.stats)
+        write_stats();
+    else
+        write_samples();
+    finish_output();
+    cleanup();
+    return EX_OK;
+}
