@@ -1,0 +1,8 @@
+# tests/install: a real install into a temporary prefix, consumed by a C
+# program through find_package(emd) and through pkg-config (see run.sh).
+find_program(VTC_PKG_CONFIG NAMES pkg-config pkgconf REQUIRED)
+add_test(NAME install/find_package_and_pkg_config
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run.sh" "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_C_COMPILER}" "${CMAKE_GENERATOR}" Release "${EMD_VERSION}")
+set_tests_properties(install/find_package_and_pkg_config PROPERTIES
+  TIMEOUT 900 LABELS "install;slow" PROCESSORS 2)

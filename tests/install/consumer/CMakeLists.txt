@@ -1,0 +1,23 @@
+# Downstream project used by tests/install: finds the installed package.
+cmake_minimum_required(VERSION 3.25)
+project(emd_consumer LANGUAGES C)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+
+find_package(emd 0.1 REQUIRED CONFIG COMPONENTS shared static f64)
+message(STATUS "emd ${emd_VERSION}: include ${emd_INCLUDE_DIR}, cdef ${emd_CDEF_HEADER}")
+if(NOT EXISTS "${emd_CDEF_HEADER}")
+  message(FATAL_ERROR "emd_CDEF_HEADER ${emd_CDEF_HEADER} does not exist")
+endif()
+
+find_library(M_LIBRARY m)
+foreach(kind IN ITEMS shared static)
+  add_executable(consumer_${kind} main.c)
+  target_compile_options(consumer_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  if(M_LIBRARY)
+    target_link_libraries(consumer_${kind} PRIVATE ${M_LIBRARY})
+  endif()
+endforeach()
+target_link_libraries(consumer_shared PRIVATE emd::emd)
+target_link_libraries(consumer_static PRIVATE emd::emd_static)
