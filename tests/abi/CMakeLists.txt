@@ -67,9 +67,9 @@ file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/emd_status_list.h" CONTENT
 ${_names}
 ")
 
-add_executable(check_status check_status.c)
-target_include_directories(check_status PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(check_status PRIVATE emd)
-target_compile_options(check_status PRIVATE ${VTC_WARNINGS})
-add_test(NAME abi/status COMMAND check_status status)
-add_test(NAME abi/version COMMAND check_status version)
+add_executable(abi_status abi_status.c)
+target_include_directories(abi_status PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(abi_status PRIVATE emd)
+target_compile_options(abi_status PRIVATE ${VTC_WARNINGS})
+add_test(NAME abi/status COMMAND abi_status status)
+add_test(NAME abi/version COMMAND abi_status version)

@@ -130,6 +130,6 @@ main(int argc, char **argv)
         return check_status();
     if (argc == 2 && strcmp(argv[1], "version") == 0)
         return check_version();
-    fprintf(stderr, "usage: check_status status|version\n");
+    fprintf(stderr, "usage: abi_status status|version\n");
     return 2;
 }
