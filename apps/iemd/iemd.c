@@ -424,7 +424,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             if (fflush(stdout) != 0 || ferror(stdout)) {
                 int err = errno;
                 if (err != EPIPE) {
-                    vtc_diag("write error: %s", strerror(err));
+                    vtc_diag("<stdout>: write error: %s", strerror(err));
                     die(EX_IOERR);
                 }
             }
@@ -434,7 +434,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             if (fflush(stdout) != 0 || ferror(stdout)) {
                 int err = errno;
                 if (err != EPIPE) {
-                    vtc_diag("write error: %s", strerror(err));
+                    vtc_diag("<stdout>: write error: %s", strerror(err));
                     die(EX_IOERR);
                 }
             }

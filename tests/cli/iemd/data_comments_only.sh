@@ -1,0 +1,3 @@
+#!/bin/sh
+printf '# only\n# comments\n' > in.csv
+iemd in.csv

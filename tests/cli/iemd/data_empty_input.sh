@@ -1,0 +1,3 @@
+#!/bin/sh
+: > in.csv
+iemd in.csv

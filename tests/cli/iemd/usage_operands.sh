@@ -1,0 +1,15 @@
+#!/bin/sh
+iemd a.csv b.csv
+echo "exit $?"
+iemd -c 0 "$DATA/signals/axlebox_x_m.csv"
+echo "exit $?"
+iemd -c 00 "$DATA/signals/axlebox_x_m.csv"
+echo "exit $?"
+iemd -c "" "$DATA/signals/axlebox_x_m.csv"
+echo "exit $?"
+iemd -x 0 "$DATA/signals/axlebox_x_m.csv"
+echo "exit $?"
+iemd -x "" "$DATA/signals/axlebox_x_m.csv"
+echo "exit $?"
+iemd -o "" "$DATA/signals/axlebox_x_m.csv"
+echo "exit $?"

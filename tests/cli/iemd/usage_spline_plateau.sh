@@ -1,0 +1,9 @@
+#!/bin/sh
+iemd --spline cubic
+echo "exit $?"
+iemd --spline
+echo "exit $?"
+iemd --plateau middle
+echo "exit $?"
+iemd --plateau ""
+echo "exit $?"

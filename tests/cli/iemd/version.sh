@@ -1,0 +1,3 @@
+#!/bin/sh
+iemd --version
+iemd -V
