@@ -57,14 +57,14 @@ check_status(void)
         int is_error = strncmp(codes[i].name, "EMD_E", 5) == 0;
 
         if (s == NULL || s[0] == '\0' || strcmp(s, unknown) == 0) {
-            printf("FAIL: %s (%d) has no text of its own: \"%s\"\n", codes[i].name,
-                   codes[i].value, s ? s : "(null)");
+            printf("FAIL: %s (%d) has no text of its own: \"%s\"\n", codes[i].name, codes[i].value,
+                   s ? s : "(null)");
             fails++;
             continue;
         }
         if (is_error != (codes[i].value < 0)) {
-            printf("FAIL: %s = %d: errors (EMD_E*) must be < 0, the rest >= 0\n",
-                   codes[i].name, codes[i].value);
+            printf("FAIL: %s = %d: errors (EMD_E*) must be < 0, the rest >= 0\n", codes[i].name,
+                   codes[i].value);
             fails++;
         }
         for (j = 0; j < i; j++) {
@@ -74,8 +74,7 @@ check_status(void)
                 fails++;
             } else if (emd_strerror(codes[j].value) != NULL &&
                        strcmp(emd_strerror(codes[j].value), s) == 0) {
-                printf("FAIL: %s and %s share the text \"%s\"\n", codes[j].name,
-                       codes[i].name, s);
+                printf("FAIL: %s and %s share the text \"%s\"\n", codes[j].name, codes[i].name, s);
                 fails++;
             }
         }

@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define N 512
+#define N  512
 #define PI 3.14159265358979323846
 
 int
