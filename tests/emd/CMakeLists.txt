@@ -1,0 +1,24 @@
+# libemd unit and ground-truth suites (Check), one executable per module.
+function(emd_check name)
+  add_executable(${name} ${name}.c ${ARGN})
+  target_compile_options(${name} PRIVATE ${VTC_WARNINGS} -Wno-missing-prototypes)
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L _ISOC11_SOURCE)
+  target_link_libraries(${name} PRIVATE PkgConfig::CHECK m)
+  add_test(NAME emd_${name} COMMAND ${name})
+  set_tests_properties(emd_${name} PROPERTIES LABELS "unit;emd" TIMEOUT 600)
+endfunction()
+
+# public API, linked against the shared library as a user would
+emd_check(check_api)
+target_link_libraries(check_api PRIVATE emd)
+
+# ground truth of iemd.md section 5 through the public API
+emd_check(check_truth)
+target_link_libraries(check_truth PRIVATE emd)
+
+# building blocks (extrema, spline, end conditions, EFM, segmentation):
+# the template is instantiated inside the test so its static functions are
+# reachable; nothing extra is exported from the library for tests
+emd_check(check_blocks ${PROJECT_SOURCE_DIR}/lib/emd/emd_common.c)
+target_include_directories(check_blocks PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)

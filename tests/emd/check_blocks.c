@@ -1,0 +1,519 @@
+/* Suite emd_blocks: the building blocks of libemd (iemd.md 5.2): extrema and
+ * plateau rules, parabolic refinement, zero crossings, the spline against an
+ * independent dense solve, the mirror end condition, the extremum-field mean
+ * and the generalized-IMF segmentation.  The template is instantiated here
+ * (double) so that its static functions can be called directly. */
+#include <check.h>
+#include <stdio.h>
+
+#include "emd_internal.h"
+
+#define R double
+#define FN(x) x##_blk
+#define ST emd_f64
+#define MAGIC EMDI_MAGIC_F64
+#define R_MIN DBL_MIN
+#define R_MAX DBL_MAX
+#define EMD_R_IS_F32 0
+#include "emd_tmpl.h"
+
+#include "../support/tsupport.h"
+
+/* ---------------------------------------------------------------- extrema */
+
+static scanres
+run_scan(const double *x, size_t n, int plateau, int refine, double *pM, double *vM, double *pm,
+         double *vm)
+{
+    emd_opts o;
+    emd_opts_init(&o);
+    o.plateau = plateau;
+    o.refine = refine;
+    scanres sr;
+    scan(x, n, &o, 1, pM, vM, pm, vm, &sr);
+    return sr;
+}
+
+START_TEST(test_extrema_plateaus)
+{
+    double pM[8], vM[8], pm[8], vm[8];
+    const double x[] = {0, 1, 1, 0, -2, -2, -2, 0.5};
+    scanres s = run_scan(x, 8, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM, 1);
+    ck_assert_uint_eq(s.nm, 1);
+    ck_assert_double_eq(pM[0], 1.5); /* half-index centre */
+    ck_assert_double_eq(vM[0], 1.0);
+    ck_assert_double_eq(pm[0], 5.0);
+    ck_assert_double_eq(vm[0], -2.0);
+    s = run_scan(x, 8, EMD_PLATEAU_ROUND, 1, pM, vM, pm, vm);
+    ck_assert_double_eq(pM[0], 2.0); /* 1.5 rounds half to even */
+    ck_assert_double_eq(pm[0], 5.0);
+    const double y[] = {0, 2, 2, 2, 2, 0, 1}; /* (1+4)/2 = 2.5 -> 2 */
+    s = run_scan(y, 7, EMD_PLATEAU_ROUND, 1, pM, vM, pm, vm);
+    ck_assert_double_eq(pM[0], 2.0);
+    const double y2[] = {0, 2, 2, 2, 2, 2, 2, 0, 1}; /* (1+6)/2 = 3.5 -> 4 */
+    s = run_scan(y2, 9, EMD_PLATEAU_ROUND, 1, pM, vM, pm, vm);
+    ck_assert_double_eq(pM[0], 4.0);
+    s = run_scan(x, 8, EMD_PLATEAU_DROP, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM + s.nm, 0);
+    /* plateaus touching an end are not extrema */
+    const double z[] = {1, 1, 0, 1, 1};
+    s = run_scan(z, 5, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM, 0);
+    ck_assert_uint_eq(s.nm, 1);
+    ck_assert_double_eq(pm[0], 2.0);
+    /* constant, monotone, too short */
+    const double c[] = {3, 3, 3, 3}, m[] = {1, 2, 2, 3, 4};
+    s = run_scan(c, 4, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM + s.nm + s.nzc, 0);
+    s = run_scan(m, 5, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM + s.nm, 0);
+    for (size_t n = 0; n < 3; n++) {
+        s = run_scan(x, n, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+        ck_assert_uint_eq(s.nM + s.nm, 0);
+    }
+}
+END_TEST
+
+START_TEST(test_extrema_refinement_and_alternation)
+{
+    /* a sampled parabola: the refined vertex is exact */
+    double x[7], pM[4], vM[4], pm[4], vm[4];
+    for (int i = 0; i < 7; i++)
+        x[i] = 1.25 - 0.8 * (i - 2.3) * (i - 2.3);
+    scanres s = run_scan(x, 7, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM, 1);
+    ck_assert_double_eq_tol(pM[0], 2.3, 1e-12);
+    ck_assert_double_eq_tol(vM[0], 1.25, 1e-12);
+    s = run_scan(x, 7, EMD_PLATEAU_CENTER, 0, pM, vM, pm, vm);
+    ck_assert_double_eq(pM[0], 2.0);
+    ck_assert_double_eq(vM[0], x[2]);
+    /* random data: maxima and minima alternate, values match the samples'
+     * neighbourhood (refined value >= sample value for a maximum) */
+    enum { NN = 5000 };
+    static double y[NN], P[NN], V[NN], Q[NN], W[NN];
+    ts_rng r = ts_seed(42);
+    for (size_t i = 0; i < NN; i++)
+        y[i] = floor(8 * ts_gauss(&r)) / 8; /* quantised: plenty of plateaus */
+    s = run_scan(y, NN, EMD_PLATEAU_CENTER, 1, P, V, Q, W);
+    ck_assert_uint_gt(s.nM, 1000);
+    ck_assert_uint_le(s.nM > s.nm ? s.nM - s.nm : s.nm - s.nM, 1);
+    int fm = P[0] < Q[0];
+    for (size_t i = 0; i + 1 < s.nM && i + 1 < s.nm; i++) {
+        if (fm) {
+            ck_assert_double_lt(P[i], Q[i]);
+            ck_assert_double_lt(Q[i], P[i + 1]);
+        } else {
+            ck_assert_double_lt(Q[i], P[i]);
+            ck_assert_double_lt(P[i], Q[i + 1]);
+        }
+        ck_assert_double_ge(V[i], y[(size_t)(P[i] + 0.5)] - 1e-12);
+        ck_assert_double_le(W[i], y[(size_t)(Q[i] + 0.5)] + 1e-12);
+    }
+}
+END_TEST
+
+START_TEST(test_zero_crossings)
+{
+    double pM[8], vM[8], pm[8], vm[8];
+    /* a run of zeros between opposite signs is one crossing, a touch none */
+    const double x[] = {1, 0, 0, -1, 0, 1, 0, 1, 2, -3};
+    scanres s = run_scan(x, 10, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nzc, 3);
+    const double z[] = {0, 0, 0, 0};
+    s = run_scan(z, 4, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nzc, 0);
+}
+END_TEST
+
+/* ---------------------------------------------------------------- spline */
+
+/* dense Gaussian elimination with partial pivoting (independent check) */
+static void
+dense_solve(double *A, double *b, size_t n)
+{
+    for (size_t c = 0; c < n; c++) {
+        size_t p = c;
+        for (size_t r = c + 1; r < n; r++)
+            if (fabs(A[r * n + c]) > fabs(A[p * n + c]))
+                p = r;
+        for (size_t k = 0; k < n; k++) {
+            double t = A[c * n + k];
+            A[c * n + k] = A[p * n + k];
+            A[p * n + k] = t;
+        }
+        double t = b[c];
+        b[c] = b[p];
+        b[p] = t;
+        for (size_t r = c + 1; r < n; r++) {
+            double f = A[r * n + c] / A[c * n + c];
+            for (size_t k = c; k < n; k++)
+                A[r * n + k] -= f * A[c * n + k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (size_t c = n; c-- > 0;) {
+        for (size_t k = c + 1; k < n; k++)
+            b[c] -= A[c * n + k] * b[k];
+        b[c] /= A[c * n + c];
+    }
+}
+
+/* second derivatives of the spline by the full k x k system: continuity
+ * rows plus the end rows (natural: M = 0; not-a-knot: third derivative
+ * continuous at the second and the penultimate knot) */
+static void
+dense_spline(const double *t, const double *z, size_t k, int natural, double *M)
+{
+    double *A = calloc(k * k, sizeof(double));
+    for (size_t i = 1; i + 1 < k; i++) {
+        double h0 = t[i] - t[i - 1], h1 = t[i + 1] - t[i];
+        A[i * k + i - 1] = h0;
+        A[i * k + i] = 2 * (h0 + h1);
+        A[i * k + i + 1] = h1;
+        M[i] = 6 * ((z[i + 1] - z[i]) / h1 - (z[i] - z[i - 1]) / h0);
+    }
+    if (natural) {
+        A[0] = 1;
+        A[k * k - 1] = 1;
+        M[0] = M[k - 1] = 0;
+    } else {
+        double h0 = t[1] - t[0], h1 = t[2] - t[1];
+        A[0] = -1 / h0;
+        A[1] = 1 / h0 + 1 / h1;
+        A[2] = -1 / h1;
+        double a = t[k - 2] - t[k - 3], b = t[k - 1] - t[k - 2];
+        A[(k - 1) * k + k - 3] = -1 / a;
+        A[(k - 1) * k + k - 2] = 1 / a + 1 / b;
+        A[(k - 1) * k + k - 1] = -1 / b;
+        M[0] = M[k - 1] = 0;
+    }
+    dense_solve(A, M, k);
+    free(A);
+}
+
+START_TEST(test_spline_against_dense_solve)
+{
+    ts_rng r = ts_seed(7);
+    double t[40], z[40], M[40], Md[40], w[40];
+    for (size_t k = 4; k <= 40; k += 3) {
+        t[0] = ts_unif(&r) * 3;
+        for (size_t i = 1; i < k; i++)
+            t[i] = t[i - 1] + 0.5 + 9 * ts_unif(&r);
+        for (size_t i = 0; i < k; i++)
+            z[i] = ts_gauss(&r);
+        for (int nat = 0; nat < 2; nat++) {
+            spline_solve(t, z, M, w, k, nat, 0);
+            dense_spline(t, z, k, nat, Md);
+            for (size_t i = 0; i < k; i++)
+                ck_assert_double_eq_tol(M[i], Md[i], 1e-10 * (1 + fabs(Md[i])));
+            /* the evaluated spline interpolates the knots */
+            cur c;
+            cur_init(&c, t, z, M, k, 0);
+            for (size_t i = 0; i < k; i++) {
+                size_t j = 0;
+                while (j + 2 < k && t[j + 1] <= t[i])
+                    j++;
+                cur_set(&c, j);
+                double d = t[i] - c.t0;
+                double v = c.c0 + d * (c.c1 + d * (c.c2 + d * c.c3));
+                ck_assert_double_eq_tol(v, z[i], 1e-10);
+            }
+        }
+    }
+}
+END_TEST
+
+START_TEST(test_spline_reproduces_cubic)
+{
+    /* not-a-knot is exact on any cubic; natural on any line */
+    ts_rng r = ts_seed(8);
+    double t[25], z[25], M[25], w[25];
+    const size_t ks[] = {4, 5, 9, 25};
+    for (size_t q = 0; q < 4; q++) {
+        size_t k = ks[q];
+        t[0] = -3.7;
+        for (size_t i = 1; i < k; i++)
+            t[i] = t[i - 1] + 1 + 6 * ts_unif(&r);
+        for (int deg = 1; deg <= 3; deg++) {
+            for (size_t i = 0; i < k; i++) {
+                double u = t[i];
+                z[i] = 0.3 - 1.1 * u + (deg >= 2 ? 0.07 * u * u : 0) +
+                       (deg >= 3 ? -0.004 * u * u * u : 0);
+            }
+            for (int nat = 0; nat < 2; nat++) {
+                if (nat && deg > 1)
+                    continue;
+                spline_solve(t, z, M, w, k, nat, 0);
+                cur c;
+                cur_init(&c, t, z, M, k, 0);
+                for (size_t i = 0; i <= (size_t)t[k - 1] + 3; i++) {
+                    while (c.next <= i)
+                        cur_set(&c, c.j + 1);
+                    double u = (double)i;
+                    double ex = 0.3 - 1.1 * u + (deg >= 2 ? 0.07 * u * u : 0) +
+                                (deg >= 3 ? -0.004 * u * u * u : 0);
+                    ck_assert_double_eq_tol(cur_val(&c, i), ex, 1e-9 * (1 + fabs(ex)));
+                }
+            }
+        }
+    }
+    /* 2 knots: line; 3 knots: parabola (not-a-knot) or natural */
+    const double t3[3] = {0, 2, 5}, z3[3] = {1, -1, 4};
+    spline_solve(t3, z3, M, w, 3, 0, 0);
+    /* parabola through the three points: z = a u^2 + b u + c, M = 2a */
+    double a = ((z3[2] - z3[1]) / 3 - (z3[1] - z3[0]) / 2) / 5;
+    ck_assert_double_eq_tol(M[0], 2 * a, 1e-14);
+    ck_assert_double_eq_tol(M[2], 2 * a, 1e-14);
+    spline_solve(t3, z3, M, w, 3, 1, 0);
+    ck_assert_double_eq(M[0], 0);
+    ck_assert_double_eq(M[2], 0);
+    /* natural: h0 M0 + 2(h0+h1) M1 + h1 M2 = 6 (s1 - s0) */
+    ck_assert_double_eq_tol(M[1], 6 * ((z3[2] - z3[1]) / 3 - (z3[1] - z3[0]) / 2) / 10, 1e-14);
+    spline_solve(t3, z3, M, w, 2, 0, 0);
+    ck_assert_double_eq(M[0], 0);
+    ck_assert_double_eq(M[1], 0);
+}
+END_TEST
+
+/* ---------------------------------------------------------------- ends */
+
+START_TEST(test_mirror_rule_branches)
+{
+    /* maxima at 3, 13, 23 (value 1), minima at 8, 18 (value -1), L = 30,
+     * nbsym 2: the four cases of Rilling's rule at the left end */
+    const double pA[3] = {3, 13, 23}, vA[3] = {1, 1, 1}, pB[2] = {8, 18}, vB[2] = {-1, -1};
+    double x[30], DA[4], zA[4], DB[4], zB[4];
+    size_t cA, cB;
+    for (int i = 0; i < 30; i++)
+        x[i] = 0;
+    side s = {pA, vA, pB, vB, 3, 2, 1, 0.0};
+    /* first extremum a maximum, x0 above the first minimum: centre 3 */
+    x[0] = 0.2;
+    mirror_side(&s, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    ck_assert_uint_eq(cA, 2);
+    ck_assert_double_eq(DA[0], 6 - 13.0);
+    ck_assert_double_eq(DA[1], 6 - 23.0);
+    ck_assert_uint_eq(cB, 2);
+    ck_assert_double_eq(DB[0], 6 - 8.0);
+    ck_assert_double_eq(DB[1], 6 - 18.0);
+    /* x0 below the first minimum: centre 0, the end sample is a minimum */
+    x[0] = -1.5;
+    mirror_side(&s, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    ck_assert_uint_eq(cA, 2);
+    ck_assert_double_eq(DA[0], -3.0);
+    ck_assert_double_eq(DA[1], -13.0);
+    ck_assert_uint_eq(cB, 2);
+    ck_assert_double_eq(DB[0], 0.0);
+    ck_assert_double_eq(zB[0], -1.5);
+    ck_assert_double_eq(DB[1], -8.0);
+    /* first extremum a minimum (swap roles), x0 below the first maximum */
+    side s2 = {pB, vA, pA, vB, 2, 3, 1, 0.0};
+    x[0] = 0.5;
+    mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    /* maxima (A) at 8, 18 mirrored about the first minimum at 3 */
+    ck_assert_uint_eq(cA, 2);
+    ck_assert_double_eq(DA[0], 6 - 8.0);
+    ck_assert_double_eq(DB[0], 6 - 13.0);
+    /* x0 above the first maximum: the end sample is a maximum */
+    x[0] = 1.5;
+    mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    ck_assert_double_eq(DA[0], 0.0);
+    ck_assert_double_eq(zA[0], 1.5);
+    ck_assert_uint_eq(cA, 2);
+    ck_assert_double_eq(DA[1], -8.0);
+    ck_assert_uint_eq(cB, 2);
+    ck_assert_double_eq(DB[0], -3.0);
+    /* right end of the first configuration: last extremum a maximum at 23 */
+    side sr = {pA, vA, pB, vB, 3, 2, 0, 29.0};
+    x[29] = 0.0; /* above the last minimum: centre 23 (distance 6) */
+    mirror_side(&sr, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    ck_assert_uint_eq(cA, 2);
+    ck_assert_double_eq(29.0 - DA[0], 2 * 23.0 - 13);
+    ck_assert_double_eq(29.0 - DB[0], 2 * 23.0 - 18);
+    /* Wu-Huang: the line through the two nearest maxima is used if higher */
+    const double pC[2] = {5, 15}, vC[2] = {1, 2};
+    side sw = {pC, vC, pB, vB, 2, 2, 1, 0.0};
+    x[0] = 0.1;
+    double D, z;
+    ck_assert_uint_eq(simple_side(EMD_ENDS_WU_HUANG, &sw, x, 30, 1, &D, &z), 1);
+    ck_assert_double_eq(D, 0.0);
+    ck_assert_double_eq(z, 0.5); /* 1 + (2 - 1) (0 - 5) / 10 */
+    x[0] = 0.9;
+    simple_side(EMD_ENDS_WU_HUANG, &sw, x, 30, 1, &D, &z);
+    ck_assert_double_eq(z, 0.9);
+    ck_assert_uint_eq(simple_side(EMD_ENDS_NONE, &sw, x, 30, 1, &D, &z), 0);
+}
+END_TEST
+
+/* ---------------------------------------------------------------- EFM */
+
+typedef struct fix {
+    void *mem;
+    ST *st;
+    ctx c;
+} fix;
+
+static fix
+fix_make(size_t n, const emd_opts *o, const double *x)
+{
+    fix f;
+    size_t sz = FN(emd_workspace_size)(n, o);
+    f.mem = aligned_alloc(EMD_ALIGN, (sz + 7) / 8 * 8);
+    ck_assert_int_eq(FN(emd_init)(&f.st, f.mem, sz, n, o), EMD_OK);
+    ck_assert_int_eq(FN(emd_begin)(f.st, x), EMD_OK);
+    ctx_load(&f.c, f.st);
+    return f;
+}
+
+/* interior max |m - trend| of the EFM mean of x */
+static double
+efm_err(size_t n, const double *x, double slope, int refine, size_t guard)
+{
+    emd_opts o;
+    emd_opts_preset(&o, EMD_PRESET_IEMD_EFM);
+    o.refine = refine;
+    fix f = fix_make(n, &o, x);
+    scanres sr;
+    scan_into(&f.c, f.c.r, n, 0, &sr);
+    ck_assert_int_eq(local_mean(&f.c, f.c.r, n, &sr, EMD_ENDS_MIRROR, EMD_ENDS_MIRROR, MODE_STORE,
+                                f.c.m, f.c.a, NULL),
+                     1);
+    double e = 0;
+    for (size_t i = guard; i < n - guard; i++)
+        e = fmax(e, fabs(f.c.m[i] - slope * (double)i));
+    free(f.mem);
+    return e;
+}
+
+START_TEST(test_efm_on_sinusoids)
+{
+    /* iemd.md 5.2-6: the field mean of a sinusoid vanishes (< 1e-4 with
+     * refined extrema, ~1e-2 without); a slow trend is followed.  At T = 20
+     * (10 samples per half-wave) the parabola's residual bias is 1.66e-4 for
+     * phase 0.4, in the numpy prototype too (docs/libemd.md): bound 3e-4. */
+    enum { NN = 1024 };
+    static double x[NN];
+    const double T[4] = {20, 37, 80, 200};
+    for (int q = 0; q < 4; q++) {
+        for (size_t i = 0; i < NN; i++)
+            x[i] = sin(2 * M_PI * (double)i / T[q] + 0.4);
+        size_t g = (size_t)T[q];
+        double e1 = efm_err(NN, x, 0, 1, g), e0 = efm_err(NN, x, 0, 0, g);
+        ck_assert_msg(e1 < (q == 0 ? 3e-4 : 1e-4), "T %g refined: %g", T[q], e1);
+        if (q < 3) /* without refinement the integer extrema bias the mean */
+            ck_assert_msg(e0 > 1e-3 && e0 > 30 * e1, "T %g unrefined: %g vs %g", T[q], e0, e1);
+        for (size_t i = 0; i < NN; i++)
+            x[i] = sin(2 * M_PI * (double)i / T[q] + 0.4) + 0.001 * (double)i;
+        double et = efm_err(NN, x, 0.001, 1, g);
+        ck_assert_msg(et <= (T[q] <= 80 ? 2e-3 : 2e-2), "T %g trend: %g", T[q], et);
+    }
+}
+END_TEST
+
+/* ---------------------------------------------------------------- segments */
+
+static size_t
+n_segments(size_t n, const double *x)
+{
+    emd_opts o;
+    emd_opts_preset(&o, EMD_PRESET_IEMD_ENV);
+    fix f = fix_make(n, &o, x);
+    segment(&f.c, 1);
+    size_t ns = is_full_segment(&f.c) ? 1 : f.c.nseg + 100; /* split: > 100 */
+    free(f.mem);
+    return ns;
+}
+
+START_TEST(test_segmentation)
+{
+    enum { NN = 2048 };
+    static double x[NN];
+    /* canonical intermittent signal: three segments around the bursts */
+    emd_opts o;
+    emd_opts_preset(&o, EMD_PRESET_IEMD_ENV);
+    for (size_t i = 0; i < 1024; i++) {
+        int in = (i >= 150 && i < 300) || (i >= 500 && i < 650) || (i >= 850 && i < 950);
+        x[i] = sin(2 * M_PI * i / 200.0 + 0.3) + (in ? 0.2 * sin(2 * M_PI * i / 12.0 + 0.7) : 0);
+    }
+    fix f = fix_make(1024, &o, x);
+    segment(&f.c, 1);
+    ck_assert_uint_eq(f.c.nseg, 3);
+    const uint32_t ba[3] = {150, 500, 850}, bb[3] = {299, 649, 949};
+    for (int q = 0; q < 3; q++) {
+        ck_assert_uint_le(f.c.seg[2 * q], ba[q]);
+        ck_assert_uint_ge(f.c.seg[2 * q + 1], bb[q]);
+        ck_assert_uint_le(ba[q] - f.c.seg[2 * q], 18);
+        ck_assert_uint_le(f.c.seg[2 * q + 1] - bb[q], 18);
+    }
+    free(f.mem);
+    /* pure tone, chirp (period 80 -> 10), AM-FM: one segment */
+    for (size_t i = 0; i < 1024; i++)
+        x[i] = sin(2 * M_PI * i / 37.0);
+    ck_assert_uint_eq(n_segments(1024, x), 1);
+    for (size_t i = 0; i < 1024; i++) {
+        double t = (double)i;
+        x[i] = sin(2 * M_PI * (t / 80 + t * t * (1.0 / 10 - 1.0 / 80) / (2 * 1024)));
+    }
+    ck_assert_uint_eq(n_segments(1024, x), 1);
+    for (size_t i = 0; i < 1024; i++) {
+        double t = (double)i;
+        x[i] = (1 + 0.5 * cos(2 * M_PI * t / 400)) *
+               cos(2 * M_PI * t / 20 + 5 * sin(2 * M_PI * t / 300));
+    }
+    ck_assert_uint_eq(n_segments(1024, x), 1);
+    /* white noise, N = 2048: >= 90 % of realisations unsplit */
+    ts_rng r = ts_seed(99);
+    size_t one = 0;
+    for (int q = 0; q < 50; q++) {
+        for (size_t i = 0; i < NN; i++)
+            x[i] = ts_gauss(&r);
+        one += n_segments(NN, x) == 1;
+    }
+    if (getenv("EMD_TEST_VERBOSE"))
+        fprintf(stderr, "white noise unsplit: %zu/50\n", one);
+    ck_assert_uint_ge(one, 45);
+}
+END_TEST
+
+START_TEST(test_median_and_select)
+{
+    ts_rng r = ts_seed(3);
+    double v[101], w[101];
+    for (size_t n = 1; n <= 101; n += 4) {
+        for (size_t i = 0; i < n; i++)
+            v[i] = w[i] = floor(10 * ts_unif(&r)); /* many ties */
+        double m = median(v, n);
+        ck_assert_double_eq(m, ts_median(w, n));
+    }
+}
+END_TEST
+
+static Suite *
+suite(void)
+{
+    Suite *s = suite_create("emd_blocks");
+    TCase *c = tcase_create("core");
+    tcase_set_timeout(c, 120);
+    tcase_add_test(c, test_extrema_plateaus);
+    tcase_add_test(c, test_extrema_refinement_and_alternation);
+    tcase_add_test(c, test_zero_crossings);
+    tcase_add_test(c, test_spline_against_dense_solve);
+    tcase_add_test(c, test_spline_reproduces_cubic);
+    tcase_add_test(c, test_mirror_rule_branches);
+    tcase_add_test(c, test_efm_on_sinusoids);
+    tcase_add_test(c, test_segmentation);
+    tcase_add_test(c, test_median_and_select);
+    suite_add_tcase(s, c);
+    return s;
+}
+
+int
+main(void)
+{
+    SRunner *sr = srunner_create(suite());
+    srunner_run_all(sr, CK_NORMAL);
+    int nf = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
