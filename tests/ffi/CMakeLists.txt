@@ -1,5 +1,7 @@
-# tests/ffi: Python ctypes loads the built libemd.so (style.md B12).
-# Skipped (not failed) when no Python 3 is available, as B12 allows.
+# tests/ffi: Python loads the built libemd.so (style.md B3, B12).
+#   ffi/ctypes  test_ctypes.py, standard library only
+#   ffi/cffi    test_cffi.py: share/emd/emd_cdef.h goes into ffi.cdef() as is
+# Skipped (not failed) when no Python 3 (or, for ffi/cffi, no cffi) is there.
 math(EXPR _emd_version_number
      "${EMD_VERSION_MAJOR} * 10000 + ${EMD_VERSION_MINOR} * 100 + ${EMD_VERSION_PATCH}")
 set(_args --lib $<TARGET_FILE:emd> --cdef "${EMD_CDEF_HEADER}" --version ${_emd_version_number})
@@ -13,7 +15,11 @@ endif()
 if(VTC_PYTHON)
   add_test(NAME ffi/ctypes
            COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_ctypes.py" ${_args})
-  vtc_sanitizer_host_env(ffi/ctypes)
+  add_test(NAME ffi/cffi
+           COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_cffi.py"
+                   --lib $<TARGET_FILE:emd> --cdef "${EMD_CDEF_HEADER}")
+  set_tests_properties(ffi/cffi PROPERTIES SKIP_RETURN_CODE 77)
+  vtc_sanitizer_host_env(ffi/ctypes ffi/cffi)
 else()
   add_test(NAME ffi/ctypes COMMAND sh -c "echo 'python3 not found: ffi/ctypes skipped'; exit 77")
   set_tests_properties(ffi/ctypes PROPERTIES SKIP_RETURN_CODE 77)
