@@ -214,6 +214,7 @@ static struct {
     size_t ncol;
     size_t axis_idx;
     size_t n, cap;
+    char *out_target; /* -o through a symbolic link: the file it names */
 } G;
 
 static char g_tmp[4096];
@@ -258,6 +259,8 @@ static void cleanup(void)
     G.axis = NULL;
     free(G.cfg.cols);
     G.cfg.cols = NULL;
+    free(G.out_target);
+    G.out_target = NULL;
 }
 
 static VTC_NORETURN void die(int code)
@@ -810,8 +813,10 @@ static void decompose_f64(struct column *col, const emd_opts *o)
     int rc;
 
     if (bytes == 0) {
-        vtc_diag("%s: column '%s': emd_workspace_size_f64 returned 0", G.src, col->name);
-        die(EX_SOFTWARE);
+        vtc_diag("%s: column '%s': libemd cannot decompose %zu samples in double precision "
+                 "(emd_workspace_size_f64 returned 0)",
+                 G.src, col->name, n);
+        die(EX_FAIL);
     }
     if (mem == NULL)
         die_nomem();
@@ -862,11 +867,13 @@ static void decompose_f32(struct column *col, const emd_opts *o)
     int rc;
 
     if (bytes == 0) {
-        vtc_diag("%s: column '%s': emd_workspace_size_f32 returned 0", G.src, col->name);
+        vtc_diag("%s: column '%s': libemd cannot decompose %zu samples in single precision "
+                 "(emd_workspace_size_f32 returned 0)",
+                 G.src, col->name, n);
         free(mem);
         free(xf);
         free(buf);
-        die(EX_SOFTWARE);
+        die(EX_FAIL);
     }
     if (mem == NULL || xf == NULL || buf == NULL) {
         free(mem);
@@ -979,6 +986,46 @@ static VTC_NORETURN void die_create(const char *path, int err)
     die(EX_CANTCREAT);
 }
 
+/* Follow symbolic links from path to the file they name (malloc'd), or
+ * NULL with errno set. */
+static char *resolve_links(const char *path)
+{
+    char *cur = malloc(strlen(path) + 1);
+    int depth;
+    if (cur == NULL)
+        return NULL;
+    strcpy(cur, path);
+    for (depth = 0; depth < 40; depth++) {
+        struct stat lsb;
+        char target[4096];
+        ssize_t len;
+        char *next, *slash;
+        size_t dirlen;
+        if (lstat(cur, &lsb) != 0 || !S_ISLNK(lsb.st_mode))
+            return cur;
+        len = readlink(cur, target, sizeof target - 1);
+        if (len < 0) {
+            free(cur);
+            return NULL;
+        }
+        target[len] = '\0';
+        slash = strrchr(cur, '/');
+        dirlen = (target[0] != '/' && slash != NULL) ? (size_t)(slash - cur) + 1 : 0;
+        next = malloc(dirlen + (size_t)len + 1);
+        if (next == NULL) {
+            free(cur);
+            return NULL;
+        }
+        memcpy(next, cur, dirlen);
+        memcpy(next + dirlen, target, (size_t)len + 1);
+        free(cur);
+        cur = next;
+    }
+    free(cur);
+    errno = ELOOP;
+    return NULL;
+}
+
 static void create_output(void)
 {
     const char *path = G.cfg.output;
@@ -993,6 +1040,7 @@ static void create_output(void)
         return;
     }
     if (stat(path, &sb) == 0) {
+        struct stat lsb;
         if (S_ISDIR(sb.st_mode))
             die_create(path, EISDIR);
         if (!S_ISREG(sb.st_mode)) {
@@ -1001,6 +1049,13 @@ static void create_output(void)
             if (G.out == NULL)
                 die_create(path, errno);
             return;
+        }
+        if (lstat(path, &lsb) == 0 && S_ISLNK(lsb.st_mode)) {
+            /* replace the file the link names, not the link */
+            G.out_target = resolve_links(path);
+            if (G.out_target == NULL)
+                die_create(path, errno);
+            path = G.out_target;
         }
     }
     slash = strrchr(path, '/');
@@ -1048,7 +1103,7 @@ static void finish_output(void)
     }
     G.out = NULL;
     if (g_tmp_live) {
-        if (rename(g_tmp, G.cfg.output) != 0)
+        if (rename(g_tmp, G.out_target != NULL ? G.out_target : G.cfg.output) != 0)
             die_create(G.cfg.output, errno);
         g_tmp_live = 0;
     }

@@ -9,11 +9,11 @@ foreach(app iemd)
   file(GLOB cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/*.sh)
   foreach(case_file ${cases})
     get_filename_component(case ${case_file} NAME_WE)
-    add_test(NAME cli.${app}.${case}
+    add_test(NAME cli/${app}/${case}
       COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/run.sh
               --bin-dir $<TARGET_FILE_DIR:${app}>
               --data-dir ${PROJECT_SOURCE_DIR}/data
               ${case_file})
-    set_tests_properties(cli.${app}.${case} PROPERTIES LABELS "cli;${app}" TIMEOUT 300)
+    set_tests_properties(cli/${app}/${case} PROPERTIES LABELS "cli;${app}" TIMEOUT 300)
   endforeach()
 endforeach()
