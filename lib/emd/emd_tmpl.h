@@ -149,69 +149,104 @@ typedef struct scanres {
  * An extremum lies between consecutive non-zero steps of opposite sign; a
  * flat top x[a..b] is placed by opts.plateau; plateaus touching an end are
  * not extrema.  Strict extrema are refined by a parabola when opts.refine.
- * Zero crossings: sign changes between non-zero samples (when want_zc). */
+ * Zero crossings: sign changes between non-zero samples (when want_zc).
+ * The strict-extremum loop is branch-free (stores are unconditional, the
+ * counts advance by the predicate); plateaus take a slow path. */
 static void
 scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm,
-     scanres *res)
+     R *s1, R *s2, scanres *res)
 {
-    size_t nM = 0, nm = 0, nzc = 0, run = 0;
-    int dir = 0;
-    const int refine = o->refine, plat = o->plateau;
-    for (size_t i = 1; i < L; i++) {
-        R d = x[i] - x[i - 1];
-        int s = (d > (R)0) - (d < (R)0);
-        if (s == 0)
+    size_t nM = 0, nm = 0, nzc = 0;
+    const int plat = o->plateau;
+    size_t i = 1;
+    while (i < L && x[i] == x[i - 1])
+        i++;
+    /* up: the last non-zero step (ending at sample i) rises */
+    size_t up = i < L ? (size_t)(x[i] > x[i - 1]) : 0;
+    R xi = i < L ? x[i] : (R)0;
+    while (i + 1 < L) {
+        R xn = x[i + 1];
+        if (xn != xi) {
+            size_t up1 = (size_t)(xn > xi);
+            R p = (R)i;
+            pM[nM] = p;
+            vM[nM] = xi;
+            nM += up & (up1 ^ 1u);
+            pm[nm] = p;
+            vm[nm] = xi;
+            nm += up1 & (up ^ 1u);
+            up = up1;
+            xi = xn;
+            i++;
             continue;
-        if (dir != 0 && s != dir) {
-            size_t a = run, b = i - 1;
-            R p, v = x[a];
-            if (a == b) {
-                p = (R)a;
-                if (refine) {
-                    R den = x[a - 1] - (R)2 * x[a] + x[a + 1];
-                    if (den != (R)0) {
-                        R dl = (R)0.5 * (x[a - 1] - x[a + 1]) / den;
-                        if (rabs(dl) < (R)0.5) {
-                            p = (R)a + dl;
-                            v = x[a] - (R)0.25 * (x[a - 1] - x[a + 1]) * dl;
-                        }
-                    }
-                }
-            } else if (plat == EMD_PLATEAU_DROP) {
-                dir = s;
-                run = i;
-                continue;
-            } else if (plat == EMD_PLATEAU_ROUND) {
-                size_t q = a + b; /* round q/2 half to even */
-                size_t f = q / 2;
+        }
+        size_t a = i, b = i + 1; /* x[a..b] flat */
+        while (b + 1 < L && x[b + 1] == x[b])
+            b++;
+        if (b + 1 >= L)
+            break; /* touches the end */
+        size_t up2 = (size_t)(x[b + 1] > x[b]);
+        if (up != up2 && plat != EMD_PLATEAU_DROP) {
+            R p;
+            if (plat == EMD_PLATEAU_ROUND) {
+                size_t q = a + b, f = q / 2; /* round q/2 half to even */
                 if ((q & 1u) && (f & 1u))
                     f++;
                 p = (R)f;
             } else {
                 p = (R)0.5 * (R)(a + b);
             }
-            if (dir > 0) {
+            if (up) {
                 pM[nM] = p;
-                vM[nM] = v;
-                nM++;
+                vM[nM++] = x[a];
             } else {
                 pm[nm] = p;
-                vm[nm] = v;
-                nm++;
+                vm[nm++] = x[a];
             }
         }
-        dir = s;
-        run = i;
+        up = up2;
+        i = b + 1;
+        xi = x[i];
+    }
+    if (o->refine) {
+        /* strict extrema only (integer position, both neighbours differ):
+         * offset num/den of the parabola through the three samples.  The
+         * quotients are formed in a separate, vectorisable loop over the
+         * scratch arrays s1 (num) and s2 (den; 1 where not refined). */
+        for (int kind = 0; kind < 2; kind++) {
+            R *pp = kind ? pm : pM, *vv = kind ? vm : vM;
+            size_t cnt = kind ? nm : nM;
+            for (size_t j = 0; j < cnt; j++) {
+                size_t q = (size_t)pp[j];
+                R num = (R)0, den = (R)1;
+                if ((R)q == pp[j] && x[q - 1] != x[q] && x[q + 1] != x[q]) {
+                    R n1 = (R)0.5 * (x[q - 1] - x[q + 1]);
+                    R d1 = x[q - 1] - (R)2 * x[q] + x[q + 1];
+                    if (d1 != (R)0 && rabs(n1) < (R)0.5 * rabs(d1)) {
+                        num = n1;
+                        den = d1;
+                    }
+                }
+                s1[j] = num;
+                s2[j] = den;
+            }
+            for (size_t j = 0; j < cnt; j++)
+                s2[j] = s1[j] / s2[j];
+            for (size_t j = 0; j < cnt; j++) {
+                if (s1[j] != (R)0) {
+                    size_t q = (size_t)pp[j];
+                    pp[j] = (R)q + s2[j];
+                    vv[j] = x[q] - (R)0.5 * s1[j] * s2[j];
+                }
+            }
+        }
     }
     if (want_zc) {
         int zs = 0;
-        for (size_t i = 0; i < L; i++) {
-            int s = (x[i] > (R)0) - (x[i] < (R)0);
-            if (s != 0) {
-                if (zs != 0 && s != zs)
-                    nzc++;
-                zs = s;
-            }
+        for (size_t k = 0; k < L; k++) {
+            int sg = (x[k] > (R)0) - (x[k] < (R)0);
+            nzc += (size_t)((sg != 0) & (zs != 0) & (sg != zs));
+            zs = sg != 0 ? sg : zs;
         }
     }
     res->nM = nM;
@@ -247,8 +282,18 @@ merge_lists(const R *pM, const R *vM, size_t nM, const R *pm, const R *vm, size_
 /* cubic spline: second derivatives, then piecewise evaluation             */
 /* ------------------------------------------------------------------------ */
 
+/* w[j] = 1 / (t[j+1] - t[j]) for j < k-1: a loop the compiler vectorises,
+ * so the divisions run two (SSE2) or more at a time */
+static void
+recip_steps(const R *t, R *w, size_t k)
+{
+    for (size_t j = 0; j + 1 < k; j++)
+        w[j] = (R)1 / (t[j + 1] - t[j]);
+}
+
 /* Second derivatives M[0..k-1] of the interpolating cubic through (t, z).
- * w[k] is scratch.  k = 1: constant; 2: line; 3: parabola (not-a-knot) or
+ * w[k] is scratch and holds the reciprocal interval lengths on return (used
+ * by the evaluation).  k = 1: constant; 2: line; 3: parabola (not-a-knot) or
  * natural; k >= 4: not-a-knot or natural, tridiagonal (Thomas) solve. */
 static void
 spline_solve(const R *t, const R *z, R *M, R *w, size_t k, int natural, int small_natural)
@@ -256,6 +301,7 @@ spline_solve(const R *t, const R *z, R *M, R *w, size_t k, int natural, int smal
     if (k <= 2) {
         for (size_t i = 0; i < k; i++)
             M[i] = (R)0;
+        recip_steps(t, w, k);
         return;
     }
     if (k == 3) {
@@ -267,36 +313,40 @@ spline_solve(const R *t, const R *z, R *M, R *w, size_t k, int natural, int smal
         } else {
             M[0] = M[1] = M[2] = (R)2 * dd / (h0 + h1);
         }
+        recip_steps(t, w, k);
         return;
     }
     size_t last = k - 2; /* unknowns M[1..last] */
+    recip_steps(t, w, k);
     R hp = t[1] - t[0];
-    R sp = (z[1] - z[0]) / hp;
+    R sp = (z[1] - z[0]) * w[0];
     R cprev = (R)0, dprev = (R)0;
     for (size_t i = 1; i <= last; i++) {
         R hi = t[i + 1] - t[i];
-        R si = (z[i + 1] - z[i]) / hi;
+#if EMD_R_IS_F32
+        R si = (z[i + 1] - z[i]) / hi; /* float: keep the correctly rounded slope */
+#else
+        R si = (z[i + 1] - z[i]) * w[i];
+#endif
         R sub = hp, dia = (R)2 * (hp + hi), sup = hi, rhs = (R)6 * (si - sp);
-        if (!natural) {
+        if (!natural && (i == 1 || i == last)) {
             if (i == 1) {
                 dia = (hp + hi) * (hp + (R)2 * hi) / hi;
                 sup = (hi * hi - hp * hp) / hi;
-                sub = (R)0;
             }
             if (i == last) {
                 dia = (hp + hi) * ((R)2 * hp + hi) / hp;
                 sub = (hp * hp - hi * hi) / hp;
-                sup = (R)0;
             }
         }
         if (i == 1)
             sub = (R)0;
         if (i == last)
             sup = (R)0;
-        R den = dia - sub * cprev;
-        cprev = sup / den;
-        dprev = (rhs - sub * dprev) / den;
-        w[i] = cprev;
+        R rd = (R)1 / (dia - sub * cprev);
+        cprev = sup * rd;
+        dprev = (rhs - sub * dprev) * rd;
+        w[i] = cprev; /* the reciprocal at i has been used */
         M[i] = dprev;
         hp = hi;
         sp = si;
@@ -311,11 +361,12 @@ spline_solve(const R *t, const R *z, R *M, R *w, size_t k, int natural, int smal
         R ha = t[k - 2] - t[k - 3], hb = t[k - 1] - t[k - 2];
         M[k - 1] = ((ha + hb) * M[k - 2] - hb * M[k - 3]) / ha;
     }
+    recip_steps(t, w, k);
 }
 
 /* Cursor over the intervals of one spline for increasing integer samples. */
 typedef struct cur {
-    const R *t, *z, *M;
+    const R *t, *z, *M, *ih; /* ih: reciprocal interval lengths (spline_solve's w) */
     size_t k, j, next;
     R t0, c0, c1, c2, c3;
 } cur;
@@ -331,26 +382,46 @@ cur_set(cur *c, size_t j)
         c->next = SIZE_MAX;
         return;
     }
-    R h = c->t[j + 1] - c->t[j];
+    R h = c->t[j + 1] - c->t[j], ih = c->ih[j];
     c->t0 = c->t[j];
     c->c0 = c->z[j];
-    c->c1 = (c->z[j + 1] - c->z[j]) / h - h * ((R)2 * c->M[j] + c->M[j + 1]) / (R)6;
+    c->c1 = (c->z[j + 1] - c->z[j]) * ih - h * ((R)2 * c->M[j] + c->M[j + 1]) * (R)(1.0 / 6.0);
     c->c2 = (R)0.5 * c->M[j];
-    c->c3 = (c->M[j + 1] - c->M[j]) / ((R)6 * h);
+    c->c3 = (c->M[j + 1] - c->M[j]) * ih * (R)(1.0 / 6.0);
     c->next = (j + 2 < c->k) ? ceil_idx(c->t[j + 1]) : SIZE_MAX;
 }
 
 static void
-cur_init(cur *c, const R *t, const R *z, const R *M, size_t k, size_t i0)
+cur_init(cur *c, const R *t, const R *z, const R *M, const R *ih, size_t k, size_t i0)
 {
     c->t = t;
     c->z = z;
     c->M = M;
+    c->ih = ih;
     c->k = k;
     size_t j = 0;
     while (j + 2 < k && t[j + 1] <= (R)i0)
         j++;
     cur_set(c, j);
+}
+
+/* x[i] -= S(i) / 2 for i in [0, L): one cursor, no per-sample tests */
+static void
+spline_sub_half(const R *t, const R *z, const R *M, const R *ih, size_t k, R *x, size_t L)
+{
+    cur c;
+    cur_init(&c, t, z, M, ih, k, 0);
+    size_t i = 0;
+    while (i < L) {
+        size_t e = c.next < L ? c.next : L;
+        /* halving is exact in binary floating point */
+        const R c0 = (R)0.5 * c.c0, c1 = (R)0.5 * c.c1, c2 = (R)0.5 * c.c2, c3 = (R)0.5 * c.c3;
+        R d = (R)i - c.t0; /* exact: steps of 1 from an exact difference */
+        for (; i < e; i++, d += (R)1)
+            x[i] -= c0 + d * (c1 + d * (c2 + d * c3));
+        if (i < L)
+            cur_set(&c, c.j + 1);
+    }
 }
 
 static R
@@ -612,7 +683,9 @@ simple_side(int ends, const side *s, const R *x, size_t L, int isA, R *D, R *z)
 /* local mean operators on one segment h[0..L-1]                           */
 /* ------------------------------------------------------------------------ */
 
-enum { MODE_SUB = 0, MODE_STORE = 1 };
+/* MODE_SUB: h -= mean; MODE_SUBSUM: also sums of m^2 and h^2 (SD rule);
+ * MODE_STORE: m and amplitude to arrays (Rilling rule, segments) */
+enum { MODE_SUB = 0, MODE_STORE = 1, MODE_SUBSUM = 2 };
 
 typedef struct sums {
     R mm, hh; /* sum of m^2 and of h^2 (before subtraction) */
@@ -676,16 +749,21 @@ mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
 {
     size_t pad = (size_t)c->o->mirror_n + 2u;
     R *tA = c->k[0], *zA = c->k[1], *tB = c->k[0] + c->half, *zB = c->k[1] + c->half;
-    R *MA = c->k[2], *MB = c->k[2] + c->half, *w = c->k[3];
+    R *MA = c->k[2], *MB = c->k[2] + c->half, *wA = c->k[3], *wB = c->k[3] + c->half;
     size_t sA, kA, sB, kB;
     env_knots(c, x, L, endL, endR, tA, zA, sr->nM, tB, zB, sr->nm, pad, &sA, &kA, &sB, &kB);
     int nat = c->o->spline == EMD_SPLINE_NATURAL;
     int snat = (c->o->flags & EMD_F_SMALL_NATURAL) != 0;
-    spline_solve(tA + sA, zA + sA, MA + sA, w, kA, nat, snat);
-    spline_solve(tB + sB, zB + sB, MB + sB, w, kB, nat, snat);
+    spline_solve(tA + sA, zA + sA, MA + sA, wA, kA, nat, snat);
+    spline_solve(tB + sB, zB + sB, MB + sB, wB, kB, nat, snat);
+    if (mode == MODE_SUB) { /* h - u/2 - l/2: two single-cursor passes */
+        spline_sub_half(tA + sA, zA + sA, MA + sA, wA, kA, x, L);
+        spline_sub_half(tB + sB, zB + sB, MB + sB, wB, kB, x, L);
+        return;
+    }
     cur cu, cl;
-    cur_init(&cu, tA + sA, zA + sA, MA + sA, kA, 0);
-    cur_init(&cl, tB + sB, zB + sB, MB + sB, kB, 0);
+    cur_init(&cu, tA + sA, zA + sA, MA + sA, wA, kA, 0);
+    cur_init(&cl, tB + sB, zB + sB, MB + sB, wB, kB, 0);
     R smm = (R)0, shh = (R)0;
     size_t i = 0;
     while (i < L) {
@@ -702,7 +780,7 @@ mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
             e = cu.next;
         if (cl.next < e)
             e = cl.next;
-        if (mode == MODE_SUB) {
+        if (mode == MODE_SUBSUM) {
             for (; i < e; i++) {
                 R mv = (R)0.5 * (cur_val(&cu, i) + cur_val(&cl, i));
                 R hv = x[i];
@@ -848,9 +926,9 @@ mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
     spline_solve(t, mu, M, w, k, c->o->spline == EMD_SPLINE_NATURAL,
                  (c->o->flags & EMD_F_SMALL_NATURAL) != 0);
     cur cu;
-    cur_init(&cu, t, mu, M, k, 0);
+    cur_init(&cu, t, mu, M, w, k, 0);
     R smm = (R)0, shh = (R)0;
-    if (mode == MODE_SUB) {
+    if (mode != MODE_STORE) {
         size_t i = 0;
         while (i < L) {
             if (cu.next <= i) {
@@ -865,8 +943,10 @@ mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
                 x[i] = hv - mv;
             }
         }
-        sm->mm += smm;
-        sm->hh += shh;
+        if (sm) {
+            sm->mm += smm;
+            sm->hh += shh;
+        }
     } else {
         lin la;
         lin_init(&la, t, al, k, 0);
@@ -901,7 +981,7 @@ scan_into(ctx *c, const R *x, size_t L, int want_zc, scanres *sr)
 {
     size_t pad = (size_t)c->o->mirror_n + 2u;
     scan(x, L, c->o, want_zc, c->k[0] + pad, c->k[1] + pad, c->k[0] + c->half + pad,
-         c->k[1] + c->half + pad, sr);
+         c->k[1] + c->half + pad, c->k[2], c->k[3], sr);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -1171,7 +1251,8 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
                 for (size_t i = 0; i < n; i++)
                     h[i] -= c->m[i];
             } else {
-                if (!local_mean(c, h, n, &sr, o->ends, o->ends, MODE_SUB, NULL, NULL, &sm)) {
+                int mode = o->stop == EMD_STOP_SD ? MODE_SUBSUM : MODE_SUB;
+                if (!local_mean(c, h, n, &sr, o->ends, o->ends, mode, NULL, NULL, &sm)) {
                     *n_sift = it;
                     return 0;
                 }

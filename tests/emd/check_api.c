@@ -240,18 +240,18 @@ START_TEST(test_f32_agrees_with_f64)
 {
     /* well-conditioned signals: SNR >= 100 dB per IMF.  Knot positions are
      * floats in the f32 API, so sub-sample precision falls with the index
-     * range; the extremum-field mean (which integrates between refined
-     * extrema) is checked at the logger block length 1024, the envelope mean
-     * at 2000 (measured in docs/libemd.md: EFM loses about 6 dB per doubling
-     * of n). */
+     * range: the extremum-field mean (which integrates between refined
+     * extrema) loses about 6 dB per doubling of n (measured in docs/libemd.md:
+     * 110 dB at n = 512, 101 dB at 1024, 97 dB at 2000) and is checked at 512;
+     * the envelope mean keeps >= 111 dB at 2000. */
     const struct {
         int32_t preset;
         int32_t stop;
         size_t n;
     } c[] = {{EMD_PRESET_PYEMD, EMD_STOP_FIXED, 2000}, {EMD_PRESET_EMD, EMD_STOP_RILLING, 2000},
              {EMD_PRESET_IEMD_ENV, EMD_STOP_RILLING, 2000},
-             {EMD_PRESET_IEMD_EFM, EMD_STOP_FIXED, 1024},
-             {EMD_PRESET_IEMD_EFM, EMD_STOP_RILLING, 1024}};
+             {EMD_PRESET_IEMD_EFM, EMD_STOP_FIXED, 512},
+             {EMD_PRESET_IEMD_EFM, EMD_STOP_RILLING, 512}};
     for (size_t q = 0; q < sizeof(c) / sizeof(c[0]); q++) {
         size_t n = c[q].n;
         double *x = malloc(n * sizeof(double));

@@ -30,7 +30,8 @@ run_scan(const double *x, size_t n, int plateau, int refine, double *pM, double 
     o.plateau = plateau;
     o.refine = refine;
     scanres sr;
-    scan(x, n, &o, 1, pM, vM, pm, vm, &sr);
+    static double s1[8192], s2[8192];
+    scan(x, n, &o, 1, pM, vM, pm, vm, s1, s2, &sr);
     return sr;
 }
 
@@ -209,7 +210,7 @@ START_TEST(test_spline_against_dense_solve)
                 ck_assert_double_eq_tol(M[i], Md[i], 1e-10 * (1 + fabs(Md[i])));
             /* the evaluated spline interpolates the knots */
             cur c;
-            cur_init(&c, t, z, M, k, 0);
+            cur_init(&c, t, z, M, w, k, 0);
             for (size_t i = 0; i < k; i++) {
                 size_t j = 0;
                 while (j + 2 < k && t[j + 1] <= t[i])
@@ -246,7 +247,7 @@ START_TEST(test_spline_reproduces_cubic)
                     continue;
                 spline_solve(t, z, M, w, k, nat, 0);
                 cur c;
-                cur_init(&c, t, z, M, k, 0);
+                cur_init(&c, t, z, M, w, k, 0);
                 for (size_t i = 0; i <= (size_t)t[k - 1] + 3; i++) {
                     while (c.next <= i)
                         cur_set(&c, c.j + 1);
@@ -282,7 +283,8 @@ START_TEST(test_mirror_rule_branches)
 {
     /* maxima at 3, 13, 23 (value 1), minima at 8, 18 (value -1), L = 30,
      * nbsym 2: the four cases of Rilling's rule at the left end */
-    const double pA[3] = {3, 13, 23}, vA[3] = {1, 1, 1}, pB[2] = {8, 18}, vB[2] = {-1, -1};
+    const double pA[3] = {3, 13, 23}, vA[3] = {1, 1, 1}, pB[2] = {8, 18}, vB[2] = {-1, -1},
+                 vB3[3] = {-1, -1, -1};
     double x[30], DA[4], zA[4], DB[4], zB[4];
     size_t cA, cB;
     for (int i = 0; i < 30; i++)
@@ -308,7 +310,7 @@ START_TEST(test_mirror_rule_branches)
     ck_assert_double_eq(zB[0], -1.5);
     ck_assert_double_eq(DB[1], -8.0);
     /* first extremum a minimum (swap roles), x0 below the first maximum */
-    side s2 = {pB, vA, pA, vB, 2, 3, 1, 0.0};
+    side s2 = {pB, vA, pA, vB3, 2, 3, 1, 0.0};
     x[0] = 0.5;
     mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
     /* maxima (A) at 8, 18 mirrored about the first minimum at 3 */
