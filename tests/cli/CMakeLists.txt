@@ -14,6 +14,10 @@ foreach(app iemd)
               --bin-dir $<TARGET_FILE_DIR:${app}>
               --data-dir ${PROJECT_SOURCE_DIR}/data
               ${case_file})
-    set_tests_properties(cli/${app}/${case} PROPERTIES LABELS "cli;${app}" TIMEOUT 300)
+    set_tests_properties(cli/${app}/${case} PROPERTIES LABELS "cli;${app}" TIMEOUT 300
+                         SKIP_RETURN_CODE 77)
+    if(VTC_SANITIZE)
+      set_property(TEST cli/${app}/${case} APPEND PROPERTY ENVIRONMENT VTC_SANITIZED=1)
+    endif()
   endforeach()
 endforeach()

@@ -16,6 +16,9 @@
 #   CASE.stdout.glob   expected standard output as one sh pattern
 #                      (missing both: the output must be empty)
 #   CASE.stderr.exact / CASE.stderr.glob   the same for standard error
+# A case that exits 77 without expecting it is skipped (it cannot run here,
+# e.g. a memory limit under valgrind); the runner then exits 77 too.
+# VTC_EXEC_PREFIX tells a case which prefix wraps the programs.
 # --set-exact-output rewrites the .exact files (and .exit) from the run.
 set -u
 
@@ -84,6 +87,7 @@ compare() {
 
 failed=0
 passed=0
+skipped=0
 for case_file in "$@"; do
     case_dir=$(abs "$(dirname "$case_file")")
     case_name=$(basename "$case_file" .sh)
@@ -94,11 +98,16 @@ for case_file in "$@"; do
     (
         cd "$scratch" || exit 127
         PATH=$work/wrap:$PATH DATA=$data_dir CLI_BIN=$cli_bin CASE_DIR=$case_dir \
-            LC_ALL=C sh "$base.sh" > "$work/stdout" 2> "$work/stderr" < /dev/null
+            VTC_EXEC_PREFIX=$exec_prefix LC_ALL=C sh "$base.sh" > "$work/stdout" 2> "$work/stderr" < /dev/null
     )
     rc=$?
     want=0
     [ -f "$base.exit" ] && want=$(cat "$base.exit")
+    if [ "$rc" -eq 77 ] && [ "$want" != 77 ]; then
+        skipped=$((skipped + 1))
+        echo "SKIP $case_name: $(tail -n 1 "$work/stdout")"
+        continue
+    fi
     if [ "$set_exact" -eq 1 ]; then
         for kind in stdout stderr; do
             if [ ! -f "$base.$kind.glob" ] && { [ -s "$work/$kind" ] || [ -f "$base.$kind.exact" ]; }; then
@@ -128,5 +137,7 @@ for case_file in "$@"; do
         [ -n "$err" ] && echo "$err"
     fi
 done
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+echo "$passed passed, $failed failed, $skipped skipped"
+[ $failed -eq 0 ] || exit 1
+[ $passed -eq 0 ] && [ $skipped -gt 0 ] && exit 77
+exit 0
