@@ -1,7 +1,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "cli.h"
 
-#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -95,15 +94,4 @@ char *vtc_fmt_real(char *buf, double v)
     }
     snprintf(buf, 32, "%.17g", v);
     return buf;
-}
-
-int vtc_out_status(FILE *f, int *err)
-{
-    int e = errno;
-    if (!ferror(f))
-        return VTC_OUT_OK;
-    if (e == EPIPE)
-        return VTC_OUT_EPIPE;
-    *err = e;
-    return VTC_OUT_ERROR;
 }

@@ -44,11 +44,4 @@ int vtc_parse_real(const char *s, double *out);
  *  buf must hold 32 bytes.  Returns buf.  For diagnostics and listings. */
 char *vtc_fmt_real(char *buf, double v);
 
-/** Outcome of writing to a stream, see vtc_out_status(). */
-enum { VTC_OUT_OK = 0, VTC_OUT_EPIPE = 1, VTC_OUT_ERROR = -1 };
-/** Classify the state of an output stream after writes: VTC_OUT_OK, or
- *  VTC_OUT_EPIPE (the reader went away: a quiet success), or VTC_OUT_ERROR
- *  with *err set to the errno value seen.  The stream is not closed. */
-int vtc_out_status(FILE *f, int *err);
-
 #endif /* VTC_CLI_H */
