@@ -834,8 +834,8 @@ static void decompose_f64(struct column *col, const emd_opts *o)
         memset(info, 0, sizeof *info);
         info->size = (uint32_t)sizeof *info;
         rc = emd_next_f64(st, imf, info);
-        if (rc == EMD_DONE)
-            break;
+        if (rc == EMD_DONE || rc == EMD_TRUNCATED) /* truncated: -n reached, the residue */
+            break;                                  /* holds the rest */
         if (rc != EMD_OK) {
             free(mem);
             die_lib(col, "emd_next_f64", rc);
@@ -909,7 +909,7 @@ static void decompose_f32(struct column *col, const emd_opts *o)
             die(EX_SOFTWARE);
         }
     }
-    if (rc == EMD_DONE) {
+    if (rc == EMD_DONE || rc == EMD_TRUNCATED) {
         fn = "emd_residual_f32";
         rc = emd_residual_f32(st, buf);
         for (i = 0; i < n; i++)

@@ -4,13 +4,17 @@
     python3 data/gen/make_sample_signal.py [OUTDIR]      (default: data/signals)
 
 axlebox_x_m.csv   x_m,a_w1_m_s2 -- an axle-box-acceleration-like record over
-                  100 m of track, dx = 0.05 m (2000 samples):
+                  100 m of track, dx = 0.05 m (2000 samples), noise-free like
+                  a simulated response (the seed study's setting):
                   * the response to a 10 m wavelength harmonic irregularity
                     (2.0 m/s2, with a 15 % second harmonic: not a pure sine),
                   * a short-wavelength component (0.6 m, 1.2 m/s2) present only
                     on three stretches, 20-28 m, 55-60 m and 80-86 m (Hann
-                    tapered): the intermittent part that mixes modes in EMD,
-                  * deterministic pseudo-noise, uniform, +-0.02 m/s2.
+                    tapered): the intermittent part that mixes modes in EMD.
+axlebox_noisy_x_m.csv  the same plus deterministic pseudo-noise, uniform,
+                  +-0.02 m/s2, like a measured record.  Its noise has extrema
+                  only near the crests of the 10 m wave, which defeats the
+                  generalized-IMF segmentation (docs/libemd.md section 7).
 wheelset_t_s.csv  t_s,a_w1_m_s2,F_wr1_N -- one second at 1 kHz (1000 samples)
                   of a wheelset passing the same 10 m harmonic at 300 km/h
                   (8.33 Hz): acceleration with a 60 Hz burst at 0.30-0.45 s,
@@ -54,7 +58,7 @@ def hann_window(x, a, b):
     return w
 
 
-def axlebox(path):
+def axlebox(path, noise):
     rng = XorShift32(20240601)
     dx, n = 0.05, 2000
     stretches = ((20.0, 28.0), (55.0, 60.0), (80.0, 86.0))
@@ -66,7 +70,7 @@ def axlebox(path):
             a += 0.3 * math.sin(2.0 * math.pi * x / 5.0 + 0.4)
             w = sum(hann_window(x, lo, hi) for lo, hi in stretches)
             a += 1.2 * w * math.sin(2.0 * math.pi * x / 0.6)
-            a += 0.04 * rng.uniform()
+            a += 2.0 * noise * rng.uniform()
             f.write("%.2f,%.6f\n" % (x, a))
 
 
@@ -92,7 +96,8 @@ def wheelset(path):
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join("data", "signals")
     os.makedirs(out, exist_ok=True)
-    axlebox(os.path.join(out, "axlebox_x_m.csv"))
+    axlebox(os.path.join(out, "axlebox_x_m.csv"), 0.0)
+    axlebox(os.path.join(out, "axlebox_noisy_x_m.csv"), 0.02)
     wheelset(os.path.join(out, "wheelset_t_s.csv"))
 
 

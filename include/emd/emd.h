@@ -45,7 +45,8 @@ enum { EMD_MIN_SAMPLES = 4 };
 enum emd_status {
     EMD_OK = 0,          /* success */
     EMD_DONE = 1,        /* emd_next_*: no further IMF; the residue is final */
-    EMD_TRUNCATED = 2,   /* emd_decompose_*: stopped at the row capacity or max_imfs */
+    EMD_TRUNCATED = 2,   /* stopped at max_imfs, the row capacity or emd_max_rows() while
+                            the residue could still give IMFs (it holds the rest) */
     EMD_EINVAL = -1,     /* NULL pointer, bad option value, ld < n, ... */
     EMD_ESPACE = -2,     /* workspace or output buffer too small */
     EMD_EALIGN = -3,     /* workspace not EMD_ALIGN-aligned */
@@ -168,7 +169,8 @@ EMD_API int emd_opts_preset(emd_opts *o, int32_t preset);
 /** Validate options.  EMD_OK or EMD_EINVAL. */
 EMD_API int emd_opts_check(const emd_opts *o);
 
-/** Workspace bytes for n samples (0 = invalid arguments or n < EMD_MIN_SAMPLES). */
+/** Workspace bytes for n samples: 0 = invalid options, n < EMD_MIN_SAMPLES,
+ *  or n > 2^24 for the f32 API (sample positions must stay exact in float). */
 EMD_API size_t emd_workspace_size_f32(size_t n, const emd_opts *o);
 EMD_API size_t emd_workspace_size_f64(size_t n, const emd_opts *o);
 
@@ -198,8 +200,11 @@ EMD_API int emd_begin_f32(emd_f32 *st, const float *x);
 EMD_API int emd_begin_f64(emd_f64 *st, const double *x);
 
 /** Extract the next IMF into imf[n].  EMD_OK (imf written), EMD_DONE (nothing
- *  written: the residue is final), EMD_EMAXSIFT (EMD_F_STRICT), EMD_ESTATE,
- *  EMD_EINVAL.  info may be NULL. */
+ *  written: the residue has < 3 extrema or is negligible), EMD_TRUNCATED
+ *  (nothing written: max_imfs or emd_max_rows() - 1 IMFs were returned and the
+ *  residue still oscillates), EMD_EMAXSIFT (EMD_F_STRICT), EMD_ESTATE,
+ *  EMD_EINVAL.  info may be NULL; else info->size must be set (>= 8, a
+ *  multiple of 4) and bounds what is written. */
 EMD_API int emd_next_f32(emd_f32 *st, float *imf, emd_imf_info *info);
 EMD_API int emd_next_f64(emd_f64 *st, double *imf, emd_imf_info *info);
 

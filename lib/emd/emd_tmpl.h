@@ -1502,6 +1502,14 @@ extract(ctx *c, ST *st, uint32_t *sifts, uint32_t *nseg, uint32_t *maxhit, R *sc
         return 0;
     segment(c, st->h.n_extract == 0);
     int got = sift(c, sifts, maxhit);
+    if (!got && !is_full_segment(c)) {
+        /* the generalized candidate vanished (every segment too poor for a
+         * mean): extract this one as a classic IMF; the residue oscillates */
+        c->nseg = 1;
+        c->seg[0] = 0;
+        c->seg[1] = (uint32_t)(c->n - 1);
+        got = sift(c, sifts, maxhit);
+    }
     *nseg = (uint32_t)c->nseg;
     *scale = (R)0;
     if (got && c->o->method == EMD_METHOD_IEMD)
@@ -1549,7 +1557,7 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
     if (imf == NULL || info_size(info, &isz) != EMD_OK)
         return EMD_EINVAL;
     if (st->h.state == EMDI_FINISHED)
-        return EMD_DONE;
+        return st->h.truncated ? EMD_TRUNCATED : EMD_DONE;
     if (st->h.state != EMDI_RUNNING)
         return EMD_ESTATE;
     ctx c;
@@ -1567,12 +1575,16 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
         if (st->h.n_imfs >= cap) {
             st->h.truncated = !residue_done(&c, st);
             st->h.state = EMDI_FINISHED;
-            return EMD_DONE;
+            return st->h.truncated ? EMD_TRUNCATED : EMD_DONE;
         }
         if (!extract(&c, st, &sifts, &nseg, &maxhit, &scale)) {
             st->h.state = EMDI_FINISHED;
             return EMD_DONE;
         }
+    } else if (st->h.n_imfs >= cap) {
+        st->h.truncated = 1; /* a candidate is waiting: more IMFs were possible */
+        st->h.state = EMDI_FINISHED;
+        return EMD_TRUNCATED;
     } else {
         sifts = st->h.pend_sifts;
         nseg = st->h.pend_segments;
@@ -1677,7 +1689,7 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
             ik->size = (uint32_t)isz;
         }
         rc = FN(emd_next)(st, rows + k * ld, ik);
-        if (rc == EMD_DONE)
+        if (rc == EMD_DONE || rc == EMD_TRUNCATED)
             break;
         if (rc != EMD_OK) {
             *n_rows = k;

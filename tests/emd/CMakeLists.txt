@@ -11,6 +11,7 @@ endfunction()
 # public API, linked against the shared library as a user would
 emd_check(check_api)
 target_link_libraries(check_api PRIVATE emd)
+target_compile_definitions(check_api PRIVATE VTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # ground truth of iemd.md section 5 through the public API
 emd_check(check_truth)

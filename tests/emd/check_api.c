@@ -89,6 +89,45 @@ START_TEST(test_residue_stops_on_extrema)
 }
 END_TEST
 
+static size_t
+count_extrema(const double *r, size_t n)
+{
+    size_t e = 0;
+    for (size_t i = 1; i + 1 < n; i++)
+        e += (r[i] - r[i - 1]) * (r[i + 1] - r[i]) < 0;
+    return e;
+}
+
+START_TEST(test_every_preset_ends_on_a_trend)
+{
+    /* data/signals/axlebox_noisy_x_m.csv: a 10 m wave, intermittent 0.6 m
+     * bursts and small noise.  Its noise has extrema only near the crests of
+     * the wave, so generalized candidates can vanish; such a candidate is
+     * extracted as a classic IMF instead of ending the decomposition, and every
+     * preset ends with a residue of < 3 extrema */
+    FILE *f = fopen(VTC_DATA_DIR "/signals/axlebox_noisy_x_m.csv", "r");
+    ck_assert_ptr_nonnull(f);
+    static double x[4000];
+    size_t n = 0;
+    char line[128];
+    ck_assert_ptr_nonnull(fgets(line, sizeof line, f)); /* header */
+    double a, b;
+    while (n < 4000 && fscanf(f, "%lf,%lf", &a, &b) == 2)
+        x[n++] = b;
+    fclose(f);
+    ck_assert_uint_eq(n, 2000);
+    for (int p = 0; p < 4; p++) {
+        emd_opts o = ts_preset(p);
+        ts_dec d = ts_decompose(x, n, &o);
+        ck_assert_int_eq(d.rc, EMD_OK);
+        ck_assert_msg(count_extrema(d.res, n) < 3, "preset %d: residue has %zu extrema", p,
+                      count_extrema(d.res, n));
+        ck_assert_double_le(ts_recon(&d, x), 1e-12);
+        ts_free(&d);
+    }
+}
+END_TEST
+
 START_TEST(test_constant_and_monotone)
 {
     double x[64];
@@ -296,6 +335,21 @@ START_TEST(test_max_imfs_and_capacity_truncate)
     ck_assert_double_le(ts_recon(&d, x), 1e-12);
     ck_assert_int_eq(memcmp(d.imf, full.imf, 3 * N0 * sizeof(double)), 0);
     ts_free(&d);
+    /* the step API says EMD_TRUNCATED (not EMD_DONE) at max_imfs, and keeps saying it */
+    {
+        size_t sz3 = emd_workspace_size_f64(N0, &o);
+        void *w3 = ws_alloc(sz3);
+        emd_f64 *s3;
+        double *buf = malloc(N0 * sizeof(double));
+        ck_assert_int_eq(emd_init_f64(&s3, w3, sz3, N0, &o), EMD_OK);
+        ck_assert_int_eq(emd_begin_f64(s3, x), EMD_OK);
+        for (int q = 0; q < 3; q++)
+            ck_assert_int_eq(emd_next_f64(s3, buf, NULL), EMD_OK);
+        ck_assert_int_eq(emd_next_f64(s3, buf, NULL), EMD_TRUNCATED);
+        ck_assert_int_eq(emd_next_f64(s3, buf, NULL), EMD_TRUNCATED);
+        free(buf);
+        free(w3);
+    }
     /* row capacity smaller than needed */
     o.max_imfs = 0;
     size_t sz = emd_workspace_size_f64(N0, &o);
@@ -559,6 +613,7 @@ suite(void)
     tcase_add_test(core, test_reconstruction_all_presets);
     tcase_add_test(core, test_residue_stops_on_extrema);
     tcase_add_test(core, test_constant_and_monotone);
+    tcase_add_test(core, test_every_preset_ends_on_a_trend);
     tcase_add_test(core, test_step_api_equals_decompose);
     tcase_add_test(core, test_memcpy_midway_continues_identically);
     tcase_add_test(core, test_deterministic_and_scale_invariant);
