@@ -16,8 +16,8 @@
  * One process per (signal, N, setting), so that ru_maxrss (getrusage) is the
  * peak RSS of that setting alone.  Prints one line of key=value fields:
  * median CPU seconds (CLOCK_PROCESS_CPUTIME_ID) and wall seconds over the
- * reps (after the warm-up calls), IMFs and total sifts (emd_imf_info) of the
- * last rep, ns per sample per sift = CPU / (N x total sifts), workspace bytes
+ * reps (after the warm-up calls), IMFs, total sifts and IMFs that hit
+ * max_sifts (emd_imf_info) of the last rep, ns per sample per sift = CPU / (N x total sifts), workspace bytes
  * and workspace reals per sample, peak RSS in KiB.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -94,21 +94,23 @@ static const struct setting settings[] = {
 struct result {
     int status;
     size_t imfs;
-    unsigned long sifts;
+    unsigned long sifts, maxhit; /* maxhit: IMFs with a candidate at max_sifts */
 };
 
 #define DEFINE_RUN(SUF, REAL)                                                              \
     static struct result run_##SUF(emd_##SUF *ws, const REAL *x, size_t n, REAL *rows,       \
                                    size_t cap, emd_imf_info *info, int fixed10)            \
     {                                                                                      \
-        struct result r = {0, 0, 0};                                                       \
+        struct result r = {0, 0, 0, 0};                                                    \
         size_t k;                                                                          \
         if (fixed10) {                                                                     \
             size_t nrows = cap;                                                            \
             r.status = emd_decompose_##SUF(ws, x, rows, n, &nrows, info);                  \
             r.imfs = nrows ? nrows - 1 : 0;                                                \
-            for (k = 0; k < r.imfs; k++)                                                   \
+            for (k = 0; k < r.imfs; k++) {                                                 \
                 r.sifts += info[k].sifts;                                                  \
+                r.maxhit += info[k].max_sift_hit;                                          \
+            }                                                                              \
         } else {                                                                           \
             int st = emd_begin_##SUF(ws, x);                                               \
             while (st == EMD_OK) {                                                         \
@@ -116,6 +118,7 @@ struct result {
                 if (st == EMD_OK) {                                                        \
                     r.imfs++;                                                              \
                     r.sifts += info[0].sifts;                                              \
+                    r.maxhit += info[0].max_sift_hit;                                      \
                 }                                                                          \
             }                                                                              \
             if (st == EMD_DONE)                                                            \
@@ -139,7 +142,7 @@ int main(int argc, char **argv)
     emd_imf_info *info;
     emd_opts o;
     double *cpu, *wall;
-    struct result res = {0, 0, 0};
+    struct result res = {0, 0, 0, 0};
     struct rusage ru;
 
     for (i = 1; i < argc; i++) {
@@ -238,9 +241,9 @@ int main(int argc, char **argv)
     {
         double cm = median(cpu, (size_t)reps), wm = median(wall, (size_t)reps);
         printf("impl=libemd setting=%s real=%s signal=%s n=%zu reps=%ld cpu_s=%.6g wall_s=%.6g "
-               "imfs=%zu sifts=%lu ns_sample_sift=%.4g ws_bytes=%zu ws_reals_sample=%.3f "
+               "imfs=%zu sifts=%lu max_sift_hits=%lu ns_sample_sift=%.4g ws_bytes=%zu ws_reals_sample=%.3f "
                "ws_reals_sample_f32=%.3f ws_reals_sample_preset=%.3f maxrss_kib=%ld status=%d\n",
-               s->name, use_f32 ? "f32" : "f64", signal, n, reps, cm, wm, res.imfs, res.sifts,
+               s->name, use_f32 ? "f32" : "f64", signal, n, reps, cm, wm, res.imfs, res.sifts, res.maxhit,
                res.sifts ? 1e9 * cm / ((double)n * (double)res.sifts) : 0.0, bytes,
                (double)bytes / (double)n / (use_f32 ? sizeof(float) : sizeof(double)),
                (double)bytes32 / (double)n / sizeof(float),

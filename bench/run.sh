@@ -63,6 +63,9 @@ info="$work/info.txt"
     echo "runs=$runs"
     echo "sizes=$sizes"
     echo "git=$(git -C "$src" rev-parse --short HEAD 2>/dev/null || echo none)"
+    # the library sources may be uncommitted: identify them by content
+    echo "libsrc=$(cat "$src"/lib/emd/*.c "$src"/lib/emd/*.h 2>/dev/null | sha256sum | cut -c1-12)"
+    echo "libsrc_dirty=$(git -C "$src" status --porcelain -- lib/emd 2>/dev/null | wc -l)"
     echo "python=$("$py" -c 'import platform; print(platform.python_version())')"
     echo "numpy=$("$py" -c 'import numpy; print(numpy.__version__)')"
     if [ $have_pyemd = 1 ]; then
@@ -82,7 +85,16 @@ while [ "$r" -le "$runs" ]; do
                     [ $have_pyemd = 1 ] || continue
                     line=$("$py" "$here/pyemd_bench.py" --input "$f" --signal "$sig")
                 else
-                    line=$("$bench_emd" --input "$f" --signal "$sig" --preset $setting)
+                    extra=
+                    # the IEMD rows are for information: one call at 1e6
+                    # (IEMD on 1e6 noise takes minutes: run it in the first run only)
+                    case $setting in iemd-*)
+                        if [ "$n" -ge 1000000 ]; then
+                            [ "$r" -eq 1 ] || continue
+                            extra="--reps 1 --warmup 0"
+                        fi ;;
+                    esac
+                    line=$("$bench_emd" --input "$f" --signal "$sig" --preset $setting $extra)
                 fi
                 echo "run=$r $line" >> "$res"
             done

@@ -119,8 +119,9 @@ def main():
                                                             info.get("load_end", "?")))
     w("| compiler / flags | %s |" % info.get("flags", "?"))
     w("| command | `%s` |" % info.get("cmd", "?"))
-    w("| libemd | git %s, linked statically (`emd_static`), double (`_f64`), 1 thread |"
-      % info.get("git", "?"))
+    w("| libemd | git %s (lib/emd sources sha256 `%s`, %s uncommitted files in lib/emd), linked "
+      "statically (`emd_static`), double (`_f64`), 1 thread |"
+      % (info.get("git", "?"), info.get("libsrc", "?"), info.get("libsrc_dirty", "?")))
     if have_py:
         w("| PyEMD | emd-signal %s, numpy %s, scipy %s, Python %s, 1 process |"
           % (info.get("pyemd", "?"), info.get("numpy", "?"), info.get("scipy", "?"),
@@ -236,19 +237,22 @@ def main():
         w("")
         w("`EMD_PRESET_IEMD_EFM` (extremum-field mean) and `EMD_PRESET_IEMD_ENV` (envelope mean), "
           "segmentation + merge, Rilling stop (θ1 0.05, θ2 0.5, α 0.05), `max_imfs = 0`; streamed "
-          "with `emd_begin_f64`/`emd_next_f64` into one IMF buffer. Total CPU per decomposition.")
+          "with `emd_begin_f64`/`emd_next_f64` into one IMF buffer. Total CPU per decomposition "
+      "(at N = 1e6 a single call, in the first run only, no warm-up).")
         w("")
-        w("| preset | signal | N | CPU s per decomposition (wall) | IMFs | total sifts | ns/sample/sift | peak RSS MiB |")
-        w("|---|---|---|---|---|---|---|---|")
+        w("| preset | signal | N | CPU s per decomposition (wall) | IMFs | total sifts | IMFs at max_sifts | ns/sample/sift | peak RSS MiB |")
+        w("|---|---|---|---|---|---|---|---|---|")
         for setting in ("iemd-efm", "iemd-env"):
             for sig in signals:
                 for n in sizes:
                     if (setting, sig, n) not in by:
                         continue
-                    w("| %s | %s | %s | %s (%s) | %s | %s | %.2f | %.1f |" % (
-                        setting.upper().replace("IEMD-", "IEMD-"), sig, fmt_n(n),
+                    runs = by[(setting, sig, n)]
+                    w("| %s | %s | %s | %s (%s) | %s | %s | %s | %.2f | %.1f |" % (
+                        setting.upper(), sig, fmt_n(n),
                         fmt_s(agg(setting, sig, n, "cpu_s")), fmt_s(agg(setting, sig, n, "wall_s")),
                         first(setting, sig, n, "imfs"), first(setting, sig, n, "sifts"),
+                        runs[sorted(runs)[0]].get("max_sift_hits", "n/r"),
                         agg(setting, sig, n, "ns_sample_sift"), agg(setting, sig, n, "maxrss_kib") / 1024))
         w("")
 
