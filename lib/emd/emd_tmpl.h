@@ -156,25 +156,24 @@ static void
 scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm,
      R *s1, R *s2, scanres *res)
 {
-    size_t nM = 0, nm = 0, nzc = 0;
+    size_t ne = 0, nzc = 0;
     const int plat = o->plateau;
+    /* pass 1: one store per sample into s1, the positions of the extrema in
+     * order; their kinds alternate (a dropped plateau stores the marker -1 so
+     * that the parity still holds); first_up: the first extremum's kind */
     size_t i = 1;
     while (i < L && x[i] == x[i - 1])
         i++;
     /* up: the last non-zero step (ending at sample i) rises */
     size_t up = i < L ? (size_t)(x[i] > x[i - 1]) : 0;
     R xi = i < L ? x[i] : (R)0;
+    size_t first_up = up;
     while (i + 1 < L) {
         R xn = x[i + 1];
         if (xn != xi) {
             size_t up1 = (size_t)(xn > xi);
-            R p = (R)i;
-            pM[nM] = p;
-            vM[nM] = xi;
-            nM += up & (up1 ^ 1u);
-            pm[nm] = p;
-            vm[nm] = xi;
-            nm += up1 & (up ^ 1u);
+            s1[ne] = (R)i;
+            ne += up ^ up1;
             up = up1;
             xi = xn;
             i++;
@@ -186,7 +185,9 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
         if (b + 1 >= L)
             break; /* touches the end */
         size_t up2 = (size_t)(x[b + 1] > x[b]);
-        if (up != up2 && plat != EMD_PLATEAU_DROP) {
+        if (up != up2 && plat == EMD_PLATEAU_DROP) {
+            s1[ne++] = (R)-1;
+        } else if (up != up2) {
             R p;
             if (plat == EMD_PLATEAU_ROUND) {
                 size_t q = a + b, f = q / 2; /* round q/2 half to even */
@@ -196,18 +197,36 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
             } else {
                 p = (R)0.5 * (R)(a + b);
             }
-            if (up) {
-                pM[nM] = p;
-                vM[nM++] = x[a];
-            } else {
-                pm[nm] = p;
-                vm[nm++] = x[a];
-            }
+            s1[ne++] = p;
         }
         up = up2;
         i = b + 1;
         xi = x[i];
     }
+    /* pass 2: split by kind, fill the values */
+    size_t nM = 0, nm = 0;
+    R *pa = first_up ? pM : pm, *va = first_up ? vM : vm;
+    R *pb = first_up ? pm : pM, *vb = first_up ? vm : vM;
+    size_t na = 0, nb = 0;
+    /* (size_t) of a half-integer plateau centre is a sample of the plateau;
+     * a marker reads x[0] and is not counted */
+    for (size_t j = 0; j + 1 < ne; j += 2) {
+        R p = s1[j], q = s1[j + 1];
+        pa[na] = p;
+        va[na] = x[(size_t)(p > (R)0 ? p : (R)0)];
+        na += p >= (R)0;
+        pb[nb] = q;
+        vb[nb] = x[(size_t)(q > (R)0 ? q : (R)0)];
+        nb += q >= (R)0;
+    }
+    if (ne & 1u) {
+        R p = s1[ne - 1];
+        pa[na] = p;
+        va[na] = x[(size_t)(p > (R)0 ? p : (R)0)];
+        na += p >= (R)0;
+    }
+    nM = first_up ? na : nb;
+    nm = first_up ? nb : na;
     if (o->refine) {
         /* strict extrema only (integer position, both neighbours differ):
          * offset num/den of the parabola through the three samples.  The

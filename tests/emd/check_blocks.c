@@ -57,6 +57,21 @@ START_TEST(test_extrema_plateaus)
     ck_assert_double_eq(pM[0], 4.0);
     s = run_scan(x, 8, EMD_PLATEAU_DROP, 1, pM, vM, pm, vm);
     ck_assert_uint_eq(s.nM + s.nm, 0);
+    /* a dropped plateau between strict extrema: the kinds of the others hold */
+    const double xd[] = {0, 2, 0, 1, 1, 0, 3, 0};
+    s = run_scan(xd, 8, EMD_PLATEAU_DROP, 0, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM, 2);
+    ck_assert_uint_eq(s.nm, 2);
+    ck_assert_double_eq(pM[0], 1);
+    ck_assert_double_eq(vM[0], 2);
+    ck_assert_double_eq(pM[1], 6);
+    ck_assert_double_eq(vM[1], 3);
+    ck_assert_double_eq(pm[0], 2);
+    ck_assert_double_eq(pm[1], 5);
+    s = run_scan(xd, 8, EMD_PLATEAU_CENTER, 0, pM, vM, pm, vm);
+    ck_assert_uint_eq(s.nM, 3);
+    ck_assert_double_eq(pM[1], 3.5);
+    ck_assert_double_eq(vM[1], 1);
     /* plateaus touching an end are not extrema */
     const double z[] = {1, 1, 0, 1, 1};
     s = run_scan(z, 5, EMD_PLATEAU_CENTER, 1, pM, vM, pm, vm);
