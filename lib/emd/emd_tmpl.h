@@ -1051,14 +1051,14 @@ segment(ctx *c, int first)
     for (size_t i = 0; i < nd; i++)
         d[i] = p[i + 1] - p[i];
     R *scr = c->m;
-    R rho = (R)o->rho, gf = (R)o->gap_factor, T;
+    R rho = (R)o->rho, gf = (R)o->gap_factor, T, s0 = (R)0;
     int fixed = first && o->fixed_period > 0.0;
     if (fixed) {
         T = (R)o->fixed_period;
     } else {
         for (size_t i = 0; i < nd; i++)
             scr[i] = d[i];
-        R s0 = median(scr, nd);
+        s0 = median(scr, nd);
         for (int it = 0; it < 5; it++) {
             size_t q = 0;
             for (size_t i = 0; i < nd; i++)
@@ -1139,7 +1139,18 @@ segment(ctx *c, int first)
         size_t j = i;
         while (j + 1 < nd && gap[j + 1] == (R)0)
             j++;
-        if (j - i + 1 >= mseg && ns < c->cap_seg) {
+        int consistent = 1;
+        if (!fixed && j - i + 1 >= mseg) {
+            /* the spec's definition 2 (iii): a segment's own scale (median
+             * in-mode half-wave) lies within rho_merge of s0 */
+            size_t q = 0;
+            for (size_t k = i; k <= j; k++)
+                if (d[k] <= T)
+                    scr[q++] = d[k];
+            R sseg = median(scr, q), rm = (R)o->rho_merge;
+            consistent = q > 0 && sseg * rm >= s0 && sseg <= rm * s0;
+        }
+        if (j - i + 1 >= mseg && consistent && ns < c->cap_seg) {
             R a = p[i] - (R)0.5 * d[i], b = p[j + 1] + (R)0.5 * d[j];
             if (i == 0 && !lead_gap)
                 a = (R)0;

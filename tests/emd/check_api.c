@@ -123,6 +123,20 @@ START_TEST(test_every_preset_ends_on_a_trend)
         ck_assert_msg(count_extrema(d.res, n) < 3, "preset %d: residue has %zu extrema", p,
                       count_extrema(d.res, n));
         ck_assert_double_le(ts_recon(&d, x), 1e-12);
+        if (p == EMD_PRESET_IEMD_ENV || p == EMD_PRESET_EMD) {
+            /* the 10 m wave (200 samples per period) stays in one IMF: with
+             * segments of inconsistent scale allowed (spec 3.6 without the
+             * definition's condition (iii)) IEMD-ENV leaked it into the burst
+             * IMF and kept 61 % in an IMF of period ~13 samples */
+            double best = 0, per = 0;
+            for (size_t k = 0; k < d.nimf; k++)
+                if (ts_share(&d, k) > best) {
+                    best = ts_share(&d, k);
+                    per = ts_mean_period(d.imf + k * n, n);
+                }
+            ck_assert_msg(best >= 0.9 && fabs(per - 200) < 10, "preset %d: %g at period %g", p,
+                          best, per);
+        }
         ts_free(&d);
     }
 }
