@@ -110,6 +110,7 @@ typedef struct ctx {
     uint32_t seg1[2]; /* the single segment when there is no segment array */
     size_t nseg, cap_k, cap_seg, half;
     R knot_tol;
+    R tiny; /* residue_tol * max|x|: smaller residues and candidates are negligible */
 } ctx;
 
 static void
@@ -129,6 +130,12 @@ ctx_load(ctx *c, ST *st)
     c->cap_seg = (size_t)h->cap_seg;
     c->half = c->cap_k / 2;
     c->nseg = 1;
+    R tol = (R)h->o.residue_tol;
+#if EMD_R_IS_F32
+    if (tol < (R)1e-5)
+        tol = (R)1e-5;
+#endif
+    c->tiny = tol * (R)h->xmax;
     /* knots closer than this are merged (iemd.md 3.4) */
 #if EMD_R_IS_F32
     c->knot_tol = (R)1e-4 + (R)c->n * (R)4 * FLT_EPSILON;
@@ -1348,11 +1355,13 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
         it++;
     }
     *n_sift = it;
+    /* a candidate at the rounding level is not an IMF: the residue is a fixed
+     * point of the mean operator and cannot be decomposed further */
     R hm = (R)0;
     for (size_t i = 0; i < n; i++)
         if (rabs(h[i]) > hm)
             hm = rabs(h[i]);
-    return hm > (R)0;
+    return hm > c->tiny && hm > (R)0;
 }
 
 /* median half-wave length of h on the current support (<= 0: undefined) */
@@ -1507,12 +1516,8 @@ FN(emd_begin)(ST *st, const R *x)
 static int
 residue_done(ctx *c, const ST *st)
 {
-    R tol = (R)st->h.o.residue_tol;
-#if EMD_R_IS_F32
-    if (tol < (R)1e-5)
-        tol = (R)1e-5;
-#endif
-    R thr = tol * (R)st->h.xmax;
+    (void)st;
+    R thr = c->tiny;
     R mx = (R)0;
     for (size_t i = 0; i < c->n; i++)
         if (rabs(c->r[i]) > mx)

@@ -142,6 +142,36 @@ START_TEST(test_every_preset_ends_on_a_trend)
 }
 END_TEST
 
+START_TEST(test_no_negligible_imfs)
+{
+    /* a distorted harmonic: after IMF 1 the residue (the envelope-mean offset)
+     * is a numerical fixed point of the envelope mean; sifting it gives
+     * rounding noise, which must end the decomposition instead of filling
+     * emd_max_rows() with 1e-16 "IMFs" (it did, 26 of them) */
+    size_t n = 2000;
+    double *x = malloc(n * sizeof(double));
+    for (size_t i = 0; i < n; i++) {
+        double u = 0.05 * (double)i;
+        x[i] = 2 * sin(2 * M_PI * u / 10) + 0.3 * sin(2 * M_PI * u / 5 + 1.5);
+    }
+    double xm = 2.3;
+    for (int p = 0; p < 4; p++) {
+        emd_opts o = ts_preset(p);
+        ts_dec d = ts_decompose(x, n, &o);
+        ck_assert_int_eq(d.rc, EMD_OK);
+        ck_assert_uint_le(d.nimf, 6);
+        for (size_t k = 0; k < d.nimf; k++) {
+            double m = 0;
+            for (size_t i = 0; i < n; i++)
+                m = fmax(m, fabs(d.imf[k * n + i]));
+            ck_assert_msg(m > 1e-10 * xm, "preset %d IMF %zu: max %g", p, k + 1, m);
+        }
+        ts_free(&d);
+    }
+    free(x);
+}
+END_TEST
+
 START_TEST(test_constant_and_monotone)
 {
     double x[64];
@@ -628,6 +658,7 @@ suite(void)
     tcase_add_test(core, test_residue_stops_on_extrema);
     tcase_add_test(core, test_constant_and_monotone);
     tcase_add_test(core, test_every_preset_ends_on_a_trend);
+    tcase_add_test(core, test_no_negligible_imfs);
     tcase_add_test(core, test_step_api_equals_decompose);
     tcase_add_test(core, test_memcpy_midway_continues_identically);
     tcase_add_test(core, test_deterministic_and_scale_invariant);
