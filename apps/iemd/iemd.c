@@ -32,7 +32,8 @@
 
 static const char usage_line[] =
     "usage: iemd [-hV] [-c column]... [-m method] [-n max_imfs] [-o file] [-x axis] "
-    "[--ends rule] [--float] [--max-sifts n] [--no-refine] [--plateau rule] [--show-opts] "
+    "[--classic] [--ends rule] [--float] [--max-sifts n] [--no-refine] [--plateau rule] "
+    "[--show-opts] "
     "[--spline type] [--stats] [--stop rule] [--strict] [file | -]";
 
 static const char help_text[] =
@@ -60,6 +61,8 @@ static const char help_text[] =
     "      --plateau RULE    center, round, drop\n"
     "      --no-refine       no parabolic sub-sample refinement of extrema\n"
     "      --max-sifts N     cap of sifts per IMF, N >= 1\n"
+    "      --classic         emd.m's exact stop conditions (|N_ext - N_zc| <= 1,\n"
+    "                        Rilling's sigma <= T2 at every sample)\n"
     "      --strict          fail (exit 1) when an IMF reaches the sift cap\n"
     "      --show-opts       print the resolved libemd options and exit\n"
     "\n"
@@ -81,6 +84,7 @@ enum {
     OPT_NO_REFINE,
     OPT_MAX_SIFTS,
     OPT_STRICT,
+    OPT_CLASSIC,
     OPT_FLOAT,
     OPT_STATS,
     OPT_SHOW_OPTS
@@ -101,6 +105,7 @@ static const struct option long_opts[] = {
     {"no-refine", no_argument, NULL, OPT_NO_REFINE},
     {"max-sifts", required_argument, NULL, OPT_MAX_SIFTS},
     {"strict", no_argument, NULL, OPT_STRICT},
+    {"classic", no_argument, NULL, OPT_CLASSIC},
     {"float", no_argument, NULL, OPT_FLOAT},
     {"stats", no_argument, NULL, OPT_STATS},
     {"show-opts", no_argument, NULL, OPT_SHOW_OPTS},
@@ -188,6 +193,7 @@ struct config {
     uint32_t max_sifts;
     const char *max_sifts_arg;
     int strict;
+    int classic;
 };
 
 /* ---------------------------------------------------------------------- */
@@ -470,6 +476,9 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         case OPT_STRICT:
             cfg->strict = 1;
             break;
+        case OPT_CLASSIC:
+            cfg->classic = 1;
+            break;
         case OPT_FLOAT:
             cfg->use_float = 1;
             break;
@@ -558,6 +567,8 @@ static void build_opts(const struct config *cfg, emd_opts *o)
     }
     if (cfg->strict)
         o->flags |= (uint32_t)EMD_F_STRICT;
+    if (cfg->classic)
+        o->flags |= (uint32_t)EMD_F_CLASSIC;
     if (emd_opts_check(o) != EMD_OK)
         die_usage("libemd rejects this combination of options");
 }
@@ -596,6 +607,7 @@ static void show_opts(const emd_opts *o)
     show_u("merge", o->merge);
     show_u("strict", (o->flags & (uint32_t)EMD_F_STRICT) != 0);
     show_u("small_natural", (o->flags & (uint32_t)EMD_F_SMALL_NATURAL) != 0);
+    show_u("classic", (o->flags & (uint32_t)EMD_F_CLASSIC) != 0);
     show_r("rilling_t1", o->rilling_t1);
     show_r("rilling_t2", o->rilling_t2);
     show_r("rilling_alpha", o->rilling_alpha);

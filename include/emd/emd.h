@@ -92,7 +92,8 @@ enum emd_plateau {
 
 /** opts.stop: the rule that ends the sifting of one IMF */
 enum emd_stop {
-    EMD_STOP_RILLING = 0, /* sigma = |m|/a: mean(sigma > t1) <= alpha and max sigma <= t2 */
+    EMD_STOP_RILLING = 0, /* sigma = |m|/a: mean(sigma > t1) <= alpha and sigma <= t2
+                             (see EMD_F_CLASSIC), and |N_ext - N_zc| <= 1 (idem) */
     EMD_STOP_SD = 1,      /* sum (h_old - h)^2 / sum h_old^2 < sd_tol */
     EMD_STOP_SNUMBER = 2, /* extrema and zero-crossing counts stable for s_number sifts */
     EMD_STOP_FIXED = 3    /* exactly fixed_sifts sifts */
@@ -110,8 +111,12 @@ enum emd_preset {
 /** opts.flags bits */
 enum emd_flags {
     EMD_F_STRICT = 1,       /* an IMF that hits max_sifts fails with EMD_EMAXSIFT */
-    EMD_F_SMALL_NATURAL = 2 /* splines through exactly 3 knots are natural (PyEMD), not
-                               the parabola of not-a-knot */
+    EMD_F_SMALL_NATURAL = 2, /* splines through exactly 3 knots are natural (PyEMD), not
+                                the parabola of not-a-knot */
+    EMD_F_CLASSIC = 4        /* emd.m's exact stop conditions: |N_ext - N_zc| <= 1 and
+                                (Rilling) sigma <= theta2 at every sample.  Default: both
+                                may fail at 1 in 1000 extrema / samples, which keeps the
+                                sifts per IMF independent of the record length */
 };
 
 /**

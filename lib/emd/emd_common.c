@@ -119,7 +119,7 @@ emdi_opts_load(emd_opts *dst, const emd_opts *src)
         return EMD_EINVAL;
     if (o->min_seg_halfwaves < 2 || o->merge > 1)
         return EMD_EINVAL;
-    if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL)) != 0)
+    if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL | EMD_F_CLASSIC)) != 0)
         return EMD_EINVAL;
     if (!finite_pos(o->rilling_t1) || !finite_pos(o->rilling_t2) ||
         !(o->rilling_alpha >= 0.0 && o->rilling_alpha <= 1.0) || o->rilling_t2 < o->rilling_t1)

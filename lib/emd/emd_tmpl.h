@@ -1201,7 +1201,7 @@ static int
 rilling_ok(const R *m, const R *a, size_t n, const emd_opts *o, R athr, const ctx *c, int seg)
 {
     R t1 = (R)o->rilling_t1, t2 = (R)o->rilling_t2;
-    size_t cnt = 0, tot = 0;
+    size_t cnt = 0, tot = 0, big = 0;
     size_t si = 0;
     for (size_t i = 0; i < n; i++) {
         if (seg) {
@@ -1214,21 +1214,32 @@ rilling_ok(const R *m, const R *a, size_t n, const emd_opts *o, R athr, const ct
         }
         R den = a[i] > R_MIN ? a[i] : R_MIN;
         R sg = rabs(m[i]) / den;
-        if (sg > t2)
-            return 0;
-        if (sg > t1)
-            cnt++;
+        big += sg > t2;
+        cnt += sg > t1;
         tot++;
     }
     if (tot == 0)
         return 1;
-    return (R)cnt <= (R)o->rilling_alpha * (R)tot;
+    /* sigma <= theta2 everywhere (EMD_F_CLASSIC), else at all but 1 sample in
+     * 1000: the maximum of a long record grows with its length */
+    size_t allowed = (o->flags & EMD_F_CLASSIC) ? 0u : tot / 1000u;
+    return big <= allowed && (R)cnt <= (R)o->rilling_alpha * (R)tot;
 }
 
 static size_t
 absdiff(size_t a, size_t b)
 {
     return a > b ? a - b : b - a;
+}
+
+/* |N_ext - N_zc| <= 1, plus 1 per 1000 extrema unless EMD_F_CLASSIC: the IMF
+ * count condition made length-invariant (a record of 1e6 samples need not be
+ * a perfect IMF at every one of its ~6e5 extrema) */
+static int
+count_ok(size_t E, size_t Z, const emd_opts *o)
+{
+    size_t tol = (o->flags & EMD_F_CLASSIC) ? 1u : 1u + E / 1000u;
+    return absdiff(E, Z) <= tol;
 }
 
 /* Sift r into h.  Returns 1 with an IMF candidate in h, 0 if there is none
@@ -1265,7 +1276,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
             }
             E = sr.nM + sr.nm;
             Z = sr.nzc;
-            cnt_ok = absdiff(E, Z) <= 1;
+            cnt_ok = count_ok(E, Z, o);
             if (o->stop == EMD_STOP_SNUMBER) {
                 if (it > 0 && E == prevE && Z == prevZ && cnt_ok) {
                     if (++s_cnt >= o->s_number)
@@ -1313,7 +1324,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
                 any = 1;
                 E += sr.nM + sr.nm;
                 Z += sr.nzc;
-                if (absdiff(sr.nM + sr.nm, sr.nzc) > 1)
+                if (!count_ok(sr.nM + sr.nm, sr.nzc, o))
                     cnt_ok = 0;
             }
             if (!any) {
@@ -1328,7 +1339,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
             }
             int stop = 0;
             if (o->stop == EMD_STOP_SNUMBER) {
-                if (it > 0 && E == prevE && Z == prevZ && absdiff(E, Z) <= 1)
+                if (it > 0 && E == prevE && Z == prevZ && count_ok(E, Z, o))
                     stop = ++s_cnt >= o->s_number;
                 else
                     s_cnt = 0;

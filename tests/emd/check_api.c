@@ -120,7 +120,8 @@ START_TEST(test_every_preset_ends_on_a_trend)
         emd_opts o = ts_preset(p);
         ts_dec d = ts_decompose(x, n, &o);
         ck_assert_int_eq(d.rc, EMD_OK);
-        ck_assert_msg(count_extrema(d.res, n) < 3, "preset %d: residue has %zu extrema", p,
+        /* < 3 extrema, or a trend whose sifting loses them (at most 4) */
+        ck_assert_msg(count_extrema(d.res, n) <= 4, "preset %d: residue has %zu extrema", p,
                       count_extrema(d.res, n));
         ck_assert_double_le(ts_recon(&d, x), 1e-12);
         if (p == EMD_PRESET_IEMD_ENV || p == EMD_PRESET_EMD) {
@@ -460,7 +461,7 @@ START_TEST(test_bad_options)
     BAD(o.fixed_sifts = 0);
     BAD(o.min_seg_halfwaves = 1);
     BAD(o.merge = 2);
-    BAD(o.flags = 4);
+    BAD(o.flags = 8);
     BAD(o.rilling_t1 = 0);
     BAD(o.rilling_t2 = 0.01);
     BAD(o.rilling_alpha = 1.5);
@@ -589,6 +590,31 @@ START_TEST(test_nonfinite_input)
 }
 END_TEST
 
+START_TEST(test_stop_rules_length_invariant)
+{
+    /* white noise: the sifts of IMF 1 hardly change from n = 1e3 to 1e5
+     * under the default Rilling rule; with EMD_F_CLASSIC (emd.m's exact
+     * conditions) they grow several-fold */
+    size_t ns[2] = {1000, 100000};
+    uint32_t s_def[2], s_cls[2];
+    for (int q = 0; q < 2; q++) {
+        double *x = noise(ns[q], 12345);
+        emd_opts o = ts_preset(EMD_PRESET_EMD);
+        o.max_imfs = 1;
+        ts_dec d = ts_decompose(x, ns[q], &o);
+        s_def[q] = d.info[0].sifts;
+        ts_free(&d);
+        o.flags = EMD_F_CLASSIC;
+        d = ts_decompose(x, ns[q], &o);
+        s_cls[q] = d.info[0].sifts;
+        ts_free(&d);
+        free(x);
+    }
+    ck_assert_msg(s_def[1] <= 3 * s_def[0] + 5, "default: %u -> %u sifts", s_def[0], s_def[1]);
+    ck_assert_msg(s_cls[1] >= 3 * s_cls[0], "classic: %u -> %u sifts", s_cls[0], s_cls[1]);
+}
+END_TEST
+
 START_TEST(test_strict_maxsift)
 {
     double *x = noise(500, 3);
@@ -659,6 +685,7 @@ suite(void)
     tcase_add_test(core, test_constant_and_monotone);
     tcase_add_test(core, test_every_preset_ends_on_a_trend);
     tcase_add_test(core, test_no_negligible_imfs);
+    tcase_add_test(core, test_stop_rules_length_invariant);
     tcase_add_test(core, test_step_api_equals_decompose);
     tcase_add_test(core, test_memcpy_midway_continues_identically);
     tcase_add_test(core, test_deterministic_and_scale_invariant);

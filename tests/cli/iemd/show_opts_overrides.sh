@@ -1,7 +1,7 @@
 #!/bin/sh
 echo "# -m pyemd, every convention overridden"
 iemd -m pyemd --stop rilling:0.1,0.6,0.1 --ends wu-huang --spline natural --plateau drop \
-    --no-refine --max-sifts 50 -n 3 --strict --show-opts
+    --no-refine --max-sifts 50 -n 3 --strict --classic --show-opts
 echo "# --stop sd:0.3 --ends mirror:3"
 iemd --stop sd:0.3 --ends mirror:3 --show-opts | grep -E "^(stop|sd_tol|ends|mirror_n) "
 echo "# --stop snumber:5 --ends endpoints"
