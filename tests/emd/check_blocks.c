@@ -17,6 +17,7 @@
 #define EMD_R_IS_F32 0
 #include "emd_tmpl.h"
 
+#include "../support/trun.h"
 #include "../support/tsupport.h"
 
 /* ---------------------------------------------------------------- extrema */
@@ -528,9 +529,5 @@ suite(void)
 int
 main(void)
 {
-    SRunner *sr = srunner_create(suite());
-    srunner_run_all(sr, CK_NORMAL);
-    int nf = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+    return ts_run_suite(suite());
 }
