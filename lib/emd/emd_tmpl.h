@@ -442,9 +442,15 @@ spline_sub_half(const R *t, const R *z, const R *M, const R *ih, size_t k, R *x,
         size_t e = c.next < L ? c.next : L;
         /* halving is exact in binary floating point */
         const R c0 = (R)0.5 * c.c0, c1 = (R)0.5 * c.c1, c2 = (R)0.5 * c.c2, c3 = (R)0.5 * c.c3;
-        R d = (R)i - c.t0; /* exact: steps of 1 from an exact difference */
-        for (; i < e; i++, d += (R)1)
-            x[i] -= c0 + d * (c1 + d * (c2 + d * c3));
+        const R d0 = (R)i - c.t0; /* exact; d0 + q below is exact too */
+        R *xi = x + i;
+        /* an integer counter lets the compiler vectorise this loop */
+        const int32_t m = (int32_t)(e - i);
+        for (int32_t q = 0; q < m; q++) {
+            R d = d0 + (R)q;
+            xi[q] -= c0 + d * (c1 + d * (c2 + d * c3));
+        }
+        i = e;
         if (i < L)
             cur_set(&c, c.j + 1);
     }
