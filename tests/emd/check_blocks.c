@@ -287,6 +287,19 @@ START_TEST(test_spline_reproduces_cubic)
     ck_assert_double_eq(M[2], 0);
     /* natural: h0 M0 + 2(h0+h1) M1 + h1 M2 = 6 (s1 - s0) */
     ck_assert_double_eq_tol(M[1], 6 * ((z3[2] - z3[1]) / 3 - (z3[1] - z3[0]) / 2) / 10, 1e-14);
+    /* EMD_F_SMALL_NATURAL: three knots take the natural spline even under
+     * not-a-knot (PyEMD's cubic_spline_3pts); more knots are unaffected */
+    double Mn[3], Ms[3];
+    spline_solve(t3, z3, Mn, w, 3, 1, 0);
+    spline_solve(t3, z3, Ms, w, 3, 0, 1);
+    for (int i = 0; i < 3; i++)
+        ck_assert_double_eq(Ms[i], Mn[i]);
+    const double t5[5] = {0, 1.5, 2, 4.5, 6}, z5[5] = {1, -2, 0.5, 3, -1};
+    double Ma[5], Mb[5];
+    spline_solve(t5, z5, Ma, w, 5, 0, 0);
+    spline_solve(t5, z5, Mb, w, 5, 0, 1);
+    for (int i = 0; i < 5; i++)
+        ck_assert_double_eq(Ma[i], Mb[i]);
     spline_solve(t3, z3, M, w, 2, 0, 0);
     ck_assert_double_eq(M[0], 0);
     ck_assert_double_eq(M[1], 0);
