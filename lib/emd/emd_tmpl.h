@@ -723,6 +723,25 @@ typedef struct sums {
     R mm, hh; /* sum of m^2 and of h^2 (before subtraction) */
 } sums;
 
+/* Put c virtual knots (mirrored distance D, value V; nearest to the end
+ * first) before *lo (left end) or from *hi on (right end). */
+static void
+place_side(R *t, R *z, size_t *lo, size_t *hi, const R *D, const R *V, size_t c, int left,
+           size_t L)
+{
+    for (size_t j = 0; j < c; j++) {
+        if (left) {
+            --*lo;
+            t[*lo] = D[j];
+            z[*lo] = V[j];
+        } else {
+            t[*hi] = (R)(L - 1) - D[j];
+            z[*hi] = V[j];
+            ++*hi;
+        }
+    }
+}
+
 /* Build the knots of one envelope: left virtual + real + right virtual, in
  * place in (t, z) around the real extrema at offset pad.  Returns start and
  * count. */
@@ -744,28 +763,8 @@ env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t
             cA = simple_side(e, &s, x, L, 1, DA, VA);
             cB = simple_side(e, &s, x, L, 0, DB, VB);
         }
-        for (size_t j = 0; j < cA; j++) {
-            if (left) {
-                lo_A--;
-                tA[lo_A] = DA[j];
-                zA[lo_A] = VA[j];
-            } else {
-                tA[hi_A] = (R)(L - 1) - DA[j];
-                zA[hi_A] = VA[j];
-                hi_A++;
-            }
-        }
-        for (size_t j = 0; j < cB; j++) {
-            if (left) {
-                lo_B--;
-                tB[lo_B] = DB[j];
-                zB[lo_B] = VB[j];
-            } else {
-                tB[hi_B] = (R)(L - 1) - DB[j];
-                zB[hi_B] = VB[j];
-                hi_B++;
-            }
-        }
+        place_side(tA, zA, &lo_A, &hi_A, DA, VA, cA, left, L);
+        place_side(tB, zB, &lo_B, &hi_B, DB, VB, cB, left, L);
     }
     R mid = (R)0.5 * (R)(L - 1);
     *sA = lo_A;
