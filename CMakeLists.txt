@@ -24,6 +24,12 @@ set(EMD_VERSION_MINOR 1)
 set(EMD_VERSION_PATCH 0)
 set(EMD_VERSION "${EMD_VERSION_MAJOR}.${EMD_VERSION_MINOR}.${EMD_VERSION_PATCH}")
 
+# libvtc version (same rules)
+set(VTC_VERSION_MAJOR 0)
+set(VTC_VERSION_MINOR 1)
+set(VTC_VERSION_PATCH 0)
+set(VTC_VERSION "${VTC_VERSION_MAJOR}.${VTC_VERSION_MINOR}.${VTC_VERSION_PATCH}")
+
 include(cmake/warnings.cmake)
 include(cmake/sanitize.cmake)   # VTC_SANITIZE=address,undefined (CI sanitizer job)
 
@@ -38,6 +44,7 @@ endif()
 add_subdirectory(lib/emd)
 include(cmake/install.cmake)    # headers, libs, emd::emd package, libemd.pc, emd_cdef.h
 if(NOT EMD_ONLY)
+  add_subdirectory(lib/vtc)
   add_subdirectory(apps)
   add_subdirectory(man)
   if(VTC_BUILD_TESTS)

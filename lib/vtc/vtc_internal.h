@@ -1,0 +1,109 @@
+/* libvtc internals shared between the library's files (not installed). */
+#ifndef VTC_VTC_INTERNAL_H
+#define VTC_VTC_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vtc/vtc.h"
+
+#define VTCI_MSG 256
+
+int vtci_params_copy(const vtc_params *in, vtc_params *out);
+
+/* ---- sparse matrices (csc.c) ---- */
+typedef struct vtci_trip {
+    size_t n, cap;
+    int64_t *i, *j;
+    double *v;
+} vtci_trip;
+
+int vtci_trip_add(vtci_trip *t, int64_t i, int64_t j, double v);
+void vtci_trip_free(vtci_trip *t);
+/* Sum duplicates, drop |v| <= drop; CSC with sorted rows.  0 or VTC_ENOMEM. */
+int vtci_csc_from_trip(const vtci_trip *t, int64_t nrows, int64_t ncols, double drop,
+                       vtc_csc *out);
+void vtci_csc_free(vtc_csc *a);
+/* y += alpha A x */
+void vtci_csc_gaxpy(const vtc_csc *a, double alpha, const double *x, double *y);
+
+/* Banded SPD matrix (half bandwidth b), Cholesky in place: row-major
+ * lower band, L[i*(b+1) + (b - (i-j))] for i-b <= j <= i. */
+typedef struct vtci_band {
+    size_t n, b;
+    double *l;
+} vtci_band;
+int vtci_band_factor(vtci_band *a); /* 0 or VTC_ESOLVER */
+void vtci_band_solve(const vtci_band *a, double *x);
+
+/* ---- irregularities (irreg.c) ---- */
+typedef struct vtci_irreg {
+    int32_t kind; /* 0 harmonic, 1 cosine, 2 profile */
+    double wavelength, depth, from, to, phase;
+    size_t n;        /* profile */
+    double *x, *z, *z2;
+} vtci_irreg;
+int vtci_profile_spline(vtci_irreg *r); /* second derivatives; VTC_ENOMEM */
+double vtci_irreg_eval(const vtci_irreg *r, double x, size_t *hint);
+
+/* ---- Zhai's method (sim.c) ---- */
+/* Largest Omega = omega dt for which Zhai's method (psi, phi) is stable on
+ * x'' + 2 zeta omega x' + omega^2 x = 0. */
+double vtci_zhai_omega_crit(double zeta, double psi, double phi);
+/* Spectral radius of the amplification matrix. */
+double vtci_zhai_radius(double Omega, double zeta, double psi, double phi);
+
+/* ---- the model ---- */
+enum { VTCI_NV = 10 }; /* zc, bc, zt1, bt1, zt2, bt2, zw1..zw4 */
+
+struct vtc_model {
+    vtc_params p;
+    int32_t rail;         /* VTC_RAIL_* */
+    int32_t nm;           /* modal: modes */
+    int32_t e;            /* element: elements per bay */
+    size_t nb;            /* element: bays; modal: supports */
+    size_t ns;            /* supports (sleepers) */
+    size_t nj;            /* element: nodes - 1 (J) */
+    size_t nr;            /* rail unknowns */
+    size_t n;             /* all unknowns */
+    size_t is, ib, iv;    /* first sleeper, ballast, vehicle index */
+    double L;             /* rail / section length */
+    double h;             /* element length */
+    double origin0;       /* track position of the rail start at t = 0 */
+    double margin;        /* effective margin (element: shift rule) */
+    double G, P0, delta0, kH, Mb, Kb, Kf;
+    double Mb_f, Kb_f, Kf_f, h0;
+    double woff[4];       /* wheel positions relative to wheelset 1 */
+    double *M;            /* diagonal mass (all DOFs; rail block of the element rail unused) */
+    vtci_band mband;      /* element rail: consistent mass, factored */
+    vtc_csc K, C, Mcsc;
+    double *fg;           /* gravity */
+    double *sin_kpl;      /* modal: k pi / L */
+    double omega_max, zeta_max, dt_limit, dt;
+    vtci_irreg *irr;
+    size_t nirr, capirr;
+    vtc_irreg_fn fn;
+    void *fn_user;
+    int32_t nsims;
+    char **dof_names;
+    char msg[VTCI_MSG];
+};
+
+void vtci_model_msg(const vtc_model *m, const char *fmt, ...)
+#if defined(__GNUC__) || defined(__clang__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* z0 at x (sum of all irregularities); VTC_ECALLBACK from the callback. */
+int vtci_model_irreg(const vtc_model *m, double x, size_t *hints, double *z);
+/* Rail displacement at track position x (relative to origin) and the
+ * generalised force vector of a unit point load: calls back
+ * (index, weight) pairs; returns count (<= 4 for elements, nm for modal). */
+size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, double *work);
+/* Static equilibrium state at t = 0 (section at origin0). */
+int vtci_model_static(const vtc_model *m, double *x);
+double vtci_model_dt(const vtc_model *m);
+/* M^-1 r in place. */
+void vtci_model_minv(const vtc_model *m, double *r);
+
+#endif
