@@ -36,3 +36,22 @@ add_custom_target(bench
   USES_TERMINAL
   VERBATIM
   COMMENT "libemd benchmark vs PyEMD -> docs/benchmarks.md")
+
+# libvtc: the seed's case at 350 km/h over 200 m and 2 km -> docs/benchmarks.md
+# (section "libvtc", written by bench/run_vtc.sh; target bench_vtc)
+add_executable(bench_vtc bench_vtc.c)
+target_compile_options(bench_vtc PRIVATE ${VTC_WARNINGS})
+target_link_libraries(bench_vtc PRIVATE vtc_static)
+set(BENCH_VTC_RUNS 5 CACHE STRING "Interleaved runs of bench/run_vtc.sh")
+add_custom_target(bench_vtc_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_vtc.sh
+          --bench $<TARGET_FILE:bench_vtc>
+          --out ${PROJECT_SOURCE_DIR}/docs/benchmarks.md
+          --runs ${BENCH_VTC_RUNS}
+          --flags "${_bench_flags}"
+  DEPENDS bench_vtc
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "libvtc benchmark -> docs/benchmarks.md (section libvtc)")
+add_dependencies(bench bench_vtc_run)

@@ -106,5 +106,9 @@ echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg)" >> "$info"
 
 mkdir -p "$(dirname "$out")"
 python3 "$here/summarise.py" --results "$res" --info "$info" > "$out.tmp"
+# keep the libvtc section (bench/run_vtc.sh writes it after this marker)
+if [ -f "$out" ] && grep -q '^<!-- libvtc -->' "$out"; then
+    sed -n '/^<!-- libvtc -->/,$p' "$out" >> "$out.tmp"
+fi
 mv "$out.tmp" "$out"
 echo "run.sh: wrote $out (raw results: $res)" >&2

@@ -64,6 +64,18 @@ double vtci_zhai_omega_crit(double zeta, double psi, double phi)
     return lo;
 }
 
+void vtci_zhai_predict(double *x, double *v, const double *a, const double *ao, size_t n, double dt,
+                       double psi, double phi)
+{
+    /* X+ = X + V dt + (1/2 + psi) A dt^2 - psi A- dt^2
+     * V+ = V + (1 + phi) A dt - phi A- dt */
+    double dt2 = dt * dt, cx = 0.5 + psi, cv = 1.0 + phi;
+    for (size_t i = 0; i < n; i++) {
+        x[i] += v[i] * dt + (cx * a[i] - psi * ao[i]) * dt2;
+        v[i] += (cv * a[i] - phi * ao[i]) * dt;
+    }
+}
+
 /* ---- the sim ---- */
 struct vtc_sim {
     vtc_model *m;
@@ -273,14 +285,10 @@ static int step(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     size_t n = m->n;
-    double dt = s->dt, dt2 = dt * dt;
+    double dt = s->dt;
     double ps = s->step == 0 ? 0.0 : s->psi, ph = s->step == 0 ? 0.0 : s->phi;
     double *x = s->x, *v = s->v, *a = s->a, *ao = s->ao;
-    double cx = 0.5 + ps, cv = 1.0 + ph;
-    for (size_t i = 0; i < n; i++) {
-        x[i] += v[i] * dt + (cx * a[i] - ps * ao[i]) * dt2;
-        v[i] += (cv * a[i] - ph * ao[i]) * dt;
-    }
+    vtci_zhai_predict(x, v, a, ao, n, dt, ps, ph);
     s->step++;
     s->t = (double)s->step * dt;
     /* new acceleration into the old buffer */

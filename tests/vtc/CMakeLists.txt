@@ -1,0 +1,17 @@
+# libvtc suites (Check).  check_vtc: fast unit tests (also under valgrind);
+# seed_vtc: the physics evidence (seed paper, prototype, convergence), long
+# runs labelled "physics", not run under valgrind (scripts/valgrind-tests
+# takes only "unit" tests and programs named check_*).
+function(vtc_check name label)
+  add_executable(${name} ${name}.c)
+  target_compile_options(${name} PRIVATE ${VTC_WARNINGS} -Wno-missing-prototypes)
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L
+    VTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/vtc)
+  target_link_libraries(${name} PRIVATE vtc_static PkgConfig::CHECK m)
+  add_test(NAME vtc_${name} COMMAND ${name})
+  set_tests_properties(vtc_${name} PROPERTIES LABELS "${label};vtc" TIMEOUT 1800)
+endfunction()
+
+vtc_check(check_vtc unit)
+vtc_check(seed_vtc physics)
