@@ -349,8 +349,55 @@ void vtci_model_minv(const vtc_model *m, double *r)
         vtci_band_solve(&m->mband, r);
         i0 = m->nr;
     }
+    const double *mi = m->minv;
     for (size_t i = i0; i < m->n; i++)
-        r[i] /= m->M[i];
+        r[i] *= mi[i];
+}
+
+void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double *r)
+{
+    const size_t *ptr = m->kc_ptr;
+    const int32_t *col = m->kc_col;
+    const double *kk = m->kc_k, *cc = m->kc_c;
+    for (size_t i = 0; i < m->n; i++) {
+        double s = 0.0;
+        for (size_t q = ptr[i]; q < ptr[i + 1]; q++)
+            s += kk[q] * x[col[q]] + cc[q] * v[col[q]];
+        r[i] -= s;
+    }
+}
+
+/* CSR of K and C on the union of their patterns (both are symmetric, so
+ * the columns of the CSC are the rows). */
+static int build_kc(vtc_model *m)
+{
+    size_t n = m->n;
+    const vtc_csc *K = &m->K, *C = &m->C;
+    m->kc_ptr = malloc((n + 1) * sizeof *m->kc_ptr);
+    size_t cap = (size_t)(K->nnz + C->nnz) + 1;
+    m->kc_col = malloc(cap * sizeof *m->kc_col);
+    m->kc_k = malloc(cap * sizeof *m->kc_k);
+    m->kc_c = malloc(cap * sizeof *m->kc_c);
+    m->minv = malloc(n * sizeof *m->minv);
+    if (!m->kc_ptr || !m->kc_col || !m->kc_k || !m->kc_c || !m->minv)
+        return VTC_ENOMEM;
+    size_t w = 0;
+    for (size_t i = 0; i < n; i++) {
+        m->kc_ptr[i] = w;
+        int64_t a = K->colptr[i], ae = K->colptr[i + 1], b = C->colptr[i], be = C->colptr[i + 1];
+        while (a < ae || b < be) {
+            int64_t ra = a < ae ? K->rowind[a] : INT64_MAX, rb = b < be ? C->rowind[b] : INT64_MAX;
+            int64_t r = ra < rb ? ra : rb;
+            m->kc_col[w] = (int32_t)r;
+            m->kc_k[w] = (ra == r) ? K->val[a++] : 0.0;
+            m->kc_c[w] = (rb == r) ? C->val[b++] : 0.0;
+            w++;
+        }
+    }
+    m->kc_ptr[n] = w;
+    for (size_t i = 0; i < n; i++)
+        m->minv[i] = m->M[i] != 0.0 ? 1.0 / m->M[i] : 0.0;
+    return VTC_OK;
 }
 
 /* ---- names ---- */
@@ -586,6 +633,8 @@ int vtc_model_create(vtc_model **out, const vtc_params *pin)
 
     rc = assemble(m);
     if (!rc)
+        rc = build_kc(m);
+    if (!rc)
         rc = make_names(m);
     if (!rc)
         rc = stability(m);
@@ -606,6 +655,11 @@ void vtc_model_free(vtc_model *m)
     vtci_csc_free(&m->C);
     vtci_csc_free(&m->Mcsc);
     free(m->M);
+    free(m->minv);
+    free(m->kc_ptr);
+    free(m->kc_col);
+    free(m->kc_k);
+    free(m->kc_c);
     free(m->mband.l);
     free(m->fg);
     for (size_t i = 0; i < m->nirr; i++) {

@@ -144,8 +144,7 @@ static int accel(vtc_sim *s, double t, const double *x, const double *v, double 
         s->zr[j] = zr;
         s->z0[j] = z0;
     }
-    vtci_csc_gaxpy(&m->K, -1.0, x, a);
-    vtci_csc_gaxpy(&m->C, -1.0, v, a);
+    vtci_model_kc(m, x, v, a);
     vtci_model_minv(m, a);
     return VTC_OK;
 }
@@ -255,9 +254,15 @@ static int check_state(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     size_t n = m->n;
+    /* the whole state every 32 steps (a non-finite value anywhere reaches
+     * the wheels through the coupling within a few steps); the vehicle,
+     * the rail under the wheels and the contact forces every step */
     double sum = 0.0;
-    for (size_t i = 0; i < n; i++)
+    size_t i0 = (s->step % 32 == 0) ? 0 : m->iv;
+    for (size_t i = i0; i < n; i++)
         sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
+    for (int j = 0; j < 4; j++)
+        sum += s->zr[j] + s->P[j];
     double xw1 = wheel_x(s, 0, s->t);
     if (!isfinite(sum)) {
         sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t, xw1);

@@ -81,6 +81,10 @@ struct vtc_model {
     vtci_band mband;      /* element rail: consistent mass, factored */
     vtc_csc K, C, Mcsc;
     double *fg;           /* gravity */
+    double *minv;         /* 1 / diagonal mass (0 for the banded rail block) */
+    size_t *kc_ptr;       /* CSR of K and C on their union pattern: row i is */
+    int32_t *kc_col;      /* kc_ptr[i] .. kc_ptr[i+1]-1 */
+    double *kc_k, *kc_c;
     double *sin_kpl;      /* modal: k pi / L */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irreg *irr;
@@ -106,6 +110,8 @@ size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, d
 /* Static equilibrium state at t = 0 (section at origin0). */
 int vtci_model_static(const vtc_model *m, double *x);
 double vtci_model_dt(const vtc_model *m);
+/* r -= K x + C v (one pass over the CSR union). */
+void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double *r);
 /* M^-1 r in place. */
 void vtci_model_minv(const vtc_model *m, double *r);
 
