@@ -1,0 +1,3 @@
+#!/bin/sh
+vtsim --version
+vtsim -V
