@@ -42,7 +42,7 @@ rows = {}
 for line in open(res):
     f = line.strip().split(',')
     tag, length, rail, dt, steps, sim, c, w, rtf, nsps, rss = f
-    key = ('modal 180 m' if tag == 'modal' else rail + ' section', float(length))
+    key = ('modal, fixed rail (auto length)' if tag == 'modal' else rail + ' section', float(length))
     rows.setdefault(key, []).append(dict(dt=float(dt), sim=float(sim), cpu=float(c), wall=float(w), rtf=float(rtf), ns=float(nsps), rss=int(rss)))
 def med(k, f): return st.median(r[f] for r in rows[k])
 print('<!-- libvtc -->')

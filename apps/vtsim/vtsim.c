@@ -597,7 +597,8 @@ static void apply_parameters(void)
 static void check_parameters(void)
 {
     size_t bad = 0;
-    int rc = vtc_params_check(&G.p, &bad);
+    char why[256];
+    int rc = vtc_params_explain(&G.p, &bad, why, sizeof why);
     vtc_param_desc d;
     double v;
     char val[32], range[160];
@@ -611,8 +612,7 @@ static void check_parameters(void)
     fmt_range(&d, range, sizeof range);
     if (!in_range(&d, v))
         die_usage("%s = %s: out of range %s", d.key, val, range);
-    die_usage("%s = %s: %s with the other parameters (see libvtc(3))", d.key, val,
-              "inconsistent");
+    die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
 }
 
 /* ---------------------------------------------------------------------- */

@@ -367,6 +367,64 @@ void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double 
     }
 }
 
+/* The element rail's interior nodes 2..J-2 (w_j at 2j-1, theta_j at 2j),
+ * the pads, sleepers and ballast blocks evaluated from their equations
+ * (model.md 3) instead of the matrix; check_vtc compares both. */
+void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double *r)
+{
+    if (!m->structured) {
+        memcpy(r, m->fg, m->n * sizeof *r);
+        vtci_model_kc(m, x, v, r);
+        return;
+    }
+    const vtc_params *p = &m->p;
+    double h = m->h, c = p->rail_EI_N_m2 / (h * h * h);
+    double k24 = 24.0 * c, k12 = 12.0 * c, k6h = 6.0 * h * c, k8h2 = 8.0 * h * h * c,
+           k2h2 = 2.0 * h * h * c;
+    size_t J = m->nj;
+    for (size_t j = 2; j + 2 <= J; j++) {
+        const double *w = x + 2 * j - 1; /* w[0] = w_j, w[1] = theta_j, w[-2] = w_{j-1} ... */
+        r[2 * j - 1] = -(k24 * w[0] - k12 * (w[-2] + w[2]) + k6h * (w[3] - w[-1]));
+        r[2 * j] = -(k6h * (w[-2] - w[2]) + k8h2 * w[1] + k2h2 * (w[-1] + w[3]));
+    }
+    double Kp = p->pad_stiffness_N_m, Cp = p->pad_damping_N_s_m;
+    double Kb = m->Kb, Cb = p->ballast_damping_N_s_m, Kf = m->Kf, Cf = p->subgrade_damping_N_s_m;
+    double Kw = p->ballast_shear_stiffness_N_m, Cw = p->ballast_shear_damping_N_s_m;
+    size_t ns = m->ns, e = (size_t)m->e;
+    const double *zs = x + m->is, *vs = v + m->is, *zb = x + m->ib, *vb = v + m->ib;
+    double *rs = r + m->is, *rb = r + m->ib;
+    double endz = p->ballast_end == VTC_BALLAST_END_FIXED ? 2.0 : 1.0;
+    for (size_t i = 0; i < ns; i++) {
+        size_t wi = 2 * (i + 1) * e - 1;
+        double fp = Kp * (x[wi] - zs[i]) + Cp * (v[wi] - vs[i]);
+        double fb = Kb * (zs[i] - zb[i]) + Cb * (vs[i] - vb[i]);
+        r[wi] -= fp;
+        rs[i] = fp - fb;
+        double zn, vn, dg;
+        if (i > 0 && i + 1 < ns) {
+            zn = zb[i - 1] + zb[i + 1];
+            vn = vb[i - 1] + vb[i + 1];
+            dg = 2.0;
+        } else {
+            zn = (i > 0 ? zb[i - 1] : 0.0) + (i + 1 < ns ? zb[i + 1] : 0.0);
+            vn = (i > 0 ? vb[i - 1] : 0.0) + (i + 1 < ns ? vb[i + 1] : 0.0);
+            dg = ns == 1 ? 2.0 * (endz - 1.0) : endz; /* one block: both neighbours missing */
+        }
+        rb[i] = fb - Kf * zb[i] - Cf * vb[i] - Kw * (dg * zb[i] - zn) - Cw * (dg * vb[i] - vn);
+    }
+    /* the rest through the CSR, starting from gravity */
+    const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
+    const int32_t *col = m->kc_col;
+    const double *kk = m->kc_k, *cc = m->kc_c, *fg = m->fg;
+    for (size_t t = 0; t < m->ngen; t++) {
+        size_t i = rows[t];
+        double sum = 0.0;
+        for (size_t q = ptr[i]; q < ptr[i + 1]; q++)
+            sum += kk[q] * x[col[q]] + cc[q] * v[col[q]];
+        r[i] = fg[i] - sum;
+    }
+}
+
 /* CSR of K and C on the union of their patterns (both are symmetric, so
  * the columns of the CSC are the rows). */
 static int build_kc(vtc_model *m)
@@ -397,6 +455,26 @@ static int build_kc(vtc_model *m)
     m->kc_ptr[n] = w;
     for (size_t i = 0; i < n; i++)
         m->minv[i] = m->M[i] != 0.0 ? 1.0 / m->M[i] : 0.0;
+    /* rows left to the CSR: the rail's end nodes 0, 1, J-1, J (element
+     * rail) and the vehicle; all rows for the modal rail */
+    m->gen_rows = malloc(n * sizeof *m->gen_rows);
+    if (!m->gen_rows)
+        return VTC_ENOMEM;
+    m->structured = m->rail == VTC_RAIL_ELEMENT && m->nj >= 4;
+    m->ngen = 0;
+    for (size_t i = 0; i < n; i++) {
+        int take = 1;
+        if (m->structured && i < m->iv) {
+            if (i < m->nr) {
+                size_t node = i == 0 ? 0 : (i == 2 * m->nj - 1 ? m->nj : (i + 1) / 2);
+                take = node < 2 || node + 2 > m->nj;
+            } else {
+                take = 0;
+            }
+        }
+        if (take)
+            m->gen_rows[m->ngen++] = i;
+    }
     return VTC_OK;
 }
 
@@ -660,6 +738,7 @@ void vtc_model_free(vtc_model *m)
     free(m->kc_col);
     free(m->kc_k);
     free(m->kc_c);
+    free(m->gen_rows);
     free(m->mband.l);
     free(m->fg);
     for (size_t i = 0; i < m->nirr; i++) {

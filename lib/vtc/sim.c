@@ -124,8 +124,7 @@ static double wheel_x(const vtc_sim *s, int j, double t)
 static int accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
 {
     const vtc_model *m = s->m;
-    size_t n = m->n;
-    memcpy(a, m->fg, n * sizeof *a);
+    vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
     for (int j = 0; j < 4; j++) {
         double xw = wheel_x(s, j, t);
         size_t c = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);
@@ -144,7 +143,6 @@ static int accel(vtc_sim *s, double t, const double *x, const double *v, double 
         s->zr[j] = zr;
         s->z0[j] = z0;
     }
-    vtci_model_kc(m, x, v, a);
     vtci_model_minv(m, a);
     return VTC_OK;
 }

@@ -85,6 +85,9 @@ struct vtc_model {
     size_t *kc_ptr;       /* CSR of K and C on their union pattern: row i is */
     int32_t *kc_col;      /* kc_ptr[i] .. kc_ptr[i+1]-1 */
     double *kc_k, *kc_c;
+    size_t *gen_rows;     /* rows evaluated through the CSR (all of them for */
+    size_t ngen;          /* the modal rail; the rail's end nodes and the vehicle otherwise) */
+    int structured;       /* element rail: interior rail rows, sleepers, ballast by stencil */
     double *sin_kpl;      /* modal: k pi / L */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irreg *irr;
@@ -110,8 +113,11 @@ size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, d
 /* Static equilibrium state at t = 0 (section at origin0). */
 int vtci_model_static(const vtc_model *m, double *x);
 double vtci_model_dt(const vtc_model *m);
-/* r -= K x + C v (one pass over the CSR union). */
+/* r -= K x + C v: every row through the CSR union (reference) ... */
 void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double *r);
+/* ... and r = F_gravity - K x - C v with the uniform track by stencils
+ * (used by the sim; r is overwritten) */
+void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double *r);
 /* M^-1 r in place. */
 void vtci_model_minv(const vtc_model *m, double *r);
 

@@ -272,6 +272,49 @@ START_TEST(matrices_export)
 }
 END_TEST
 
+/* The stencil evaluation of the uniform track equals the matrix product */
+START_TEST(stencil_equals_matrix)
+{
+    for (int variant = 0; variant < 5; variant++) {
+        vtc_params p = defaults();
+        p.rail_elements_per_bay = variant == 1 ? 3 : 2;
+        p.rail_lumped_mass = variant == 2 ? 0 : 1;
+        p.ballast_end = variant == 3 ? VTC_BALLAST_END_FREE : VTC_BALLAST_END_FIXED;
+        if (variant == 4)
+            p.ballast_shear_stiffness_N_m = 0.0;
+        vtc_model *m;
+        ck_assert_int_eq(vtc_model_create(&m, &p), VTC_OK);
+        ck_assert(m->structured);
+        size_t n = vtc_model_ndof(m);
+        double *x = malloc(n * sizeof *x), *v = malloc(n * sizeof *v);
+        double *r1 = calloc(n, sizeof *r1), *r2 = calloc(n, sizeof *r2);
+        uint64_t st = 12345u + (uint64_t)variant;
+        for (size_t i = 0; i < n; i++) {
+            st = st * 6364136223846793005ull + 1442695040888963407ull;
+            x[i] = 1e-3 * ((double)(st >> 11) / 9007199254740992.0 - 0.5);
+            st = st * 6364136223846793005ull + 1442695040888963407ull;
+            v[i] = 1e-2 * ((double)(st >> 11) / 9007199254740992.0 - 0.5);
+        }
+        memcpy(r1, m->fg, n * sizeof *r1);
+        vtci_model_kc(m, x, v, r1);
+        for (size_t i = 0; i < n; i++)
+            r2[i] = 1e30; /* overwritten */
+        vtci_model_kc_fast(m, x, v, r2);
+        double big = 0.0, diff = 0.0;
+        for (size_t i = 0; i < n; i++) {
+            big = fmax(big, fabs(r1[i]));
+            diff = fmax(diff, fabs(r1[i] - r2[i]));
+        }
+        ck_assert_msg(diff <= 1e-12 * big, "variant %d: max difference %g of %g", variant, diff, big);
+        free(x);
+        free(v);
+        free(r1);
+        free(r2);
+        vtc_model_free(m);
+    }
+}
+END_TEST
+
 /* ---- static equilibrium ---- */
 static void static_state(const vtc_params *p, double row[64], double *xs)
 {
@@ -348,6 +391,7 @@ START_TEST(static_vs_prototype)
     p.rail_model = VTC_RAIL_MODAL;
     p.rail_length_m = 180.0;
     p.rail_modes = 300;
+    p.rail_margin_m = 15.0; /* rear wheelset 15 m from the rail start */
     double row[64], *xs = malloc(4000 * sizeof *xs);
     static_state(&p, row, xs);
     FILE *f = fopen(VTC_DATA_DIR "/golden/vtc/prototype_static.csv", "r");
@@ -538,6 +582,7 @@ static Suite *suite(void)
     tcase_add_test(t, zhai_second_order);
     tcase_add_test(t, zhai_stability_limit);
     tcase_add_test(t, matrices_export);
+    tcase_add_test(t, stencil_equals_matrix);
     tcase_add_test(t, static_equilibrium);
     tcase_add_test(t, static_winkler_beam);
     tcase_add_test(t, static_vs_prototype);
