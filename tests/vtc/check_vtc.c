@@ -570,6 +570,44 @@ START_TEST(travelling_section)
 }
 END_TEST
 
+/* Loss of contact: a short deep dip at 350 km/h lifts the wheel off; the
+ * force is exactly 0 while the compression z_w - z_r - z0 is not positive,
+ * (delta/G)^(3/2) otherwise, and the run carries on (no tension). */
+START_TEST(contact_loss)
+{
+    vtc_params p = defaults();
+    p.speed_m_s = 350.0 / 3.6;
+    vtc_model *m;
+    vtc_sim *s;
+    ck_assert_int_eq(vtc_model_create(&m, &p), VTC_OK);
+    ck_assert_int_eq(vtc_model_add_cosine(m, 0.6, 0.003, 5.0), VTC_OK);
+    ck_assert_int_eq(vtc_sim_create(&s, m), VTC_OK);
+    vtc_derived d;
+    d.size = sizeof d;
+    vtc_model_derived(m, &d);
+    double dt = vtc_sim_dt(s), row[64];
+    int ip = vs_probe(s, "F_wr1_N"), iz = vs_probe(s, "z_w1_m"), ir = vs_probe(s, "z_r1_m"),
+        i0 = vs_probe(s, "z0_w1_m");
+    int lost = 0, back = 0;
+    for (long k = 1; k <= lround(0.12 / dt); k++) {
+        ck_assert_int_eq(vtc_sim_advance(s, (double)k * dt), VTC_OK);
+        vtc_sim_probes(s, row, 64);
+        double delta = row[iz] - row[ir] - row[i0], P = row[ip];
+        if (delta <= 0.0) {
+            ck_assert(P == 0.0);
+            lost++;
+        } else {
+            REL(P, pow(delta / d.hertz_G_m_N23, 1.5), 1e-12);
+            if (lost)
+                back++;
+        }
+    }
+    ck_assert_msg(lost > 5 && back > 100, "lost %d steps, back %d", lost, back);
+    vtc_sim_free(s);
+    vtc_model_free(m);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("vtc");
@@ -589,6 +627,7 @@ static Suite *suite(void)
     tcase_add_test(t, irregularities);
     tcase_add_test(t, sim_errors);
     tcase_add_test(t, travelling_section);
+    tcase_add_test(t, contact_loss);
     suite_add_tcase(s, t);
     return s;
 }
