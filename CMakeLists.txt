@@ -45,6 +45,7 @@ add_subdirectory(lib/emd)
 include(cmake/install.cmake)    # headers, libs, emd::emd package, libemd.pc, emd_cdef.h
 if(NOT EMD_ONLY)
   add_subdirectory(lib/vtc)
+  include(cmake/install_vtc.cmake)  # headers, libs, vtc::vtc package, libvtc.pc, vtc_cdef.h
   add_subdirectory(apps)
   add_subdirectory(man)
   if(VTC_BUILD_TESTS)
