@@ -57,3 +57,14 @@ else()
   add_test(NAME headers/cxx11_missing_compiler
            COMMAND sh -c "echo 'no C++ compiler found: install g++' >&2; exit 1")
 endif()
+
+if(CMAKE_CXX_COMPILER)
+  # The same for libvtc.so.
+  set(_exe_vtc "${CMAKE_CURRENT_BINARY_DIR}/cxx11_link_vtc")
+  add_test(NAME headers/cxx11_link_vtc
+           COMMAND sh -c "\"$0\" \"$@\" && \"${_exe_vtc}\""
+                   ${CMAKE_CXX_COMPILER} -std=c++11 -pedantic-errors -Wall -Wextra -Werror
+                   ${VTC_SANITIZE_FLAGS} ${_inc}
+                   "${CMAKE_CURRENT_SOURCE_DIR}/cxx11_link_vtc.cpp" $<TARGET_FILE:vtc>
+                   "-Wl,-rpath,$<TARGET_FILE_DIR:vtc>" -o "${_exe_vtc}")
+endif()
