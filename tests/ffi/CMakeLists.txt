@@ -24,3 +24,23 @@ else()
   add_test(NAME ffi/ctypes COMMAND sh -c "echo 'python3 not found: ffi/ctypes skipped'; exit 77")
   set_tests_properties(ffi/ctypes PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# libvtc: ffi/vtc/ctypes (test_ctypes_vtc.py) and ffi/vtc/cffi (test_cffi_vtc.py,
+# share/vtc/vtc_cdef.h into ffi.cdef() as is).
+math(EXPR _vtc_version_number
+     "${VTC_VERSION_MAJOR} * 10000 + ${VTC_VERSION_MINOR} * 100 + ${VTC_VERSION_PATCH}")
+if(VTC_PYTHON)
+  add_test(NAME ffi/vtc/ctypes
+           COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_ctypes_vtc.py"
+                   --lib $<TARGET_FILE:vtc> --cdef "${VTC_CDEF_HEADER}"
+                   --version ${_vtc_version_number})
+  add_test(NAME ffi/vtc/cffi
+           COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_cffi_vtc.py"
+                   --lib $<TARGET_FILE:vtc> --cdef "${VTC_CDEF_HEADER}")
+  set_tests_properties(ffi/vtc/cffi PROPERTIES SKIP_RETURN_CODE 77)
+  vtc_sanitizer_host_env(ffi/vtc/ctypes ffi/vtc/cffi)
+else()
+  add_test(NAME ffi/vtc/ctypes
+           COMMAND sh -c "echo 'python3 not found: ffi/vtc/ctypes skipped'; exit 77")
+  set_tests_properties(ffi/vtc/ctypes PROPERTIES SKIP_RETURN_CODE 77)
+endif()
