@@ -5,6 +5,7 @@ set(VTC_MAN_PAGES
   man1/iemd.1
   man1/vtsim.1
   man3/libemd.3
+  man3/libvtc.3
   man5/vtc-csv.5)
 set(VTC_MAN_PAGES ${VTC_MAN_PAGES} PARENT_SCOPE)
 
@@ -18,6 +19,21 @@ set(LIBEMD_MAN_LINKS
   emd_strerror emd_version_number emd_version_string)
 set(LIBEMD_MAN_LINKS ${LIBEMD_MAN_LINKS} PARENT_SCOPE)
 
+# libvtc.3 likewise: one ".so man3/libvtc.3" page per function of libvtc.map.
+set(LIBVTC_MAN_LINKS
+  vtc_version_string vtc_version_number vtc_strerror
+  vtc_params_init vtc_params_set vtc_params_get vtc_params_check vtc_params_explain
+  vtc_param_count vtc_param_describe vtc_param_index
+  vtc_hertz_constant vtc_ballast_pyramid
+  vtc_model_create vtc_model_free vtc_model_errmsg vtc_model_params vtc_model_derived
+  vtc_model_ndof vtc_model_dof_name vtc_model_matrix vtc_model_force vtc_model_set_dt
+  vtc_model_add_harmonic vtc_model_add_cosine vtc_model_add_profile
+  vtc_model_set_irreg_fn vtc_model_irreg
+  vtc_sim_create vtc_sim_free vtc_sim_errmsg vtc_sim_advance vtc_sim_time vtc_sim_dt
+  vtc_sim_probe_count vtc_sim_probe_name vtc_sim_probes vtc_sim_state
+  vtc_sim_track_origin)
+set(LIBVTC_MAN_LINKS ${LIBVTC_MAN_LINKS} PARENT_SCOPE)
+
 foreach(page ${VTC_MAN_PAGES})
   get_filename_component(dir ${page} DIRECTORY)
   install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/${dir} COMPONENT doc)
@@ -27,5 +43,9 @@ set(_so_dir ${CMAKE_CURRENT_BINARY_DIR}/man3)
 file(MAKE_DIRECTORY ${_so_dir})
 foreach(fn ${LIBEMD_MAN_LINKS})
   file(CONFIGURE OUTPUT ${_so_dir}/${fn}.3 CONTENT ".so man3/libemd.3\n")
+  install(FILES ${_so_dir}/${fn}.3 DESTINATION ${CMAKE_INSTALL_MANDIR}/man3 COMPONENT doc)
+endforeach()
+foreach(fn ${LIBVTC_MAN_LINKS})
+  file(CONFIGURE OUTPUT ${_so_dir}/${fn}.3 CONTENT ".so man3/libvtc.3\n")
   install(FILES ${_so_dir}/${fn}.3 DESTINATION ${CMAKE_INSTALL_MANDIR}/man3 COMPONENT doc)
 endforeach()
