@@ -81,5 +81,36 @@ else()
   set_tests_properties(man/libemd3/python_example PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
+# ---- libvtc(3) ----
+# It documents every exported function, status, field and constant.
+add_test(NAME man/libvtc3/coverage
+         COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/coverage_vtc.sh
+                 ${PROJECT_SOURCE_DIR}/lib/vtc/libvtc.map ${PROJECT_SOURCE_DIR}/include/vtc/vtc.h
+                 ${_man}/man3/libvtc.3 ${PROJECT_BINARY_DIR}/man/man3)
+
+# Its parameter table is what the library prints (man/gen/vtc_param_table.c,
+# from params.def through vtc_param_describe()); param_table_vtc.sh --update
+# regenerates it.
+add_executable(vtc_param_table ${_man}/gen/vtc_param_table.c)
+target_compile_options(vtc_param_table PRIVATE ${VTC_WARNINGS})
+target_link_libraries(vtc_param_table PRIVATE vtc)
+add_test(NAME man/libvtc3/param_table
+         COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/param_table_vtc.sh
+                 $<TARGET_FILE:vtc_param_table> ${_man}/man3/libvtc.3)
+
+# Its C example, extracted at build time, built like the project's own code
+# and run: the CSV header and 16 rows (t = 0, 0.1, ..., 1.5 s).
+set(_ex_vtc ${CMAKE_CURRENT_BINARY_DIR}/libvtc3_example.c)
+add_custom_command(OUTPUT ${_ex_vtc}
+  COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/extract.sh c ${_man}/man3/libvtc.3 ${_ex_vtc}
+  DEPENDS ${_man}/man3/libvtc.3 ${CMAKE_CURRENT_SOURCE_DIR}/extract.sh
+  COMMENT "Extracting the C example of libvtc(3)")
+add_executable(man_libvtc3_example ${_ex_vtc})
+target_compile_options(man_libvtc3_example PRIVATE ${VTC_WARNINGS})
+target_link_libraries(man_libvtc3_example PRIVATE vtc)
+add_test(NAME man/libvtc3/c_example
+         COMMAND ${VTC_SH} -c "out=$(\"$0\") && printf '%s\\n' \"$out\" && printf '%s\\n' \"$out\" | head -n 1 | grep -qx 't_s,x_m,a_w1_m_s2,F_wr1_N' && test \"$(printf '%s\\n' \"$out\" | wc -l)\" -eq 17"
+                 $<TARGET_FILE:man_libvtc3_example>)
+
 get_property(_man_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_man_tests} PROPERTIES LABELS man)
