@@ -1,0 +1,28 @@
+# Downstream project used by tests/install/run_vtc.sh: finds the installed
+# libvtc package.
+cmake_minimum_required(VERSION 3.25)
+project(vtc_consumer LANGUAGES C)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+
+find_package(vtc 0.1 REQUIRED CONFIG COMPONENTS shared static)
+message(STATUS "vtc ${vtc_VERSION}: include ${vtc_INCLUDE_DIR}, cdef ${vtc_CDEF_HEADER}")
+if(NOT EXISTS "${vtc_CDEF_HEADER}")
+  message(FATAL_ERROR "vtc_CDEF_HEADER ${vtc_CDEF_HEADER} does not exist")
+endif()
+if(NOT TARGET vtc::klu)
+  message(FATAL_ERROR "vtcConfig.cmake did not define vtc::klu")
+endif()
+
+find_library(M_LIBRARY m)
+foreach(kind IN ITEMS shared static)
+  add_executable(consumer_${kind} main.c)
+  target_compile_options(consumer_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  if(M_LIBRARY)
+    target_link_libraries(consumer_${kind} PRIVATE ${M_LIBRARY})
+  endif()
+endforeach()
+target_link_libraries(consumer_shared PRIVATE vtc::vtc)
+# KLU and libm come with vtc::vtc_static (vtc::klu from vtcConfig.cmake)
+target_link_libraries(consumer_static PRIVATE vtc::vtc_static)
