@@ -242,7 +242,8 @@ VTC_API const char *vtc_model_errmsg(const vtc_model *m);
 VTC_API int vtc_model_params(const vtc_model *m, vtc_params *out);
 VTC_API int vtc_model_derived(const vtc_model *m, vtc_derived *out);
 VTC_API size_t vtc_model_ndof(const vtc_model *m);
-/** "w_rail12_m", "theta_rail12_rad", "q_rail3_1", "z_s4_m", "z_b4_m",
+/** "w_rail12_m", "theta_rail12_rad", "q_rail3" (modal coordinate, unit
+ *  m kg^(1/2): no unit suffix), "z_s4_m", "z_b4_m",
  *  "z_c_m", "beta_c_rad", "z_t1_m", ..., "z_w4_m"; owned by the model. */
 VTC_API const char *vtc_model_dof_name(const vtc_model *m, size_t i);
 /** Two-call pattern: with colptr NULL, sets nrows, ncols and nnz; then with
@@ -260,7 +261,8 @@ VTC_API int vtc_model_set_dt(vtc_model *m, double dt_s);
 
 /* Irregularities (several add up; not while a sim exists).  z0 > 0 is a dip. */
 /** z0 = A (1 - cos(2 pi (x - from)/L + phase)) / 2 on from <= x <= to; from
- *  and to may be -HUGE_VAL / HUGE_VAL for the whole track. */
+ *  and to may be -HUGE_VAL / HUGE_VAL for the whole track (with from =
+ *  -HUGE_VAL the phase counts from x = 0: z0 = A (1 - cos(2 pi x/L + phase)) / 2). */
 VTC_API int vtc_model_add_harmonic(vtc_model *m, double wavelength_m, double depth_m,
                                    double from_m, double to_m, double phase_rad);
 /** One cosine dip (depth > 0) or bump (depth < 0): z0 = A (1 - cos(2 pi (x - at)/L)) / 2

@@ -763,7 +763,9 @@ int vtc_model_params(const vtc_model *m, vtc_params *out)
 {
     if (!m || !out || out->size < sizeof(uint32_t) || out->size > sizeof(vtc_params))
         return VTC_EINVAL;
-    memcpy(out, &m->p, out->size);
+    uint32_t size = out->size; /* the caller's struct may be older and smaller */
+    memcpy(out, &m->p, size);
+    out->size = size;
     return VTC_OK;
 }
 

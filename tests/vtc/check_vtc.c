@@ -96,6 +96,21 @@ START_TEST(params_check_and_old_size)
     p.speed_m_s = -1.0; /* beyond size: ignored */
     ck_assert_int_eq(vtc_params_check(&p, NULL), VTC_OK);
     ck_assert_int_eq(vtc_params_set(&p, "speed_m_s", 10.0), VTC_EINVAL);
+    /* vtc_model_params() writes no more than the caller's size, and keeps it */
+    {
+        vtc_params full = defaults(), old;
+        vtc_model *m2;
+        ck_assert_int_eq(vtc_model_create(&m2, &full), VTC_OK);
+        memset(&old, 0x5a, sizeof old);
+        old.size = (uint32_t)offsetof(vtc_params, speed_m_s);
+        ck_assert_int_eq(vtc_model_params(m2, &old), VTC_OK);
+        ck_assert_uint_eq(old.size, offsetof(vtc_params, speed_m_s));
+        ck_assert(old.car_mass_kg == 52000.0);
+        unsigned char tail[sizeof old - offsetof(vtc_params, speed_m_s)];
+        memset(tail, 0x5a, sizeof tail);
+        ck_assert(memcmp((unsigned char *)&old + offsetof(vtc_params, speed_m_s), tail, sizeof tail) == 0);
+        vtc_model_free(m2);
+    }
     p.size = 2;
     ck_assert_int_eq(vtc_params_check(&p, NULL), VTC_EINVAL);
 }
