@@ -10,6 +10,34 @@
 
 static const char *g_prog = "vtc";
 static const char *g_usage = "";
+static void (*g_cleanup)(void);
+
+void vtc_cli_atexit(void (*cleanup)(void))
+{
+    g_cleanup = cleanup;
+}
+
+void vtc_die(int code)
+{
+    if (g_cleanup != NULL)
+        g_cleanup();
+    exit(code);
+}
+
+void vtc_die_nomem(void)
+{
+    vtc_diag("out of memory");
+    vtc_die(EX_OSERR);
+}
+
+void vtc_die_usage(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vtc_usage_vmsg(fmt, ap);
+    va_end(ap);
+    vtc_die(EX_USAGE);
+}
 
 void vtc_cli_init(const char *prog, const char *usage_line)
 {

@@ -34,6 +34,16 @@ void vtc_diag_at(const char *file, unsigned long line, const char *fmt, ...) VTC
 void vtc_usage_msg(const char *fmt, ...) VTC_PRINTF(1, 2);
 void vtc_usage_vmsg(const char *fmt, va_list ap) VTC_PRINTF(1, 0);
 
+/** Register the function vtc_die() runs before exit (free memory, remove
+ *  temporary files).  NULL: none. */
+void vtc_cli_atexit(void (*cleanup)(void));
+/** Run the registered cleanup, then exit(code). */
+VTC_NORETURN void vtc_die(int code);
+/** "prog: out of memory" on stderr, then vtc_die(EX_OSERR). */
+VTC_NORETURN void vtc_die_nomem(void);
+/** A usage error (vtc_usage_vmsg()), then vtc_die(EX_USAGE). */
+VTC_NORETURN void vtc_die_usage(const char *fmt, ...) VTC_PRINTF(1, 2);
+
 /** Strict unsigned integer: decimal digits only, whole string, lo..hi.
  *  0 on success, -1 otherwise. */
 int vtc_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out);

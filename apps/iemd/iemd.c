@@ -269,27 +269,6 @@ static void cleanup(void)
     G.out_target = NULL;
 }
 
-static VTC_NORETURN void die(int code)
-{
-    cleanup();
-    exit(code);
-}
-
-static VTC_NORETURN void die_nomem(void)
-{
-    vtc_diag("out of memory");
-    die(EX_OSERR);
-}
-
-static VTC_NORETURN void die_usage(const char *fmt, ...) VTC_PRINTF(1, 2);
-static void die_usage(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vtc_usage_vmsg(fmt, ap);
-    va_end(ap);
-    die(EX_USAGE);
-}
 
 static void on_signal(int sig)
 {
@@ -350,11 +329,11 @@ static void parse_stop(struct config *cfg, const char *arg)
     }
     return;
 bad:
-    die_usage("--stop: unknown rule '%s' (rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], "
+    vtc_die_usage("--stop: unknown rule '%s' (rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], "
               "fixed[:K])",
               arg);
 badval:
-    die_usage("--stop: bad parameters in '%s'%s", arg,
+    vtc_die_usage("--stop: bad parameters in '%s'%s", arg,
               v == EMD_STOP_RILLING ? " (want rilling:T1,T2,ALPHA)"
               : v == EMD_STOP_SD    ? " (want sd:TOL)"
               : v == EMD_STOP_FIXED ? " (want fixed:K)"
@@ -367,14 +346,14 @@ static void parse_ends(struct config *cfg, const char *arg)
     cfg->ends_arg = arg;
     if (strncmp(arg, "mirror:", 7) == 0) {
         if (vtc_parse_u32(arg + 7, 0, UINT32_MAX, &cfg->mirror_n) != 0)
-            die_usage("--ends: bad count in '%s' (want mirror:N, N = 1..16)", arg);
+            vtc_die_usage("--ends: bad count in '%s' (want mirror:N, N = 1..16)", arg);
         cfg->have_ends = 1;
         cfg->ends = EMD_ENDS_MIRROR;
         cfg->have_mirror_n = 1;
         return;
     }
     if (lookup(endses, arg, &v) != 0)
-        die_usage("--ends: unknown rule '%s' (mirror[:N], wu-huang, endpoints, none)", arg);
+        vtc_die_usage("--ends: unknown rule '%s' (mirror[:N], wu-huang, endpoints, none)", arg);
     cfg->have_ends = 1;
     cfg->ends = v;
     cfg->have_mirror_n = 0;
@@ -391,18 +370,18 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         switch (ch) {
         case 'x':
             if (*optarg == '\0' || strcmp(optarg, "0") == 0)
-                die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
+                vtc_die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
             cfg->axis = optarg;
             break;
         case 'c':
             if (*optarg == '\0' || strspn(optarg, "0") == strlen(optarg))
-                die_usage("-c: bad column '%s' (a name or a 1-based index)", optarg);
+                vtc_die_usage("-c: bad column '%s' (a name or a 1-based index)", optarg);
             if (cfg->ncols == cap) {
                 const char **grown;
                 cap = cap != 0 ? 2 * cap : 4;
                 grown = realloc(cfg->cols, cap * sizeof *grown);
                 if (grown == NULL)
-                    die_nomem();
+                    vtc_die_nomem();
                 cfg->cols = grown;
             }
             cfg->cols[cfg->ncols++] = optarg;
@@ -410,20 +389,20 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         case 'm':
             if (lookup(methods, optarg, &v) != 0) {
                 if (strcmp(optarg, "eemd") == 0 || strcmp(optarg, "ceemdan") == 0)
-                    die_usage("-m: method '%s' is not available yet", optarg);
-                die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd)", optarg);
+                    vtc_die_usage("-m: method '%s' is not available yet", optarg);
+                vtc_die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd)", optarg);
             }
             cfg->preset = v;
             break;
         case 'n':
             if (vtc_parse_u32(optarg, 0, UINT32_MAX, &cfg->max_imfs) != 0)
-                die_usage("-n: bad number of IMFs '%s' (want an integer >= 0)", optarg);
+                vtc_die_usage("-n: bad number of IMFs '%s' (want an integer >= 0)", optarg);
             cfg->have_max_imfs = 1;
             cfg->max_imfs_arg = optarg;
             break;
         case 'o':
             if (*optarg == '\0')
-                die_usage("-o: empty file name");
+                vtc_die_usage("-o: empty file name");
             cfg->output = optarg;
             break;
         case 'h':
@@ -434,20 +413,20 @@ static void parse_args(int argc, char **argv, struct config *cfg)
                 int err = errno;
                 if (err != EPIPE) {
                     vtc_diag("<stdout>: write error: %s", strerror(err));
-                    die(EX_IOERR);
+                    vtc_die(EX_IOERR);
                 }
             }
-            die(EX_OK);
+            vtc_die(EX_OK);
         case 'V':
             printf("iemd %s (libemd %s)\n", VTC_VERSION, emd_version_string());
             if (fflush(stdout) != 0 || ferror(stdout)) {
                 int err = errno;
                 if (err != EPIPE) {
                     vtc_diag("<stdout>: write error: %s", strerror(err));
-                    die(EX_IOERR);
+                    vtc_die(EX_IOERR);
                 }
             }
-            die(EX_OK);
+            vtc_die(EX_OK);
         case OPT_STOP:
             parse_stop(cfg, optarg);
             break;
@@ -456,12 +435,12 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case OPT_SPLINE:
             if (lookup(splines, optarg, &cfg->spline) != 0)
-                die_usage("--spline: unknown type '%s' (not-a-knot, natural)", optarg);
+                vtc_die_usage("--spline: unknown type '%s' (not-a-knot, natural)", optarg);
             cfg->have_spline = 1;
             break;
         case OPT_PLATEAU:
             if (lookup(plateaus, optarg, &cfg->plateau) != 0)
-                die_usage("--plateau: unknown rule '%s' (center, round, drop)", optarg);
+                vtc_die_usage("--plateau: unknown rule '%s' (center, round, drop)", optarg);
             cfg->have_plateau = 1;
             break;
         case OPT_NO_REFINE:
@@ -469,7 +448,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case OPT_MAX_SIFTS:
             if (vtc_parse_u32(optarg, 1, UINT32_MAX, &cfg->max_sifts) != 0)
-                die_usage("--max-sifts: bad count '%s' (want an integer >= 1)", optarg);
+                vtc_die_usage("--max-sifts: bad count '%s' (want an integer >= 1)", optarg);
             cfg->have_max_sifts = 1;
             cfg->max_sifts_arg = optarg;
             break;
@@ -490,21 +469,21 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case ':':
             if (strncmp(argv[optind - 1], "--", 2) == 0)
-                die_usage("option '%s' needs an argument", argv[optind - 1]);
-            die_usage("option '-%c' needs an argument", optopt);
+                vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
+            vtc_die_usage("option '-%c' needs an argument", optopt);
         default:
             if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
                 strchr(argv[optind - 1], '=') != NULL)
-                die_usage("option '%.*s' takes no argument",
+                vtc_die_usage("option '%.*s' takes no argument",
                           (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
                           argv[optind - 1]);
             if (optopt != 0 && optopt < 256)
-                die_usage("unknown option '-%c'", optopt);
-            die_usage("unknown option '%s'", argv[optind - 1]);
+                vtc_die_usage("unknown option '-%c'", optopt);
+            vtc_die_usage("unknown option '%s'", argv[optind - 1]);
         }
     }
     if (argc - optind > 1)
-        die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
+        vtc_die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
     if (argc - optind == 1)
         cfg->input = argv[optind];
 }
@@ -515,12 +494,12 @@ static void build_opts(const struct config *cfg, emd_opts *o)
 {
     if (emd_opts_preset(o, cfg->preset) != EMD_OK || emd_opts_check(o) != EMD_OK) {
         vtc_diag("libemd rejects its own preset %d", (int)cfg->preset);
-        die(EX_SOFTWARE);
+        vtc_die(EX_SOFTWARE);
     }
     if (cfg->have_max_imfs) {
         o->max_imfs = cfg->max_imfs;
         if (emd_opts_check(o) != EMD_OK)
-            die_usage("-n: value '%s' rejected by libemd", cfg->max_imfs_arg);
+            vtc_die_usage("-n: value '%s' rejected by libemd", cfg->max_imfs_arg);
     }
     if (cfg->have_stop) {
         o->stop = cfg->stop;
@@ -543,7 +522,7 @@ static void build_opts(const struct config *cfg, emd_opts *o)
             }
         }
         if (emd_opts_check(o) != EMD_OK)
-            die_usage("--stop: parameters of '%s' rejected by libemd (see iemd(1))",
+            vtc_die_usage("--stop: parameters of '%s' rejected by libemd (see iemd(1))",
                       cfg->stop_arg);
     }
     if (cfg->have_ends) {
@@ -551,7 +530,7 @@ static void build_opts(const struct config *cfg, emd_opts *o)
         if (cfg->have_mirror_n)
             o->mirror_n = cfg->mirror_n;
         if (emd_opts_check(o) != EMD_OK)
-            die_usage("--ends: '%s' rejected by libemd (mirror:N needs N = 1..16)",
+            vtc_die_usage("--ends: '%s' rejected by libemd (mirror:N needs N = 1..16)",
                       cfg->ends_arg);
     }
     if (cfg->have_spline)
@@ -563,14 +542,14 @@ static void build_opts(const struct config *cfg, emd_opts *o)
     if (cfg->have_max_sifts) {
         o->max_sifts = cfg->max_sifts;
         if (emd_opts_check(o) != EMD_OK)
-            die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
+            vtc_die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
     }
     if (cfg->strict)
         o->flags |= (uint32_t)EMD_F_STRICT;
     if (cfg->classic)
         o->flags |= (uint32_t)EMD_F_CLASSIC;
     if (emd_opts_check(o) != EMD_OK)
-        die_usage("libemd rejects this combination of options");
+        vtc_die_usage("libemd rejects this combination of options");
 }
 
 static void show_kv(const char *k, const char *v)
@@ -626,13 +605,13 @@ static VTC_NORETURN void die_csv(int rc)
 {
     switch (rc) {
     case VTC_CSV_ENOMEM:
-        die_nomem();
+        vtc_die_nomem();
     case VTC_CSV_EIO:
         vtc_diag_at(G.src, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
-        die(EX_IOERR);
+        vtc_die(EX_IOERR);
     default:
         vtc_diag_at(G.src, G.csv.err_line, "%s", G.csv.msg);
-        die(EX_DATAERR);
+        vtc_die(EX_DATAERR);
     }
 }
 
@@ -649,11 +628,11 @@ static void open_input(void)
     G.in = fopen(path, "r");
     if (G.in == NULL) {
         vtc_diag("%s: cannot open: %s", path, strerror(errno));
-        die(EX_NOINPUT);
+        vtc_die(EX_NOINPUT);
     }
     if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
         vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        die(EX_NOINPUT);
+        vtc_die(EX_NOINPUT);
     }
 }
 
@@ -673,7 +652,7 @@ static void select_columns(void)
     }
     G.col = calloc(nsel, sizeof *G.col);
     if (G.col == NULL)
-        die_nomem();
+        vtc_die_nomem();
     G.ncol = nsel;
     for (i = 0; i < nsel; i++) {
         const char *spec = G.cfg.ncols != 0 ? G.cfg.cols[i] : "2";
@@ -688,7 +667,7 @@ static void select_columns(void)
         }
         for (j = 0; j < i; j++)
             if (G.col[j].idx == idx)
-                die_usage("-c: column '%s' is selected twice", c->names[idx]);
+                vtc_die_usage("-c: column '%s' is selected twice", c->names[idx]);
         G.col[i].idx = idx;
         G.col[i].name = c->names[idx];
     }
@@ -722,15 +701,15 @@ static void read_rows(void)
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
             double *grown;
             if (cap > SIZE_MAX / sizeof(double))
-                die_nomem();
+                vtc_die_nomem();
             grown = realloc(G.axis, cap * sizeof *grown);
             if (grown == NULL)
-                die_nomem();
+                vtc_die_nomem();
             G.axis = grown;
             for (i = 0; i < G.ncol; i++) {
                 grown = realloc(G.col[i].x, cap * sizeof *grown);
                 if (grown == NULL)
-                    die_nomem();
+                    vtc_die_nomem();
                 G.col[i].x = grown;
             }
             G.cap = cap;
@@ -768,10 +747,10 @@ static VTC_NORETURN void die_lib(const struct column *col, const char *fn, int r
     if (rc == EMD_EMAXSIFT) {
         vtc_diag("%s: column '%s': IMF %zu reached the sift cap (--max-sifts) with --strict",
                  G.src, col->name, col->n_imf + 1);
-        die(EX_FAIL);
+        vtc_die(EX_FAIL);
     }
     vtc_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn, emd_strerror(rc), rc);
-    die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
+    vtc_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
 }
 
 static void *alloc_workspace(size_t bytes)
@@ -794,18 +773,18 @@ static double *new_component(struct column *col)
         double **gc = realloc(col->comp, cap * sizeof *gc);
         emd_imf_info *gi;
         if (gc == NULL)
-            die_nomem();
+            vtc_die_nomem();
         memset(gc + col->cap, 0, (cap - col->cap) * sizeof *gc);
         col->comp = gc;
         gi = realloc(col->info, cap * sizeof *gi);
         if (gi == NULL)
-            die_nomem();
+            vtc_die_nomem();
         col->info = gi;
         col->cap = cap;
     }
     p = malloc(G.n * sizeof *p);
     if (p == NULL)
-        die_nomem();
+        vtc_die_nomem();
     col->comp[col->n_imf] = p;
     return p;
 }
@@ -828,10 +807,10 @@ static void decompose_f64(struct column *col, const emd_opts *o)
         vtc_diag("%s: column '%s': libemd cannot decompose %zu samples in double precision "
                  "(emd_workspace_size_f64 returned 0)",
                  G.src, col->name, n);
-        die(EX_FAIL);
+        vtc_die(EX_FAIL);
     }
     if (mem == NULL)
-        die_nomem();
+        vtc_die_nomem();
     if ((rc = emd_init_f64(&st, mem, bytes, n, o)) != EMD_OK) {
         free(mem);
         die_lib(col, "emd_init_f64", rc);
@@ -857,7 +836,7 @@ static void decompose_f64(struct column *col, const emd_opts *o)
             free(mem);
             vtc_diag("%s: column '%s': emd_next_f64 returned more than %zu IMFs", G.src,
                      col->name, imf_limit(o));
-            die(EX_SOFTWARE);
+            vtc_die(EX_SOFTWARE);
         }
     }
     /* the last buffer from new_component() holds the residue */
@@ -885,13 +864,13 @@ static void decompose_f32(struct column *col, const emd_opts *o)
         free(mem);
         free(xf);
         free(buf);
-        die(EX_FAIL);
+        vtc_die(EX_FAIL);
     }
     if (mem == NULL || xf == NULL || buf == NULL) {
         free(mem);
         free(xf);
         free(buf);
-        die_nomem();
+        vtc_die_nomem();
     }
     for (i = 0; i < n; i++)
         xf[i] = (float)col->x[i];
@@ -918,7 +897,7 @@ static void decompose_f32(struct column *col, const emd_opts *o)
             free(mem);
             free(xf);
             free(buf);
-            die(EX_SOFTWARE);
+            vtc_die(EX_SOFTWARE);
         }
     }
     if (rc == EMD_DONE || rc == EMD_TRUNCATED) {
@@ -949,7 +928,7 @@ static void check_finite(const struct column *col)
                     vtc_diag("%s: column '%s': the residue is not finite at %s = %.17g "
                              "(try another --ends rule)",
                              G.src, col->name, G.csv.names[G.axis_idx], G.axis[i]);
-                die(EX_DATAERR);
+                vtc_die(EX_DATAERR);
             }
         }
     }
@@ -962,14 +941,14 @@ static VTC_NORETURN void write_failed(void)
 {
     int err = errno;
     if (G.out == stdout && err == EPIPE)
-        die(EX_OK); /* the reader closed the pipe: a quiet success */
+        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
     vtc_diag("%s: write error: %s", G.cfg.output != NULL ? G.cfg.output : "<stdout>",
              strerror(err));
     if (G.out != NULL && G.out != stdout) {
         fclose(G.out);
         G.out = NULL;
     }
-    die(EX_IOERR);
+    vtc_die(EX_IOERR);
 }
 
 #define PUT(expr)                                                                            \
@@ -995,7 +974,7 @@ static void install_handlers(void)
 static VTC_NORETURN void die_create(const char *path, int err)
 {
     vtc_diag("%s: cannot create: %s", path, strerror(err));
-    die(EX_CANTCREAT);
+    vtc_die(EX_CANTCREAT);
 }
 
 /* Follow symbolic links from path to the file they name (malloc'd), or
@@ -1091,7 +1070,7 @@ static void create_output(void)
     G.out = fdopen(fd, "w");
     if (G.out == NULL) {
         close(fd);
-        die_nomem();
+        vtc_die_nomem();
     }
 }
 
@@ -1141,7 +1120,7 @@ static void write_samples(void)
                 strcpy(tag, "res");
             name = vtc_colname_make(c->name, base, tag, unit);
             if (name == NULL)
-                die_nomem();
+                vtc_die_nomem();
             rc = vtc_csv_put_text(G.out, name, 0);
             free(name);
             PUT(rc);
@@ -1210,7 +1189,7 @@ static void write_stats(void)
         double *energy = calloc(m, sizeof *energy);
         double total = 0.0, cross = 0.0, xx = 0.0, io;
         if (energy == NULL)
-            die_nomem();
+            vtc_die_nomem();
         for (i = 0; i < G.n; i++) {
             xx += c->x[i] * c->x[i];
             for (k = 0; k < m; k++) {
@@ -1266,6 +1245,7 @@ int main(int argc, char **argv)
     int rc;
 
     vtc_cli_init("iemd", usage_line);
+    vtc_cli_atexit(cleanup);
     G.cfg.preset = EMD_PRESET_IEMD_EFM;
     parse_args(argc, argv, &G.cfg);
     emd_opts_init(&o);

@@ -192,27 +192,6 @@ static void cleanup(void)
     G.chan_copy = NULL;
 }
 
-static VTC_NORETURN void die(int code)
-{
-    cleanup();
-    exit(code);
-}
-
-static VTC_NORETURN void die_nomem(void)
-{
-    vtc_diag("out of memory");
-    die(EX_OSERR);
-}
-
-static VTC_NORETURN void die_usage(const char *fmt, ...) VTC_PRINTF(1, 2);
-static void die_usage(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vtc_usage_vmsg(fmt, ap);
-    va_end(ap);
-    die(EX_USAGE);
-}
 
 /* Room for element n of an array p of elements of size sz with capacity
  * *cap: returns p or its reallocation (on failure p stays valid and owned
@@ -223,10 +202,10 @@ static void *grow(void *p, size_t *cap, size_t n, size_t sz)
         size_t c = *cap != 0 ? 2 * *cap : 4;
         void *g;
         if (c > SIZE_MAX / sz)
-            die_nomem();
+            vtc_die_nomem();
         g = realloc(p, c * sz);
         if (g == NULL)
-            die_nomem();
+            vtc_die_nomem();
         *cap = c;
         return g;
     }
@@ -266,9 +245,9 @@ static VTC_NORETURN void write_failed(void)
 {
     int err = errno;
     if (G.out == stdout && err == EPIPE)
-        die(EX_OK); /* the reader closed the pipe: a quiet success */
+        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
     vtc_diag("%s: write error: %s", out_name(), strerror(err));
-    die(EX_IOERR);
+    vtc_die(EX_IOERR);
 }
 
 #define PUT(expr)                                                                            \
@@ -301,12 +280,12 @@ static void create_output(void)
     }
     if (stat(G.cfg.output, &sb) == 0 && S_ISDIR(sb.st_mode)) {
         vtc_diag("%s: cannot create: %s", G.cfg.output, strerror(EISDIR));
-        die(EX_CANTCREAT);
+        vtc_die(EX_CANTCREAT);
     }
     G.out = fopen(G.cfg.output, "w");
     if (G.out == NULL) {
         vtc_diag("%s: cannot create: %s", G.cfg.output, strerror(errno));
-        die(EX_CANTCREAT);
+        vtc_die(EX_CANTCREAT);
     }
 }
 
@@ -426,9 +405,9 @@ static void setting_error(const struct origin *o, const char *fmt, ...)
     va_end(ap);
     if (o->file != NULL) {
         vtc_diag_at(o->file, o->line, "%s", msg);
-        die(EX_DATAERR);
+        vtc_die(EX_DATAERR);
     }
-    die_usage("%s%s", o->opt, msg);
+    vtc_die_usage("%s%s", o->opt, msg);
 }
 
 /* Strict integer syntax: optional sign and decimal digits. */
@@ -507,11 +486,11 @@ static void read_param_file(const char *path)
     G.pf = fopen(path, "r");
     if (G.pf == NULL) {
         vtc_diag("%s: cannot open: %s", path, strerror(errno));
-        die(EX_NOINPUT);
+        vtc_die(EX_NOINPUT);
     }
     if (fstat(fileno(G.pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
         vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        die(EX_NOINPUT);
+        vtc_die(EX_NOINPUT);
     }
     for (;;) {
         char *s, *eq, *hash, *key, *val;
@@ -521,10 +500,10 @@ static void read_param_file(const char *path)
             if (ferror(G.pf)) {
                 vtc_diag_at(path, o.line + 1, "read error: %s",
                             strerror(errno != 0 ? errno : EIO));
-                die(EX_IOERR);
+                vtc_die(EX_IOERR);
             }
             if (errno == ENOMEM)
-                die_nomem();
+                vtc_die_nomem();
             break;
         }
         o.line++;
@@ -569,14 +548,14 @@ static void apply_parameters(void)
         char key[128];
         size_t klen;
         if (eq == NULL || eq == arg)
-            die_usage("-s: expected KEY=VALUE, found '%s'", arg);
+            vtc_die_usage("-s: expected KEY=VALUE, found '%s'", arg);
         klen = (size_t)(eq - arg);
         if (klen >= sizeof key)
-            die_usage("unknown parameter '%.*s' (see vtsim --list-params)", (int)klen, arg);
+            vtc_die_usage("unknown parameter '%.*s' (see vtsim --list-params)", (int)klen, arg);
         memcpy(key, arg, klen);
         key[klen] = '\0';
         if (eq[1] == '\0')
-            die_usage("-s: %s: missing value after '='", key);
+            vtc_die_usage("-s: %s: missing value after '='", key);
         apply_setting(key, eq + 1, &o);
     }
     if (G.cfg.speed_arg != NULL) {
@@ -606,13 +585,13 @@ static void check_parameters(void)
         return;
     if (vtc_param_describe(bad, &d) != VTC_OK || vtc_params_get(&G.p, d.key, &v) != VTC_OK) {
         vtc_diag("the parameters are rejected by libvtc: %s", vtc_strerror(rc));
-        die(lib_exit(rc));
+        vtc_die(lib_exit(rc));
     }
     fmt_num(val, v);
     fmt_range(&d, range, sizeof range);
     if (!in_range(&d, v))
-        die_usage("%s = %s: out of range %s", d.key, val, range);
-    die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
+        vtc_die_usage("%s = %s: out of range %s", d.key, val, range);
+    vtc_die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -626,7 +605,7 @@ static void bad_spec(const struct irreg *r, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    die_usage("-i '%s': %s", r->spec, msg);
+    vtc_die_usage("-i '%s': %s", r->spec, msg);
 }
 
 static void parse_irreg(struct irreg *r, const char *spec)
@@ -719,13 +698,13 @@ static VTC_NORETURN void die_profile(const char *path, int rc)
 {
     switch (rc) {
     case VTC_CSV_ENOMEM:
-        die_nomem();
+        vtc_die_nomem();
     case VTC_CSV_EIO:
         vtc_diag_at(path, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
-        die(EX_IOERR);
+        vtc_die(EX_IOERR);
     default:
         vtc_diag_at(path, G.csv.err_line, "%s", G.csv.msg);
-        die(EX_DATAERR);
+        vtc_die(EX_DATAERR);
     }
 }
 
@@ -743,11 +722,11 @@ static void load_profile(struct irreg *r)
         G.pf = fopen(r->path, "r");
         if (G.pf == NULL) {
             vtc_diag("%s: cannot open: %s", r->path, strerror(errno));
-            die(EX_NOINPUT);
+            vtc_die(EX_NOINPUT);
         }
         if (fstat(fileno(G.pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
             vtc_diag("%s: cannot open: %s", r->path, strerror(EISDIR));
-            die(EX_NOINPUT);
+            vtc_die(EX_NOINPUT);
         }
     }
     vtc_csv_init(&G.csv, G.pf, name);
@@ -801,7 +780,7 @@ static void load_profiles(void)
         if (G.cfg.irr[i].kind == IRR_PROFILE && strcmp(G.cfg.irr[i].path, "-") == 0)
             nstdin++;
     if (nstdin > 1)
-        die_usage("-i: only one profile can come from the standard input");
+        vtc_die_usage("-i: only one profile can come from the standard input");
     for (i = 0; i < G.cfg.nirr; i++)
         if (G.cfg.irr[i].kind == IRR_PROFILE)
             load_profile(&G.cfg.irr[i]);
@@ -860,9 +839,9 @@ static void add_irregularities(void)
             if (msg == NULL || *msg == '\0')
                 msg = vtc_strerror(rc);
             if (lib_exit(rc) == EX_USAGE)
-                die_usage("-i '%s': %s", r->spec, msg);
+                vtc_die_usage("-i '%s': %s", r->spec, msg);
             vtc_diag("-i '%s': %s", r->spec, msg);
-            die(lib_exit(rc));
+            vtc_die(lib_exit(rc));
         }
     }
 }
@@ -874,7 +853,7 @@ static double positive_arg(const char *opt, const char *arg, const char *what)
 {
     double v;
     if (vtc_parse_real(arg, &v) != 0 || !(v > 0.0))
-        die_usage("%s: bad %s '%s' (want a number > 0)", opt, what, arg);
+        vtc_die_usage("%s: bad %s '%s' (want a number > 0)", opt, what, arg);
     return v;
 }
 
@@ -893,7 +872,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         switch (ch) {
         case 'p':
             if (*optarg == '\0')
-                die_usage("-p: empty file name");
+                vtc_die_usage("-p: empty file name");
             cfg->pfiles = grow(cfg->pfiles, &cfg->cap_pfiles, cfg->npfiles, sizeof *cfg->pfiles);
             cfg->pfiles[cfg->npfiles++] = optarg;
             break;
@@ -908,7 +887,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case 'o':
             if (*optarg == '\0')
-                die_usage("-o: empty file name");
+                vtc_die_usage("-o: empty file name");
             cfg->output = optarg;
             break;
         case 'h':
@@ -916,10 +895,10 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             fputs("\n", stdout);
             fputs(help_text, stdout);
             finish_stdout();
-            die(EX_OK);
+            vtc_die(EX_OK);
         case 'V':
             print_version();
-            die(EX_OK);
+            vtc_die(EX_OK);
         case OPT_SPEED:
             cfg->speed_kmh = positive_arg("--speed", optarg, "speed");
             cfg->speed_arg = optarg;
@@ -944,9 +923,9 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             if (strcmp(optarg, "zhai") == 0)
                 break;
             if (strcmp(optarg, "cvode") == 0 || strcmp(optarg, "arkode") == 0)
-                die_usage("--integrator: integrator '%s' is not available in this build",
+                vtc_die_usage("--integrator: integrator '%s' is not available in this build",
                           optarg);
-            die_usage("--integrator: unknown integrator '%s' (zhai, cvode, arkode)", optarg);
+            vtc_die_usage("--integrator: unknown integrator '%s' (zhai, cvode, arkode)", optarg);
         case OPT_CHANNELS:
             cfg->channels = optarg;
             break;
@@ -958,24 +937,24 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case ':':
             if (strncmp(argv[optind - 1], "--", 2) == 0)
-                die_usage("option '%s' needs an argument", argv[optind - 1]);
-            die_usage("option '-%c' needs an argument", optopt);
+                vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
+            vtc_die_usage("option '-%c' needs an argument", optopt);
         default:
             if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
                 strchr(argv[optind - 1], '=') != NULL)
-                die_usage("option '%.*s' takes no argument",
+                vtc_die_usage("option '%.*s' takes no argument",
                           (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
                           argv[optind - 1]);
             if (optopt != 0 && optopt < 256)
-                die_usage("unknown option '-%c'", optopt);
-            die_usage("unknown option '%s'", argv[optind - 1]);
+                vtc_die_usage("unknown option '-%c'", optopt);
+            vtc_die_usage("unknown option '%s'", argv[optind - 1]);
         }
     }
     if (optind < argc)
-        die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
+        vtc_die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
                   argv[optind]);
     if (cfg->dx_arg != NULL && cfg->fs_arg != NULL)
-        die_usage("--dx and --fs exclude each other");
+        vtc_die_usage("--dx and --fs exclude each other");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -994,12 +973,12 @@ static VTC_NORETURN void die_model(int rc, const char *what)
     if (msg == NULL || *msg == '\0')
         msg = vtc_strerror(rc);
     if (lib_exit(rc) == EX_USAGE)
-        die_usage("%s", msg);
+        vtc_die_usage("%s", msg);
     if (lib_exit(rc) == EX_SOFTWARE)
         vtc_diag("%s: %s (status %d)", what, msg, rc);
     else
         vtc_diag("%s", msg);
-    die(lib_exit(rc));
+    vtc_die(lib_exit(rc));
 }
 
 static double g_delta;  /* output interval (s) */
@@ -1021,7 +1000,7 @@ static void run_setup(void)
         if (isfinite(end)) {
             g_length = end + 5.0 - G.p.x_start_m;
             if (!(g_length > 0.0))
-                die_usage("the irregularities end before wheelset 1 starts "
+                vtc_die_usage("the irregularities end before wheelset 1 starts "
                           "(x_start_m = %g m): give --length",
                           G.p.x_start_m);
         } else {
@@ -1035,9 +1014,9 @@ static void run_setup(void)
         if (vtc_param_index("run_length_m", &idx) == VTC_OK &&
             vtc_param_describe(idx, &pd) == VTC_OK) {
             fmt_range(&pd, range, sizeof range);
-            die_usage("run length %g m: run_length_m out of range %s", g_length, range);
+            vtc_die_usage("run length %g m: run_length_m out of range %s", g_length, range);
         }
-        die_usage("run length %g m: %s", g_length, vtc_strerror(rc));
+        vtc_die_usage("run length %g m: %s", g_length, vtc_strerror(rc));
     }
     check_parameters();
 
@@ -1050,7 +1029,7 @@ static void run_setup(void)
     else
         g_delta = 1e-4;
     if (!(g_delta > 0.0) || !isfinite(g_delta))
-        die_usage("bad output interval");
+        vtc_die_usage("bad output interval");
 
     /* model */
     rc = vtc_model_create(&G.m, &G.p);
@@ -1075,7 +1054,7 @@ static void run_setup(void)
         if (rc != VTC_OK)
             die_model(rc, "vtc_model_set_dt");
         if (n < 1.0 || fabs(r - n) > 1e-9 * r)
-            die_usage("the step dt_s = %s s does not divide the output interval %s s "
+            vtc_die_usage("the step dt_s = %s s does not divide the output interval %s s "
                       "(choose --dt as the interval / N, or --fs, --dx)",
                       vtc_fmt_real(a, G.p.dt_s), vtc_fmt_real(b, g_delta));
         rc = vtc_model_set_dt(G.m, g_delta / n);
@@ -1272,7 +1251,7 @@ static void select_channels(void)
     if (G.cfg.channels == NULL) {
         G.sel = malloc((n != 0 ? n : 1) * sizeof *G.sel);
         if (G.sel == NULL)
-            die_nomem();
+            vtc_die_nomem();
         for (i = 0; i < n; i++)
             G.sel[i] = i;
         G.nsel = n;
@@ -1281,7 +1260,7 @@ static void select_channels(void)
     G.chan_copy = malloc(strlen(G.cfg.channels) + 1);
     G.sel = malloc((strlen(G.cfg.channels) / 2 + 1) * sizeof *G.sel);
     if (G.chan_copy == NULL || G.sel == NULL)
-        die_nomem();
+        vtc_die_nomem();
     strcpy(G.chan_copy, G.cfg.channels);
     p = G.chan_copy;
     for (;;) {
@@ -1290,15 +1269,15 @@ static void select_channels(void)
             *comma = '\0';
         tok = p;
         if (*tok == '\0')
-            die_usage("--channels: empty channel name in '%s'", G.cfg.channels);
+            vtc_die_usage("--channels: empty channel name in '%s'", G.cfg.channels);
         for (i = 0; i < n; i++)
             if (strcmp(vtc_sim_probe_name(G.s, i), tok) == 0)
                 break;
         if (i == n)
-            die_usage("--channels: unknown channel '%s' (see --list-channels)", tok);
+            vtc_die_usage("--channels: unknown channel '%s' (see --list-channels)", tok);
         for (j = 0; j < G.nsel; j++)
             if (G.sel[j] == i)
-                die_usage("--channels: channel '%s' is selected twice", tok);
+                vtc_die_usage("--channels: channel '%s' is selected twice", tok);
         G.sel[G.nsel++] = i;
         if (comma == NULL)
             break;
@@ -1320,7 +1299,7 @@ static VTC_NORETURN void run_failed(int rc)
         vtc_diag("vtc_sim_advance: %s (status %d)", msg, rc);
     else
         vtc_diag("%s", msg);
-    die(lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : lib_exit(rc));
+    vtc_die(lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : lib_exit(rc));
 }
 
 static void run(void)
@@ -1331,7 +1310,7 @@ static void run(void)
 
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
     if (G.row == NULL)
-        die_nomem();
+        vtc_die_nomem();
     create_output();
     for (j = 0; j < G.nsel; j++)
         PUT(vtc_csv_put_text(G.out, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
@@ -1349,7 +1328,7 @@ static void run(void)
                     write_failed();
                 vtc_diag("t = %.6g s: channel '%s' is not finite", k * g_delta,
                          vtc_sim_probe_name(G.s, G.sel[j]));
-                die(EX_FAIL);
+                vtc_die(EX_FAIL);
             }
         }
         for (j = 0; j < G.nsel; j++)
@@ -1366,6 +1345,7 @@ int main(int argc, char **argv)
     int rc;
 
     vtc_cli_init("vtsim", usage_line);
+    vtc_cli_atexit(cleanup);
     vtc_params_init(&G.p);
     parse_args(argc, argv, &G.cfg);
     apply_parameters();

@@ -818,15 +818,22 @@ int vtc_model_set_dt(vtc_model *m, double dt)
         return VTC_ESTATE;
     if (!isfinite(dt) || dt < 0.0)
         return VTC_EINVAL;
-    if (dt > m->dt_limit) {
-        vtci_model_msg(m,
-                       "time step %.6g s is above the stability limit %.4g s of Zhai's method "
-                       "(0.8 Omega_crit/omega_max with omega_max = %.6g rad/s, zeta = %.3g)",
-                       dt, m->dt_limit, m->omega_max, m->zeta_max);
-        return VTC_ESTEP;
-    }
+    int rc = vtci_model_check_dt(m, dt);
+    if (rc)
+        return rc;
     m->dt = dt;
     return VTC_OK;
+}
+
+int vtci_model_check_dt(const vtc_model *m, double dt)
+{
+    if (dt <= m->dt_limit)
+        return VTC_OK;
+    vtci_model_msg(m,
+                   "time step %.6g s is above the stability limit %.4g s of Zhai's method "
+                   "(0.8 Omega_crit/omega_max with omega_max = %.6g rad/s, zeta = %.3g)",
+                   dt, m->dt_limit, m->omega_max, m->zeta_max);
+    return VTC_ESTEP;
 }
 
 size_t vtc_model_ndof(const vtc_model *m)
@@ -1113,34 +1120,52 @@ int vtci_model_static(const vtc_model *m, double *x)
     return rc;
 }
 
+/* The rail displacement at xi (phase 0), or add P times the unit-load
+ * vector at xi to f (phase 1); no allocation (vtc_model_force). */
+static double rail_point(const vtc_model *m, double xi, const double *x, double P, double *f)
+{
+    double zr = 0.0;
+    if (m->rail == VTC_RAIL_MODAL) {
+        double c = sqrt(2.0 / (m->p.rail_mass_kg_m * m->L)), th = pi * xi / m->L;
+        double cc = 2.0 * cos(th), sm = 0.0, sk = sin(th);
+        for (int32_t k = 0; k < m->nm; k++) {
+            if (f)
+                f[k] += P * c * sk;
+            else
+                zr += c * sk * x[k];
+            double sn = cc * sk - sm;
+            sm = sk;
+            sk = sn;
+        }
+        return zr;
+    }
+    int64_t ix[4];
+    double w[4];
+    size_t n = vtci_rail_shape(m, xi, ix, w, NULL);
+    for (size_t q = 0; q < n; q++) {
+        if (f)
+            f[ix[q]] += P * w[q];
+        else
+            zr += w[q] * x[ix[q]];
+    }
+    return zr;
+}
+
 int vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
 {
     if (!m || !x || !f || !isfinite(t))
         return VTC_EINVAL;
-    size_t n = m->n, cap = m->nr > 4 ? m->nr : 4;
-    int64_t *ix = malloc(cap * sizeof *ix);
-    double *w = malloc(cap * sizeof *w);
-    if (!ix || !w) {
-        free(ix);
-        free(w);
-        return VTC_ENOMEM;
-    }
-    memcpy(f, m->fg, n * sizeof *f);
-    int rc = VTC_OK;
-    for (int j = 0; j < 4 && !rc; j++) {
-        double xw = m->p.x_start_m + m->woff[j] + m->p.speed_m_s * t;
-        size_t c = vtci_rail_shape(m, xw - m->origin0, ix, w, NULL);
-        double zr = 0.0, z0 = 0.0;
-        for (size_t q = 0; q < c; q++)
-            zr += w[q] * x[ix[q]];
-        rc = vtci_model_irreg(m, xw, NULL, &z0);
+    memcpy(f, m->fg, m->n * sizeof *f);
+    for (int j = 0; j < 4; j++) {
+        double xw = m->p.x_start_m + m->woff[j] + m->p.speed_m_s * t, z0 = 0.0;
+        double zr = rail_point(m, xw - m->origin0, x, 0.0, NULL);
+        int rc = vtci_model_irreg(m, xw, NULL, &z0);
+        if (rc)
+            return rc;
         double d = x[m->iv + 6 + (size_t)j] - zr - z0;
         double P = d > 0.0 ? pow(d / m->G, 1.5) : 0.0;
-        for (size_t q = 0; q < c; q++)
-            f[ix[q]] += P * w[q];
+        rail_point(m, xw - m->origin0, x, P, f);
         f[m->iv + 6 + (size_t)j] -= 2.0 * P;
     }
-    free(ix);
-    free(w);
-    return rc;
+    return VTC_OK;
 }

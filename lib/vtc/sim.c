@@ -155,13 +155,9 @@ int vtc_sim_create(vtc_sim **out, vtc_model *m)
     if (!m)
         return VTC_EINVAL;
     double dt = vtci_model_dt(m);
-    if (dt > m->dt_limit) {
-        vtci_model_msg(m,
-                       "time step %.6g s is above the stability limit %.4g s of Zhai's method "
-                       "(0.8 Omega_crit/omega_max with omega_max = %.6g rad/s, zeta = %.3g)",
-                       dt, m->dt_limit, m->omega_max, m->zeta_max);
-        return VTC_ESTEP;
-    }
+    int rc = vtci_model_check_dt(m, dt);
+    if (rc)
+        return rc;
     vtc_sim *s = calloc(1, sizeof *s);
     if (!s)
         return VTC_ENOMEM;
@@ -180,8 +176,8 @@ int vtc_sim_create(vtc_sim **out, vtc_model *m)
     s->ix = malloc(cap * sizeof *s->ix);
     s->w = malloc(cap * sizeof *s->w);
     s->hints = calloc(4 * (m->nirr ? m->nirr : 1), sizeof *s->hints);
-    int rc = (s->x && s->v && s->a && s->ao && s->work && s->ix && s->w && s->hints) ? VTC_OK
-                                                                                    : VTC_ENOMEM;
+    rc = (s->x && s->v && s->a && s->ao && s->work && s->ix && s->w && s->hints) ? VTC_OK
+                                                                               : VTC_ENOMEM;
     if (!rc) {
         rc = vtci_model_static(m, s->x);
         if (rc == VTC_ESOLVER)

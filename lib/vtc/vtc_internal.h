@@ -113,6 +113,8 @@ size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, d
 /* Static equilibrium state at t = 0 (section at origin0). */
 int vtci_model_static(const vtc_model *m, double *x);
 double vtci_model_dt(const vtc_model *m);
+/* VTC_ESTEP with the message naming the limit when dt is above it. */
+int vtci_model_check_dt(const vtc_model *m, double dt);
 /* r -= K x + C v: every row through the CSR union (reference) ... */
 void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double *r);
 /* ... and r = F_gravity - K x - C v with the uniform track by stencils

@@ -373,6 +373,56 @@ START_TEST(static_equilibrium)
 }
 END_TEST
 
+/* vtc_model_force() at the static state balances K x (M a = 0, v = 0), for
+ * both rails: the exported matrices and forces describe the same system */
+static void force_balance(const vtc_params *p)
+{
+    vtc_model *m;
+    vtc_sim *s;
+    ck_assert_int_eq(vtc_model_create(&m, p), VTC_OK);
+    ck_assert_int_eq(vtc_sim_create(&s, m), VTC_OK);
+    size_t n = vtc_model_ndof(m);
+    double *x = malloc(n * sizeof *x), *f = malloc(n * sizeof *f), *kx = calloc(n, sizeof *kx);
+    ck_assert_int_eq(vtc_sim_state(s, x, NULL, NULL, n), VTC_OK);
+    ck_assert_int_eq(vtc_model_force(m, 0.0, x, f), VTC_OK);
+    vtc_csc k;
+    memset(&k, 0, sizeof k);
+    vtc_model_matrix(m, VTC_MAT_K, &k);
+    k.colptr = malloc((size_t)(k.ncols + 1) * sizeof *k.colptr);
+    k.rowind = malloc((size_t)k.nnz * sizeof *k.rowind);
+    k.val = malloc((size_t)k.nnz * sizeof *k.val);
+    ck_assert_int_eq(vtc_model_matrix(m, VTC_MAT_K, &k), VTC_OK);
+    for (int64_t c = 0; c < k.ncols; c++)
+        for (int64_t q = k.colptr[c]; q < k.colptr[c + 1]; q++)
+            kx[k.rowind[q]] += k.val[q] * x[c];
+    double big = 0.0, diff = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        big = fmax(big, fabs(kx[i]));
+        diff = fmax(diff, fabs(kx[i] - f[i]));
+    }
+    ck_assert_msg(diff <= 1e-9 * big, "max |F - K x| = %g of %g", diff, big);
+    ck_assert_int_eq(vtc_model_force(m, NAN, x, f), VTC_EINVAL);
+    free(k.colptr);
+    free(k.rowind);
+    free(k.val);
+    free(x);
+    free(f);
+    free(kx);
+    vtc_sim_free(s);
+    vtc_model_free(m);
+}
+
+START_TEST(force_matches_matrices)
+{
+    vtc_params p = defaults();
+    force_balance(&p);
+    p.rail_model = VTC_RAIL_MODAL;
+    p.rail_length_m = 60.0;
+    p.run_length_m = 20.0;
+    force_balance(&p);
+}
+END_TEST
+
 /* V2: Winkler limit -- no shear coupling: the rail deflection under the
  * wheels agrees with the beam on an elastic foundation of modulus
  * k = (1/Kp + 1/Kb + 1/Kf)^-1 / l_s, superposing the four wheel loads. */
@@ -638,6 +688,7 @@ static Suite *suite(void)
     tcase_add_test(t, stencil_equals_matrix);
     tcase_add_test(t, static_equilibrium);
     tcase_add_test(t, static_winkler_beam);
+    tcase_add_test(t, force_matches_matrices);
     tcase_add_test(t, static_vs_prototype);
     tcase_add_test(t, irregularities);
     tcase_add_test(t, sim_errors);
