@@ -484,7 +484,7 @@ static int make_names(vtc_model *m)
     m->dof_names = calloc(m->n, sizeof *m->dof_names);
     if (!m->dof_names)
         return VTC_ENOMEM;
-    static const char *veh[VTCI_NV] = {"z_c_m",  "beta_c_rad", "z_t1_m", "beta_t1_rad",
+    static const char *const veh[VTCI_NV] = {"z_c_m",  "beta_c_rad", "z_t1_m", "beta_t1_rad",
                                        "z_t2_m", "beta_t2_rad", "z_w1_m", "z_w2_m",
                                        "z_w3_m", "z_w4_m"};
     char buf[48];

@@ -93,7 +93,7 @@ struct vtc_sim {
     char msg[VTCI_MSG];
 };
 
-static const char *probe_names[] = {
+static const char *const probe_names[] = {
     "t_s",     "x_m",       "z_c_m",     "beta_c_rad", "a_c_m_s2",  "z_t1_m",    "beta_t1_rad",
     "a_t1_m_s2", "z_t2_m",  "beta_t2_rad", "a_t2_m_s2", "z_w1_m",   "z_w2_m",    "z_w3_m",
     "z_w4_m",  "a_w1_m_s2", "a_w2_m_s2", "a_w3_m_s2",  "a_w4_m_s2", "F_wr1_N",   "F_wr2_N",
@@ -263,7 +263,7 @@ static int check_state(vtc_sim *s)
         return VTC_EDIVERGED;
     }
     double lim = m->p.runaway_m;
-    static const char *nm[VTCI_NV] = {"z_c", "beta_c", "z_t1", "beta_t1", "z_t2",
+    static const char *const nm[VTCI_NV] = {"z_c", "beta_c", "z_t1", "beta_t1", "z_t2",
                                       "beta_t2", "z_w1", "z_w2", "z_w3", "z_w4"};
     for (size_t k = 0; k < VTCI_NV; k++)
         if (fabs(s->x[m->iv + k]) > lim) {
