@@ -16,7 +16,8 @@ set(LIBEMD_MAN_LINKS
   emd_length_f32 emd_length_f64 emd_begin_f32 emd_begin_f64
   emd_next_f32 emd_next_f64 emd_residual_f32 emd_residual_f64
   emd_decompose_f32 emd_decompose_f64
-  emd_strerror emd_version_number emd_version_string)
+  emd_strerror emd_version_number emd_version_string
+  emd_ens_opts_init emd_ens_opts_check emd_ens_rows emd_ens_workspace_size_f32 emd_ens_workspace_size_f64 emd_ens_init_f32 emd_ens_init_f64 emd_ens_decompose_f32 emd_ens_decompose_f64 emd_eemd_member_f32 emd_eemd_member_f64 emd_ceemdan_member_f32 emd_ceemdan_member_f64 emd_ceemdan_more_f32 emd_ceemdan_more_f64 emd_noise_f32 emd_noise_f64 emd_hht_opts_init emd_hht_opts_check emd_hht_workspace_size_f32 emd_hht_workspace_size_f64 emd_hht_f32 emd_hht_f64 emd_energy_f32 emd_energy_f64 emd_orthogonality_f32 emd_orthogonality_f64 emd_end_effect_f32 emd_end_effect_f64)
 set(LIBEMD_MAN_LINKS ${LIBEMD_MAN_LINKS} PARENT_SCOPE)
 
 # libvtc.3 likewise: one ".so man3/libvtc.3" page per function of libvtc.map.

@@ -104,8 +104,10 @@ enum emd_preset {
     EMD_PRESET_IEMD_EFM = 0, /* default: IEMD, extremum-field mean, mirror ends, Rilling */
     EMD_PRESET_IEMD_ENV = 1, /* IEMD with the envelope mean (identical to EMD when no gap) */
     EMD_PRESET_EMD = 2,      /* classic EMD: envelope mean, mirror ends, Rilling (emd.m) */
-    EMD_PRESET_PYEMD = 3     /* PyEMD 1.10 conventions: mirror 2, not-a-knot, rounded
+    EMD_PRESET_PYEMD = 3,    /* PyEMD 1.10 conventions: mirror 2, not-a-knot, rounded
                                 plateaus, no refinement, fixed 10 sifts, 3-knot natural */
+    EMD_PRESET_EEMD = 4      /* the ensembles' inner EMD (Wu & Huang 2009): EMD preset
+                                with exactly 10 sifts per IMF */
 };
 
 /** opts.flags bits */
@@ -228,6 +230,132 @@ EMD_API int emd_decompose_f32(emd_f32 *st, const float *x, float *rows, size_t l
                               size_t *n_rows, emd_imf_info *info);
 EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t ld,
                               size_t *n_rows, emd_imf_info *info);
+
+/* ==================================================================== */
+/* Ensembles: EEMD (Wu & Huang 2009) and CEEMDAN (improved, Colominas,    */
+/* Schlotthauer & Torres 2014).  Allocation-free, memory O(n) whatever    */
+/* the number of members: the noise of member i is regenerated from       */
+/* (seed, i) by the counter-based generator of emd_noise_*().  Members    */
+/* are independent; results depend only on the order in which member      */
+/* results are ADDED (emd_ens_decompose_* adds them in member order; a    */
+/* threaded host driver must do the same to get identical bits).          */
+/* ==================================================================== */
+
+/** emd_ens_opts.method */
+enum emd_ens_method {
+    EMD_ENS_EEMD = 0,   /* mean over members of the EMD of x + noise * std(x) * w_i */
+    EMD_ENS_CEEMDAN = 1 /* improved CEEMDAN: per stage k, d_k = mean_i [IMF1(r + b_k E_k(w_i))
+                           - b_k E_k(w_i)], b_k = noise * std(r), E_k(w_i) the k-th EMD mode
+                           of w_i scaled to unit std; exact reconstruction */
+};
+
+/** Ensemble options; fill with emd_ens_opts_init() first.  Append-only. */
+typedef struct emd_ens_opts {
+    uint32_t size;     /* sizeof(emd_ens_opts), set by emd_ens_opts_init() */
+    int32_t method;    /* enum emd_ens_method (EEMD) */
+    uint32_t members;  /* ensemble size, >= 1 (100) */
+    uint32_t rows;     /* output rows including the residue, >= 2; 0 = floor(log2 n) (0) */
+    uint64_t seed;     /* noise seed (0) */
+    double noise;      /* noise amplitude relative to the standard deviation, >= 0 (0.2) */
+} emd_ens_opts;
+
+typedef struct emd_ens_f32 emd_ens_f32; /* opaque, at the start of the caller's memory */
+typedef struct emd_ens_f64 emd_ens_f64;
+
+EMD_API void emd_ens_opts_init(emd_ens_opts *e);
+EMD_API int emd_ens_opts_check(const emd_ens_opts *e);
+/** Output rows M for n samples (IMF rows + the residue): e->rows, or
+ *  floor(log2 n) when 0; 0 if the options are invalid or n < EMD_MIN_SAMPLES. */
+EMD_API size_t emd_ens_rows(size_t n, const emd_ens_opts *e);
+/** Workspace bytes (0 = invalid).  o: the inner EMD (EMD_PRESET_EEMD is the
+ *  usual choice); its max_imfs is ignored (the ensemble sets it). */
+EMD_API size_t emd_ens_workspace_size_f32(size_t n, const emd_opts *o, const emd_ens_opts *e);
+EMD_API size_t emd_ens_workspace_size_f64(size_t n, const emd_opts *o, const emd_ens_opts *e);
+EMD_API int emd_ens_init_f32(emd_ens_f32 **st, void *mem, size_t bytes, size_t n, const emd_opts *o,
+                             const emd_ens_opts *e);
+EMD_API int emd_ens_init_f64(emd_ens_f64 **st, void *mem, size_t bytes, size_t n, const emd_opts *o,
+                             const emd_ens_opts *e);
+/** The whole ensemble decomposition of x[n] into rows[M][ld] (IMF 1 ... IMF
+ *  M-1, residue last; IMF rows that a decomposition did not reach are 0),
+ *  members added in member order.  *n_rows: in the capacity (>= M), out M.
+ *  EMD_OK, EMD_EINVAL, EMD_ENONFINITE, EMD_ESPACE, EMD_ESTATE. */
+EMD_API int emd_ens_decompose_f32(emd_ens_f32 *st, const float *x, float *rows, size_t ld,
+                                  size_t *n_rows);
+EMD_API int emd_ens_decompose_f64(emd_ens_f64 *st, const double *x, double *rows, size_t ld,
+                                  size_t *n_rows);
+/** EEMD building block: the M rows of member i (EMD of x + noise std(x) w_i,
+ *  max M-1 IMFs, zero rows, residue last) into rows[M][ld]; the ensemble is
+ *  the member-order sum of these divided by members. */
+EMD_API int emd_eemd_member_f32(emd_ens_f32 *st, const float *x, uint32_t member, float *rows,
+                                size_t ld);
+EMD_API int emd_eemd_member_f64(emd_ens_f64 *st, const double *x, uint32_t member, double *rows,
+                                size_t ld);
+/** CEEMDAN building block, stage k >= 0 (mode k + 1) of member i:
+ *  d[n] = IMF1(r + b E) - b E with E = E_{k+1}(w_i) / std(E_{k+1}(w_i)) and
+ *  b = noise * std(r) (E = 0 when w_i has fewer than k + 1 modes).  The
+ *  stage's mode is the member-order sum of d over members divided by
+ *  members; the next residue is r minus that mode. */
+EMD_API int emd_ceemdan_member_f32(emd_ens_f32 *st, const float *r, uint32_t stage, uint32_t member,
+                                   float *d);
+EMD_API int emd_ceemdan_member_f64(emd_ens_f64 *st, const double *r, uint32_t stage,
+                                   uint32_t member, double *d);
+/** 1 if r (the residue after some stages, x the input) still yields a mode
+ *  (>= 3 extrema and max|r| > residue_tol max|x|), else 0; < 0 on error. */
+EMD_API int emd_ceemdan_more_f32(const emd_ens_f32 *st, const float *x, const float *r);
+EMD_API int emd_ceemdan_more_f64(const emd_ens_f64 *st, const double *x, const double *r);
+/** The noise w_i of member i: n standard Gaussian samples (Box-Muller on
+ *  the specified counter-based generator, libemd(3)); a function of
+ *  (seed, member, index) only. */
+EMD_API void emd_noise_f32(uint64_t seed, uint32_t member, float *w, size_t n);
+EMD_API void emd_noise_f64(uint64_t seed, uint32_t member, double *w, size_t n);
+
+/* ==================================================================== */
+/* Hilbert spectral analysis in the core (allocation-free, for firmware): */
+/* normalised Hilbert transform + direct quadrature (Huang et al. 2009).  */
+/* The host tools also have an FFT analytic signal (GSL).                  */
+/* ==================================================================== */
+
+/** emd_hht_opts.method */
+enum emd_hht_method {
+    EMD_HHT_NHT_DQ = 0 /* normalise by spline envelopes of |c|, then phase = direct quadrature */
+};
+
+typedef struct emd_hht_opts {
+    uint32_t size;     /* sizeof(emd_hht_opts), set by emd_hht_opts_init() */
+    int32_t method;    /* enum emd_hht_method (NHT_DQ) */
+    uint32_t max_norm; /* normalisation passes, >= 1 (10) */
+    uint32_t reserved;
+    double dx;         /* sample spacing of the axis, > 0 (1): frequency in 1/axis unit */
+} emd_hht_opts;
+
+EMD_API void emd_hht_opts_init(emd_hht_opts *h);
+EMD_API int emd_hht_opts_check(const emd_hht_opts *h);
+/** Workspace bytes for emd_hht_*() on n samples (0 if n < EMD_MIN_SAMPLES). */
+EMD_API size_t emd_hht_workspace_size_f32(size_t n);
+EMD_API size_t emd_hht_workspace_size_f64(size_t n);
+/** Instantaneous amplitude, frequency (cycles per axis unit, >= 0) and
+ *  unwrapped phase (rad) of one IMF c[n]; any output may be NULL.
+ *  EMD_OK, EMD_EINVAL, EMD_ESPACE, EMD_EALIGN, EMD_ENONFINITE, EMD_ESHORT. */
+EMD_API int emd_hht_f32(const emd_hht_opts *h, void *mem, size_t bytes, const float *c, size_t n,
+                        float *amp, float *freq, float *phase);
+EMD_API int emd_hht_f64(const emd_hht_opts *h, void *mem, size_t bytes, const double *c, size_t n,
+                        double *amp, double *freq, double *phase);
+
+/* ---- IMF metrics (rows as returned by the decompositions: IMFs, residue last) ---- */
+/** Energy percentage of each row: 100 E_k / sum_j E_j, E_k = sum_t rows[k][t]^2
+ *  (the residue counted as the last component).  pct[n_rows]. */
+EMD_API int emd_energy_f32(const float *rows, size_t n_rows, size_t n, size_t ld, double *pct);
+EMD_API int emd_energy_f64(const double *rows, size_t n_rows, size_t n, size_t ld, double *pct);
+/** Orthogonality index of the rows (emd.m): 0.5 sum_{i != j} |<c_i, c_j>| / <x, x>,
+ *  x = the sum of the rows; into *io. */
+EMD_API int emd_orthogonality_f32(const float *rows, size_t n_rows, size_t n, size_t ld, double *io);
+EMD_API int emd_orthogonality_f64(const double *rows, size_t n_rows, size_t n, size_t ld,
+                                  double *io);
+/** End effect of one IMF: ratio[0] = |first extremum| / |second extremum| at
+ *  the start, ratio[1] the same at the end (the seed's measure; 1 = none).
+ *  EMD_OK, or EMD_DONE when an end has fewer than 2 extrema (ratio 0). */
+EMD_API int emd_end_effect_f32(const float *c, size_t n, double ratio[2]);
+EMD_API int emd_end_effect_f64(const double *c, size_t n, double ratio[2]);
 
 /** Static text for a status code ("unknown status" for others). */
 EMD_API const char *emd_strerror(int status);

@@ -1,7 +1,7 @@
 # libemd: freestanding C99, no malloc, no stdio.
 configure_file(emd_version.h.in ${PROJECT_BINARY_DIR}/include/emd/emd_version.h @ONLY)
 
-set(EMD_SOURCES emd_common.c)
+set(EMD_SOURCES emd_common.c ens_common.c hht_common.c)
 if(EMD_WITH_F32)
   list(APPEND EMD_SOURCES emd_f32.c)
 endif()

@@ -63,6 +63,13 @@ emd_opts_preset(emd_opts *o, int32_t preset)
         o->fixed_sifts = 10;
         o->flags = EMD_F_SMALL_NATURAL;
         return EMD_OK;
+    case EMD_PRESET_EEMD:
+        o->method = EMD_METHOD_EMD;
+        o->mean = EMD_MEAN_ENV;
+        o->merge = 0;
+        o->stop = EMD_STOP_FIXED;
+        o->fixed_sifts = 10;
+        return EMD_OK;
     default:
         return EMD_EINVAL;
     }

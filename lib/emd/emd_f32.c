@@ -8,6 +8,10 @@
 #define MAGIC EMDI_MAGIC_F32
 #define R_MIN FLT_MIN
 #define R_MAX FLT_MAX
+#define EST emd_ens_f32
 #define EMD_R_IS_F32 1
 
 #include "emd_tmpl.h"
+#include "emd_math_tmpl.h"
+#include "ens_tmpl.h"
+#include "hht_tmpl.h"

@@ -477,7 +477,7 @@ START_TEST(test_bad_options)
     BAD(o.residue_tol = NAN);
 #undef BAD
     ck_assert_int_eq(emd_opts_check(NULL), EMD_EINVAL);
-    ck_assert_int_eq(emd_opts_preset(&o, 4), EMD_EINVAL);
+    ck_assert_int_eq(emd_opts_preset(&o, EMD_PRESET_EEMD + 1), EMD_EINVAL);
     ck_assert_int_eq(emd_opts_preset(&o, -1), EMD_EINVAL);
     ck_assert_int_eq(emd_opts_preset(NULL, 0), EMD_EINVAL);
     emd_opts_init(NULL); /* no crash */

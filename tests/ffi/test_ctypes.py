@@ -19,7 +19,7 @@ import math
 import re
 import sys
 from ctypes import (POINTER, addressof, byref, c_char_p, c_double, c_float, c_int,
-                    c_int32, c_size_t, c_uint32, c_void_p, sizeof)
+                    c_int32, c_size_t, c_uint32, c_uint64, c_void_p, sizeof)
 
 
 class EmdOpts(ctypes.Structure):
@@ -109,7 +109,7 @@ class Checker:
 
 # ---------------------------------------------------------------- cdef parsing
 C_SCALARS = {"uint32_t": c_uint32, "int32_t": c_int32, "int": c_int, "size_t": c_size_t,
-             "double": c_double, "float": c_float}
+             "double": c_double, "float": c_float, "uint64_t": c_uint64}
 
 
 def cdef_constants(text):
@@ -142,10 +142,12 @@ def ctype_of(decl):
         return c_char_p
     if d == "void *":
         return c_void_p
-    if re.fullmatch(r"emd_f(32|64) \* \*", d):
+    if re.fullmatch(r"emd_(ens_)?f(32|64) \* \*", d):
         return POINTER(c_void_p)
-    if re.fullmatch(r"emd_f(32|64) \*", d):
+    if re.fullmatch(r"emd_(ens_)?f(32|64) \*", d):
         return c_void_p       # opaque handle
+    if d in ("emd_ens_opts *", "emd_hht_opts *"):
+        return c_void_p       # not called by this test (tests/ffi: ensembles, Hilbert)
     if d == "emd_opts *":
         return P_OPTS
     if d == "emd_imf_info *":
@@ -157,7 +159,9 @@ def ctype_of(decl):
 
 
 def drop_name(param):
-    """'const emd_opts *o' -> 'const emd_opts *' (parameter names are optional)."""
+    """'const emd_opts *o' -> 'const emd_opts *' (parameter names are optional);
+    an array parameter 'double r[2]' is the pointer 'double *'."""
+    param = re.sub(r"\s*(\w+)\s*\[\s*\d*\s*\]\s*$", r" *\1", param)
     tok = param.replace("*", " * ").split()
     if len(tok) > 1 and re.fullmatch(r"[A-Za-z_]\w*", tok[-1]) \
             and [t for t in tok[:-1] if t != "const"]:
