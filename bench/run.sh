@@ -106,9 +106,11 @@ echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg)" >> "$info"
 
 mkdir -p "$(dirname "$out")"
 python3 "$here/summarise.py" --results "$res" --info "$info" > "$out.tmp"
-# keep the libvtc section (bench/run_vtc.sh writes it after this marker)
-if [ -f "$out" ] && grep -q '^<!-- libvtc -->' "$out"; then
-    sed -n '/^<!-- libvtc -->/,$p' "$out" >> "$out.tmp"
+# keep the sections of the other benchmarks (bench/run_vtc.sh, run_ens.sh:
+# each starts with a "<!-- name -->" line, see bench/section.py)
+if [ -f "$out" ] && grep -q '^<!-- [a-z]* -->' "$out"; then
+    printf '\n' >> "$out.tmp"
+    sed -n '/^<!-- [a-z]* -->/,$p' "$out" >> "$out.tmp"
 fi
 mv "$out.tmp" "$out"
 echo "run.sh: wrote $out (raw results: $res)" >&2

@@ -33,9 +33,7 @@ cpu=$(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -n 1)
 os=$(. /etc/os-release 2>/dev/null && echo "$PRETTY_NAME")
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 dirty=$(git status --porcelain lib/vtc include/vtc 2>/dev/null | wc -l)
-tmp=$(mktemp)
-if [ -f "$out" ]; then sed '/^<!-- libvtc -->/,$d' "$out" > "$tmp"; fi
-python3 - "$res" "$cpu" "$os" "$(uname -r)" "$(nproc)" "$load0" "$load1" "$flags" "$rev" "$dirty" "$runs" "$(date -u '+%Y-%m-%d %H:%M UTC')" >> "$tmp" <<'PY'
+python3 - "$res" "$cpu" "$os" "$(uname -r)" "$(nproc)" "$load0" "$load1" "$flags" "$rev" "$dirty" "$runs" "$(date -u '+%Y-%m-%d %H:%M UTC')" > "$res.md" <<'PY'
 import sys, statistics as st
 res, cpu, osn, kern, nproc, l0, l1, flags, rev, dirty, runs, date = sys.argv[1:]
 rows = {}
@@ -71,5 +69,6 @@ if a in rows and b in rows:
     print()
     print('2 km / 200 m, side by side per run: CPU ratio median **%.2f** (target ≤ 11; distance ratio 10), peak RSS %.1f / %.1f MiB.' % (st.median(ratios), med(b, 'rss') / 1024, med(a, 'rss') / 1024))
 PY
-mv "$tmp" "$out"
+python3 "$(dirname "$0")/section.py" "$out" libvtc < "$res.md"
+rm -f "$res.md"
 echo "run_vtc.sh: wrote the libvtc section of $out" >&2
