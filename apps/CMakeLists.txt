@@ -3,16 +3,24 @@
 include(CheckIncludeFile)
 check_include_file(sysexits.h VTC_HAVE_SYSEXITS_H)
 
+# ens_host: threaded ensembles over libemd's member functions (pthreads);
+# hilbert_fft: FFT analytic signal and marginal spectrum (GSL).
+find_package(Threads REQUIRED)
+find_package(GSL REQUIRED)
+
 add_library(vtc_appcommon STATIC
   common/cli.c
   common/csv.c
-  common/colname.c)
+  common/colname.c
+  common/ens_host.c
+  common/hilbert_fft.c)
 target_include_directories(vtc_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_compile_options(vtc_appcommon PRIVATE ${VTC_WARNINGS})
 if(VTC_HAVE_SYSEXITS_H)
   target_compile_definitions(vtc_appcommon PUBLIC VTC_HAVE_SYSEXITS_H)
 endif()
 find_library(VTC_LIBM m)
+target_link_libraries(vtc_appcommon PUBLIC emd Threads::Threads GSL::gsl)
 if(VTC_LIBM)
   target_link_libraries(vtc_appcommon PUBLIC ${VTC_LIBM})
 endif()
