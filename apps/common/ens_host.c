@@ -76,13 +76,20 @@ static int compute(struct worker *w, uint32_t i)
                                p->n);
 }
 
-/* acc += buf, row by row (the member's rows have leading dimension n) */
-static void add(struct worker *w)
+/* Member 0 is stored, member i > 0 added: acc (+)= buf, row by row (the
+ * member's rows have leading dimension n).  This is libemd's own order of
+ * operations in emd_ens_decompose_*(), so the bits agree (0 + v is not v
+ * when v is -0). */
+static void add(struct worker *w, uint32_t member)
 {
     struct pass *p = w->pass;
     size_t rows = p->ceemdan ? 1 : p->m, k, t;
+    const size_t rsz = p->f32 ? sizeof(float) : sizeof(double);
     for (k = 0; k < rows; k++) {
-        if (p->f32) {
+        if (member == 0) {
+            memcpy((char *)p->acc + k * p->ld * rsz, (const char *)w->buf + k * p->n * rsz,
+                   p->n * rsz);
+        } else if (p->f32) {
             float *a = (float *)p->acc + k * p->ld;
             const float *b = (const float *)w->buf + k * p->n;
             for (t = 0; t < p->n; t++)
@@ -125,7 +132,7 @@ static void *work(void *arg)
         } else if (p->err == EMD_OK) {
             /* our turn: nobody else touches acc until next_add moves on */
             pthread_mutex_unlock(&p->mu);
-            add(w);
+            add(w, i);
             pthread_mutex_lock(&p->mu);
         }
         p->next_add++;

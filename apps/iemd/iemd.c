@@ -25,6 +25,8 @@
 #include "cli.h"
 #include "colname.h"
 #include "csv.h"
+#include "ens_host.h"
+#include "hilbert_fft.h"
 
 #ifndef VTC_VERSION
 #define VTC_VERSION "0.0.0"
@@ -32,9 +34,10 @@
 
 static const char usage_line[] =
     "usage: iemd [-hV] [-c column]... [-m method] [-n max_imfs] [-o file] [-x axis] "
-    "[--classic] [--ends rule] [--float] [--max-sifts n] [--no-refine] [--plateau rule] "
-    "[--show-opts] "
-    "[--spline type] [--stats] [--stop rule] [--strict] [file | -]";
+    "[--classic] [--ends rule] [--ensemble n] [--float] [--hilbert] [--hilbert-method method] "
+    "[--marginal bins] [--max-sifts n] [--no-refine] [--noise r] [--plateau rule] [--seed s] "
+    "[--show-opts] [--spline type] [--stats] [--stop rule] [--strict] [--threads n] "
+    "[file | -]";
 
 static const char help_text[] =
     "\n"
@@ -51,8 +54,16 @@ static const char help_text[] =
     "      --stats           one row per IMF and residue instead of the samples\n"
     "      --float           decompose in single precision (libemd _f32 API)\n"
     "\n"
+    "Hilbert spectral analysis (needs equally spaced samples):\n"
+    "      --hilbert         add the instantaneous amplitude and frequency of each IMF\n"
+    "      --hilbert-method METHOD\n"
+    "                        fft (default): FFT analytic signal; nht: libemd's\n"
+    "                        normalised Hilbert transform + direct quadrature\n"
+    "      --marginal BINS   the marginal spectrum in BINS bins from 0 to the Nyquist\n"
+    "                        frequency instead of the samples\n"
+    "\n"
     "Method (each method's defaults are listed in iemd(1)):\n"
-    "  -m, --method METHOD   iemd (default), iemd-env, emd, pyemd\n"
+    "  -m, --method METHOD   iemd (default), iemd-env, emd, pyemd, eemd, ceemdan\n"
     "  -n, --max-imfs N      at most N IMFs; 0 = until the residue has fewer\n"
     "                        than 3 extrema (default 0)\n"
     "      --stop RULE       rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], fixed[:K]\n"
@@ -65,6 +76,14 @@ static const char help_text[] =
     "                        Rilling's sigma <= T2 at every sample)\n"
     "      --strict          fail (exit 1) when an IMF reaches the sift cap\n"
     "      --show-opts       print the resolved libemd options and exit\n"
+    "\n"
+    "Ensembles (-m eemd, -m ceemdan):\n"
+    "      --ensemble N      members, N >= 1 (default 100)\n"
+    "      --noise R         noise amplitude relative to the standard deviation,\n"
+    "                        R >= 0 (default 0.2)\n"
+    "      --seed S          noise seed, 0 <= S < 2^64 (default 0)\n"
+    "      --threads N       worker threads, 0 = one per CPU (default 1); the\n"
+    "                        result does not depend on it\n"
     "\n"
     "  -h, --help            print this help and exit\n"
     "  -V, --version         print the versions of iemd and libemd and exit\n"
@@ -87,7 +106,14 @@ enum {
     OPT_CLASSIC,
     OPT_FLOAT,
     OPT_STATS,
-    OPT_SHOW_OPTS
+    OPT_SHOW_OPTS,
+    OPT_ENSEMBLE,
+    OPT_NOISE,
+    OPT_SEED,
+    OPT_THREADS,
+    OPT_HILBERT,
+    OPT_HILBERT_METHOD,
+    OPT_MARGINAL
 };
 
 static const struct option long_opts[] = {
@@ -109,6 +135,13 @@ static const struct option long_opts[] = {
     {"float", no_argument, NULL, OPT_FLOAT},
     {"stats", no_argument, NULL, OPT_STATS},
     {"show-opts", no_argument, NULL, OPT_SHOW_OPTS},
+    {"ensemble", required_argument, NULL, OPT_ENSEMBLE},
+    {"noise", required_argument, NULL, OPT_NOISE},
+    {"seed", required_argument, NULL, OPT_SEED},
+    {"threads", required_argument, NULL, OPT_THREADS},
+    {"hilbert", no_argument, NULL, OPT_HILBERT},
+    {"hilbert-method", required_argument, NULL, OPT_HILBERT_METHOD},
+    {"marginal", required_argument, NULL, OPT_MARGINAL},
     {NULL, 0, NULL, 0}};
 
 struct name_val {
@@ -116,11 +149,19 @@ struct name_val {
     int32_t val;
 };
 
+/* -m: a libemd preset; the ensembles are EMD_PRESET_EEMD + an emd_ens method */
+enum { ENS_NONE = -1 };
 static const struct name_val methods[] = {{"iemd", EMD_PRESET_IEMD_EFM},
                                           {"iemd-env", EMD_PRESET_IEMD_ENV},
                                           {"emd", EMD_PRESET_EMD},
                                           {"pyemd", EMD_PRESET_PYEMD},
+                                          {"eemd", EMD_PRESET_EEMD},
+                                          {"ceemdan", EMD_PRESET_EEMD},
                                           {NULL, 0}};
+static const struct name_val ens_methods[] = {
+    {"eemd", EMD_ENS_EEMD}, {"ceemdan", EMD_ENS_CEEMDAN}, {NULL, 0}};
+enum { HHT_FFT = 0, HHT_NHT = 1 };
+static const struct name_val hht_methods[] = {{"fft", HHT_FFT}, {"nht", HHT_NHT}, {NULL, 0}};
 static const struct name_val splines[] = {
     {"not-a-knot", EMD_SPLINE_NOT_A_KNOT}, {"natural", EMD_SPLINE_NATURAL}, {NULL, 0}};
 static const struct name_val plateaus[] = {{"center", EMD_PLATEAU_CENTER},
@@ -194,6 +235,21 @@ struct config {
     const char *max_sifts_arg;
     int strict;
     int classic;
+    /* ensembles */
+    int32_t ens;          /* ENS_NONE or enum emd_ens_method */
+    const char *ens_opt;  /* the first ensemble option given (for messages) */
+    int have_members;
+    uint32_t members;
+    int have_noise;
+    double noise;
+    int have_seed;
+    uint64_t seed;
+    unsigned threads;     /* 0 = one per CPU */
+    /* Hilbert */
+    int hilbert;
+    int32_t hht_method;
+    int have_marginal;
+    uint32_t bins;
 };
 
 /* ---------------------------------------------------------------------- */
@@ -206,6 +262,7 @@ struct column {
     double **comp;      /* n_imf IMFs, then the residue */
     emd_imf_info *info; /* n_imf entries */
     size_t n_imf, cap;
+    double *amp, *freq; /* Hilbert: n_imf rows of n, instantaneous amplitude, frequency */
 };
 
 static struct {
@@ -221,6 +278,8 @@ static struct {
     size_t axis_idx;
     size_t n, cap;
     char *out_target; /* -o through a symbolic link: the file it names */
+    double dx;        /* Hilbert: sample spacing (1 for an axis that is not _m or _s) */
+    const char *funit; /* unit of frequencies: "1_m", "Hz" or "1" (cycles per sample) */
 } G;
 
 static char g_tmp[4096];
@@ -257,6 +316,8 @@ static void cleanup(void)
             free(c->comp);
         }
         free(c->info);
+        free(c->amp);
+        free(c->freq);
     }
     free(G.col);
     G.col = NULL;
@@ -359,6 +420,28 @@ static void parse_ends(struct config *cfg, const char *arg)
     cfg->have_mirror_n = 0;
 }
 
+enum { MAX_THREADS = 1024, MAX_BINS = 1000000 };
+
+/* Strict unsigned 64-bit decimal: digits only, the whole string. */
+static int parse_u64(const char *s, uint64_t *out)
+{
+    uint64_t v = 0;
+    const char *p;
+    if (s == NULL || *s == '\0')
+        return -1;
+    for (p = s; *p != '\0'; p++) {
+        unsigned d;
+        if (*p < '0' || *p > '9')
+            return -1;
+        d = (unsigned)(*p - '0');
+        if (v > (UINT64_MAX - d) / 10u)
+            return -1;
+        v = v * 10u + d;
+    }
+    *out = v;
+    return 0;
+}
+
 static void parse_args(int argc, char **argv, struct config *cfg)
 {
     int ch;
@@ -387,12 +470,13 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             cfg->cols[cfg->ncols++] = optarg;
             break;
         case 'm':
-            if (lookup(methods, optarg, &v) != 0) {
-                if (strcmp(optarg, "eemd") == 0 || strcmp(optarg, "ceemdan") == 0)
-                    vtc_die_usage("-m: method '%s' is not available yet", optarg);
-                vtc_die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd)", optarg);
-            }
+            if (lookup(methods, optarg, &v) != 0)
+                vtc_die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd, eemd, "
+                              "ceemdan)",
+                              optarg);
             cfg->preset = v;
+            if (lookup(ens_methods, optarg, &cfg->ens) != 0)
+                cfg->ens = ENS_NONE;
             break;
         case 'n':
             if (vtc_parse_u32(optarg, 0, UINT32_MAX, &cfg->max_imfs) != 0)
@@ -467,6 +551,51 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         case OPT_SHOW_OPTS:
             cfg->show_opts = 1;
             break;
+        case OPT_ENSEMBLE:
+            if (vtc_parse_u32(optarg, 1, UINT32_MAX, &cfg->members) != 0)
+                vtc_die_usage("--ensemble: bad number of members '%s' (want an integer >= 1)",
+                              optarg);
+            cfg->have_members = 1;
+            if (cfg->ens_opt == NULL)
+                cfg->ens_opt = "--ensemble";
+            break;
+        case OPT_NOISE:
+            if (vtc_parse_real(optarg, &cfg->noise) != 0 || !(cfg->noise >= 0.0))
+                vtc_die_usage("--noise: bad amplitude '%s' (want a finite number >= 0)", optarg);
+            cfg->have_noise = 1;
+            if (cfg->ens_opt == NULL)
+                cfg->ens_opt = "--noise";
+            break;
+        case OPT_SEED:
+            if (parse_u64(optarg, &cfg->seed) != 0)
+                vtc_die_usage("--seed: bad seed '%s' (want an integer 0 .. 18446744073709551615)",
+                              optarg);
+            cfg->have_seed = 1;
+            if (cfg->ens_opt == NULL)
+                cfg->ens_opt = "--seed";
+            break;
+        case OPT_THREADS: {
+            uint32_t t;
+            if (vtc_parse_u32(optarg, 0, MAX_THREADS, &t) != 0)
+                vtc_die_usage("--threads: bad count '%s' (want an integer 0 .. %d, 0 = one per "
+                              "CPU)",
+                              optarg, MAX_THREADS);
+            cfg->threads = (unsigned)t;
+            break;
+        }
+        case OPT_HILBERT:
+            cfg->hilbert = 1;
+            break;
+        case OPT_HILBERT_METHOD:
+            if (lookup(hht_methods, optarg, &cfg->hht_method) != 0)
+                vtc_die_usage("--hilbert-method: unknown method '%s' (fft, nht)", optarg);
+            break;
+        case OPT_MARGINAL:
+            if (vtc_parse_u32(optarg, 1, MAX_BINS, &cfg->bins) != 0)
+                vtc_die_usage("--marginal: bad number of bins '%s' (want an integer 1 .. %d)",
+                              optarg, MAX_BINS);
+            cfg->have_marginal = 1;
+            break;
         case ':':
             if (strncmp(argv[optind - 1], "--", 2) == 0)
                 vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
@@ -486,6 +615,10 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         vtc_die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
     if (argc - optind == 1)
         cfg->input = argv[optind];
+    if (cfg->ens == ENS_NONE && cfg->ens_opt != NULL)
+        vtc_die_usage("%s: only with an ensemble method (-m eemd, -m ceemdan)", cfg->ens_opt);
+    if (cfg->stats && cfg->have_marginal)
+        vtc_die_usage("--stats and --marginal exclude each other (both replace the samples)");
 }
 
 /* Preset, then the command-line overrides one by one: emd_opts_check()
@@ -552,6 +685,26 @@ static void build_opts(const struct config *cfg, emd_opts *o)
         vtc_die_usage("libemd rejects this combination of options");
 }
 
+/* The ensemble options (-m eemd, -m ceemdan). */
+static void build_ens(const struct config *cfg, emd_ens_opts *e)
+{
+    emd_ens_opts_init(e);
+    e->method = cfg->ens;
+    if (cfg->have_members)
+        e->members = cfg->members;
+    if (cfg->have_noise)
+        e->noise = cfg->noise;
+    if (cfg->have_seed)
+        e->seed = cfg->seed;
+    if (cfg->have_max_imfs && cfg->max_imfs > 0) {
+        if (cfg->max_imfs >= UINT32_MAX)
+            vtc_die_usage("-n: value '%s' too large for an ensemble", cfg->max_imfs_arg);
+        e->rows = cfg->max_imfs + 1;
+    }
+    if (emd_ens_opts_check(e) != EMD_OK)
+        vtc_die_usage("libemd rejects these ensemble options");
+}
+
 static void show_kv(const char *k, const char *v)
 {
     printf("%s = %s\n", k, v != NULL ? v : "?");
@@ -596,6 +749,15 @@ static void show_opts(const emd_opts *o)
     show_r("fixed_period", o->fixed_period);
     show_r("rho_merge", o->rho_merge);
     show_r("residue_tol", o->residue_tol);
+}
+
+static void show_ens(const emd_ens_opts *e)
+{
+    show_kv("ensemble", rlookup(ens_methods, e->method));
+    show_u("members", e->members);
+    show_u("rows", e->rows);
+    printf("seed = %llu\n", (unsigned long long)e->seed);
+    show_r("noise", e->noise);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -934,6 +1096,200 @@ static void check_finite(const struct column *col)
     }
 }
 
+
+/* ---------------------------------------------------------------------- */
+/* ensembles and Hilbert analysis */
+
+/* The frequency unit of the axis, and its spacing: the Hilbert analysis
+ * needs equally spaced samples.  An axis whose unit is neither _m nor _s is
+ * not looked at: frequencies are then in cycles per sample. */
+static void check_uniform(void)
+{
+    const char *unit;
+    double d0;
+    size_t i;
+
+    vtc_colname_split(G.csv.names[G.axis_idx], &unit);
+    if (strcmp(unit, "s") == 0) {
+        G.funit = "Hz";
+    } else if (strcmp(unit, "m") == 0) {
+        G.funit = "1_m";
+    } else {
+        G.funit = "1";
+        G.dx = 1.0;
+        return;
+    }
+    d0 = G.axis[1] - G.axis[0];
+    for (i = 2; i < G.n; i++) {
+        double d = G.axis[i] - G.axis[i - 1];
+        if (fabs(d - d0) > 1e-6 * d0) {
+            char a[32], b[32], c[32];
+            vtc_diag_at(G.src, G.csv.hdr_line + 1 + (unsigned long)i,
+                        "axis '%s' is not uniform: step %s from %s, the first step is %s "
+                        "(the Hilbert analysis needs equally spaced samples; resample first)",
+                        G.csv.names[G.axis_idx], vtc_fmt_real(a, d),
+                        vtc_fmt_real(b, G.axis[i - 1]), vtc_fmt_real(c, d0));
+            vtc_die(EX_DATAERR);
+        }
+    }
+    G.dx = (G.axis[G.n - 1] - G.axis[0]) / (double)(G.n - 1);
+}
+
+static VTC_NORETURN void die_ens(const struct column *col, const char *fn, int rc)
+{
+    if (rc == VTC_HOST_ENOMEM)
+        vtc_die_nomem();
+    if (rc == EMD_EMAXSIFT) {
+        vtc_diag("%s: column '%s': an IMF of an ensemble member reached the sift cap "
+                 "(--max-sifts) with --strict",
+                 G.src, col->name);
+        vtc_die(EX_FAIL);
+    }
+    vtc_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn,
+             vtc_host_strerror(rc), rc);
+    vtc_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
+}
+
+/* EEMD or CEEMDAN of one column with the host's threads: M - 1 IMF rows
+ * (trailing ones may be 0) and the residue. */
+static void decompose_ens(struct column *col, const emd_opts *o, const emd_ens_opts *e)
+{
+    size_t n = G.n, m = emd_ens_rows(n, e), got = m, k, i;
+    double *rows = NULL;
+    float *xf = NULL, *rf = NULL;
+    uint32_t sifts = 0;
+    int rc;
+
+    if (m < 2) {
+        vtc_diag("%s: column '%s': libemd cannot decompose %zu samples with this ensemble "
+                 "(emd_ens_rows returned %zu)",
+                 G.src, col->name, n, m);
+        vtc_die(EX_FAIL);
+    }
+    if (m > SIZE_MAX / sizeof(double) / n)
+        vtc_die_nomem();
+    if (G.cfg.use_float) {
+        xf = malloc(n * sizeof *xf);
+        rf = malloc(m * n * sizeof *rf);
+        if (xf == NULL || rf == NULL) {
+            free(xf);
+            free(rf);
+            vtc_die_nomem();
+        }
+        for (i = 0; i < n; i++)
+            xf[i] = (float)col->x[i];
+        rc = vtc_ens_decompose_f32(xf, n, o, e, G.cfg.threads, rf, n, &got);
+        free(xf);
+        if (rc != EMD_OK) {
+            free(rf);
+            die_ens(col, "vtc_ens_decompose_f32", rc);
+        }
+    } else {
+        rows = malloc(m * n * sizeof *rows);
+        if (rows == NULL)
+            vtc_die_nomem();
+        rc = vtc_ens_decompose_f64(col->x, n, o, e, G.cfg.threads, rows, n, &got);
+        if (rc != EMD_OK) {
+            free(rows);
+            die_ens(col, "vtc_ens_decompose_f64", rc);
+        }
+    }
+    /* the members' IMFs got exactly fixed_sifts sifts under a fixed rule; the
+     * other rules differ between members and are not reported */
+    if (o->stop == EMD_STOP_FIXED)
+        sifts = o->fixed_sifts < o->max_sifts ? o->fixed_sifts : o->max_sifts;
+    for (k = 0; k < m; k++) {
+        double *c = new_component(col);
+        if (rows != NULL)
+            memcpy(c, rows + k * n, n * sizeof *c);
+        else
+            for (i = 0; i < n; i++)
+                c[i] = (double)rf[k * n + i];
+        if (k + 1 < m) {
+            emd_imf_info *inf = &col->info[col->n_imf];
+            memset(inf, 0, sizeof *inf);
+            inf->size = (uint32_t)sizeof *inf;
+            inf->sifts = sifts;
+            inf->n_segments = 1;
+            col->n_imf++;
+        }
+    }
+    free(rows);
+    free(rf);
+}
+
+static int all_zero(const double *c, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        if (c[i] != 0.0)
+            return 0;
+    return 1;
+}
+
+/* Instantaneous amplitude and frequency of every IMF of col. */
+static void hilbert(struct column *col)
+{
+    size_t n = G.n, kn = col->n_imf, k, i;
+    void *mem = NULL;
+    size_t bytes = 0;
+    emd_hht_opts h;
+    const char *fn;
+
+    if (kn == 0)
+        return;
+    if (kn > SIZE_MAX / sizeof(double) / n)
+        vtc_die_nomem();
+    col->amp = malloc(kn * n * sizeof *col->amp);
+    col->freq = malloc(kn * n * sizeof *col->freq);
+    if (col->amp == NULL || col->freq == NULL)
+        vtc_die_nomem();
+    emd_hht_opts_init(&h);
+    h.dx = G.dx;
+    if (G.cfg.hht_method == HHT_NHT) {
+        fn = "emd_hht_f64";
+        bytes = emd_hht_workspace_size_f64(n);
+        mem = alloc_workspace(bytes);
+        if (mem == NULL)
+            vtc_die_nomem();
+    } else {
+        fn = "vtc_hilbert_fft_f64";
+    }
+    for (k = 0; k < kn; k++) {
+        double *a = col->amp + k * n, *f = col->freq + k * n;
+        int rc;
+        if (all_zero(col->comp[k], n)) {
+            /* an ensemble's IMF row that no member reached */
+            memset(a, 0, n * sizeof *a);
+            memset(f, 0, n * sizeof *f);
+            continue;
+        }
+        if (mem != NULL)
+            rc = emd_hht_f64(&h, mem, bytes, col->comp[k], n, a, f, NULL);
+        else
+            rc = vtc_hilbert_fft_f64(col->comp[k], n, G.dx, a, f, NULL);
+        if (rc != EMD_OK) {
+            free(mem);
+            if (rc == VTC_HOST_ENOMEM)
+                vtc_die_nomem();
+            vtc_diag("%s: column '%s': IMF %zu: %s: %s (status %d)", G.src, col->name, k + 1,
+                     fn, vtc_host_strerror(rc), rc);
+            vtc_die(EX_SOFTWARE);
+        }
+        for (i = 0; i < n; i++) {
+            if (!isfinite(a[i]) || !isfinite(f[i])) {
+                free(mem);
+                vtc_diag("%s: column '%s': the instantaneous %s of IMF %zu is not finite at "
+                         "%s = %.17g",
+                         G.src, col->name, isfinite(a[i]) ? "frequency" : "amplitude", k + 1,
+                         G.csv.names[G.axis_idx], G.axis[i]);
+                vtc_die(EX_DATAERR);
+            }
+        }
+    }
+    free(mem);
+}
+
 /* ---------------------------------------------------------------------- */
 /* output */
 
@@ -1125,6 +1481,25 @@ static void write_samples(void)
             free(name);
             PUT(rc);
         }
+        /* --hilbert: NAME_imfK_amp_UNIT, NAME_imfK_freq_FUNIT per IMF */
+        for (k = 0; G.cfg.hilbert && k < c->n_imf; k++) {
+            char *name;
+            int rc;
+            snprintf(tag, sizeof tag, "imf%zu_amp", k + 1);
+            name = vtc_colname_make(c->name, base, tag, unit);
+            if (name == NULL)
+                vtc_die_nomem();
+            rc = vtc_csv_put_text(G.out, name, 0);
+            free(name);
+            PUT(rc);
+            snprintf(tag, sizeof tag, "imf%zu_freq", k + 1);
+            name = vtc_colname_make(c->name, base, tag, G.funit);
+            if (name == NULL)
+                vtc_die_nomem();
+            rc = vtc_csv_put_text(G.out, name, 0);
+            free(name);
+            PUT(rc);
+        }
     }
     PUT(vtc_csv_end_row(G.out));
     for (i = 0; i < G.n; i++) {
@@ -1133,6 +1508,10 @@ static void write_samples(void)
             const struct column *c = &G.col[j];
             for (k = 0; k <= c->n_imf; k++)
                 PUT(vtc_csv_put_number(G.out, c->comp[k][i], digits, 0));
+            for (k = 0; G.cfg.hilbert && k < c->n_imf; k++) {
+                PUT(vtc_csv_put_number(G.out, c->amp[k * G.n + i], digits, 0));
+                PUT(vtc_csv_put_number(G.out, c->freq[k * G.n + i], digits, 0));
+            }
         }
         PUT(vtc_csv_end_row(G.out));
     }
@@ -1154,20 +1533,49 @@ static size_t zero_crossings(const double *c, size_t n)
     return nzc;
 }
 
+/* Amplitude-weighted mean, minimum and maximum of the instantaneous
+ * frequency of IMF k over the interior: the record less one mean period at
+ * each end, the period being that of the zero crossings, 2 (n - 1) / N_zc
+ * samples (the whole record when that leaves nothing or N_zc = 0). */
+static void freq_stats(const struct column *c, size_t k, size_t nzc, double out[3])
+{
+    const double *a = c->amp + k * G.n, *f = c->freq + k * G.n;
+    size_t lo = 0, hi = G.n, i;
+    double sa = 0.0, saf = 0.0, fmin, fmax;
+
+    if (nzc > 0) {
+        double per = 2.0 * (double)(G.n - 1) / (double)nzc;
+        size_t skip = (size_t)ceil(per);
+        if (skip < G.n / 2) {
+            lo = skip;
+            hi = G.n - skip;
+        }
+    }
+    fmin = fmax = f[lo];
+    for (i = lo; i < hi; i++) {
+        sa += a[i];
+        saf += a[i] * f[i];
+        if (f[i] < fmin)
+            fmin = f[i];
+        if (f[i] > fmax)
+            fmax = f[i];
+    }
+    out[0] = sa > 0.0 ? saf / sa : 0.0;
+    out[1] = fmin;
+    out[2] = fmax;
+}
+
 static void write_stats(void)
 {
-    const char *unit;
     const char *fname;
     double span;
     size_t i, j, k;
+    char hname[32];
+    static const char *const fstat[3] = {"mean", "min", "max"};
 
-    vtc_colname_split(G.csv.names[G.axis_idx], &unit);
-    if (strcmp(unit, "s") == 0) {
-        fname = "zc_freq_Hz";
+    if (strcmp(G.funit, "1") != 0) {
         span = G.axis[G.n - 1] - G.axis[0];
-    } else if (strcmp(unit, "m") == 0) {
-        fname = "zc_freq_1_m";
-        span = G.axis[G.n - 1] - G.axis[0];
+        fname = strcmp(G.funit, "Hz") == 0 ? "zc_freq_Hz" : "zc_freq_1_m";
     } else {
         fname = "zc_freq_1"; /* cycles per sample */
         span = (double)(G.n - 1);
@@ -1181,38 +1589,73 @@ static void write_stats(void)
     PUT(vtc_csv_put_text(G.out, "max_sift_hit_1", 0));
     PUT(vtc_csv_put_text(G.out, fname, 0));
     PUT(vtc_csv_put_text(G.out, "orthogonality_1", 0));
+    for (k = 0; k < 3; k++) {
+        snprintf(hname, sizeof hname, "freq_%s_%s", fstat[k], G.funit);
+        PUT(vtc_csv_put_text(G.out, hname, 0));
+    }
+    PUT(vtc_csv_put_text(G.out, "end_ratio_start_1", 0));
+    PUT(vtc_csv_put_text(G.out, "end_ratio_end_1", 0));
+    PUT(vtc_csv_put_text(G.out, "orthogonality_emd_1", 0));
     PUT(vtc_csv_end_row(G.out));
 
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
         size_t m = c->n_imf + 1;
-        double *energy = calloc(m, sizeof *energy);
-        double total = 0.0, cross = 0.0, xx = 0.0, io;
-        if (energy == NULL)
+        double *pct = calloc(m, sizeof *pct);
+        double *rows = m <= SIZE_MAX / sizeof(double) / G.n ? malloc(m * G.n * sizeof *rows)
+                                                              : NULL;
+        double cross = 0.0, xx = 0.0, io, io_emd = 0.0;
+        int rc;
+        if (pct == NULL || rows == NULL) {
+            free(pct);
+            free(rows);
             vtc_die_nomem();
+        }
+        for (k = 0; k < m; k++)
+            memcpy(rows + k * G.n, c->comp[k], G.n * sizeof *rows);
+        rc = emd_energy_f64(rows, m, G.n, G.n, pct);
+        if (rc == EMD_OK)
+            rc = emd_orthogonality_f64(rows, m, G.n, G.n, &io_emd);
+        free(rows);
+        if (rc != EMD_OK) {
+            free(pct);
+            vtc_diag("%s: column '%s': IMF metrics: %s (status %d)", G.src, c->name,
+                     emd_strerror(rc), rc);
+            vtc_die(EX_SOFTWARE);
+        }
+        /* Huang et al. (1998): sum_t sum_{j != k} c_j c_k / sum_t x^2, signed */
         for (i = 0; i < G.n; i++) {
             xx += c->x[i] * c->x[i];
             for (k = 0; k < m; k++) {
                 size_t l;
                 double ck = c->comp[k][i];
-                energy[k] += ck * ck;
                 for (l = k + 1; l < m; l++)
                     cross += ck * c->comp[l][i];
             }
         }
-        for (k = 0; k < m; k++)
-            total += energy[k];
         io = xx > 0.0 ? 2.0 * cross / xx : 0.0;
         for (k = 0; k < m; k++) {
             int is_res = k == c->n_imf;
             const emd_imf_info *inf = is_res ? NULL : &c->info[k];
-            double pct = total > 0.0 ? 100.0 * energy[k] / total : 0.0;
-            double zc = (double)zero_crossings(c->comp[k], G.n) / (2.0 * span);
-            int rc = vtc_csv_put_text(G.out, c->name, 1);
+            size_t nzc = zero_crossings(c->comp[k], G.n);
+            double zc = (double)nzc / (2.0 * span);
+            double fs[3] = {0.0, 0.0, 0.0}, ends[2] = {0.0, 0.0};
+            size_t q;
+            if (!is_res) {
+                freq_stats(c, k, nzc, fs);
+                rc = emd_end_effect_f64(c->comp[k], G.n, ends);
+                if (rc != EMD_OK && rc != EMD_DONE) {
+                    free(pct);
+                    vtc_diag("%s: column '%s': IMF %zu: emd_end_effect_f64: %s (status %d)",
+                             G.src, c->name, k + 1, emd_strerror(rc), rc);
+                    vtc_die(EX_SOFTWARE);
+                }
+            }
+            rc = vtc_csv_put_text(G.out, c->name, 1);
             if (rc != EOF)
                 rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)(k + 1), 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, pct, 17, 0);
+                rc = vtc_csv_put_number(G.out, pct[k], 17, 0);
             if (rc != EOF)
                 rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->sifts, 17, 0);
             if (rc != EOF)
@@ -1225,15 +1668,78 @@ static void write_stats(void)
                 rc = vtc_csv_put_number(G.out, zc, 17, 0);
             if (rc != EOF)
                 rc = vtc_csv_put_number(G.out, io, 17, 0);
+            for (q = 0; q < 3 && rc != EOF; q++)
+                rc = vtc_csv_put_number(G.out, fs[q], 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, ends[0], 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, ends[1], 17, 0);
+            if (rc != EOF)
+                rc = vtc_csv_put_number(G.out, io_emd, 17, 0);
             if (rc != EOF)
                 rc = vtc_csv_end_row(G.out);
             if (rc == EOF) {
-                free(energy);
+                free(pct);
                 write_failed();
             }
         }
-        free(energy);
+        free(pct);
     }
+}
+
+/* --marginal B: the bin centres and one marginal spectrum per column. */
+static void write_marginal(void)
+{
+    const int digits = G.cfg.use_float ? 9 : 17;
+    size_t bins = G.cfg.bins, j, b;
+    double *h = calloc(G.ncol * bins, sizeof *h);
+    char name[32];
+
+    if (h == NULL)
+        vtc_die_nomem();
+    for (j = 0; j < G.ncol; j++) {
+        const struct column *c = &G.col[j];
+        if (c->n_imf > 0 &&
+            vtc_marginal_f64(c->amp, c->freq, c->n_imf, G.n, G.n, G.dx, bins, h + j * bins,
+                             NULL) != EMD_OK) {
+            free(h);
+            vtc_diag("%s: column '%s': vtc_marginal_f64 failed", G.src, c->name);
+            vtc_die(EX_SOFTWARE);
+        }
+    }
+    snprintf(name, sizeof name, "freq_%s", G.funit);
+    if (vtc_csv_put_text(G.out, name, 1) == EOF)
+        goto fail;
+    for (j = 0; j < G.ncol; j++) {
+        const char *unit;
+        size_t base = vtc_colname_split(G.col[j].name, &unit);
+        char *cn = vtc_colname_make(G.col[j].name, base, "marginal", unit);
+        int rc;
+        if (cn == NULL) {
+            free(h);
+            vtc_die_nomem();
+        }
+        rc = vtc_csv_put_text(G.out, cn, 0);
+        free(cn);
+        if (rc == EOF)
+            goto fail;
+    }
+    if (vtc_csv_end_row(G.out) == EOF)
+        goto fail;
+    for (b = 0; b < bins; b++) {
+        if (vtc_csv_put_number(G.out, vtc_marginal_bin_centre(b, bins, G.dx), 17, 1) == EOF)
+            goto fail;
+        for (j = 0; j < G.ncol; j++)
+            if (vtc_csv_put_number(G.out, h[j * bins + b], digits, 0) == EOF)
+                goto fail;
+        if (vtc_csv_end_row(G.out) == EOF)
+            goto fail;
+    }
+    free(h);
+    return;
+fail:
+    free(h);
+    write_failed();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1241,18 +1747,27 @@ static void write_stats(void)
 int main(int argc, char **argv)
 {
     emd_opts o;
+    emd_ens_opts e;
     size_t j;
-    int rc;
+    int rc, need_hht;
 
+    memset(&e, 0, sizeof e);
     vtc_cli_init("iemd", usage_line);
     vtc_cli_atexit(cleanup);
     G.cfg.preset = EMD_PRESET_IEMD_EFM;
+    G.cfg.ens = ENS_NONE;
+    G.cfg.hht_method = HHT_FFT;
+    G.cfg.threads = 1;
     parse_args(argc, argv, &G.cfg);
     emd_opts_init(&o);
     build_opts(&G.cfg, &o);
+    if (G.cfg.ens != ENS_NONE)
+        build_ens(&G.cfg, &e);
     if (G.cfg.show_opts) {
         G.out = stdout;
         show_opts(&o);
+        if (G.cfg.ens != ENS_NONE)
+            show_ens(&e);
         if (ferror(stdout))
             write_failed();
         finish_output();
@@ -1269,16 +1784,25 @@ int main(int argc, char **argv)
     select_columns();
     read_rows();
 
+    need_hht = G.cfg.hilbert || G.cfg.stats || G.cfg.have_marginal;
+    if (need_hht)
+        check_uniform();
     for (j = 0; j < G.ncol; j++) {
-        if (G.cfg.use_float)
+        if (G.cfg.ens != ENS_NONE)
+            decompose_ens(&G.col[j], &o, &e);
+        else if (G.cfg.use_float)
             decompose_f32(&G.col[j], &o);
         else
             decompose_f64(&G.col[j], &o);
         check_finite(&G.col[j]);
+        if (need_hht)
+            hilbert(&G.col[j]);
     }
 
     if (G.cfg.stats)
         write_stats();
+    else if (G.cfg.have_marginal)
+        write_marginal();
     else
         write_samples();
     finish_output();
