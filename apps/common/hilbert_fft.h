@@ -21,8 +21,11 @@
  * to two periods of the component (measured in tests/host/check_host.c and
  * quoted in iemd(1)).  A whole number of cycles gives no end effect.
  *
- * Cost: O(n sum of the prime factors of n) time (a prime n is O(n^2)), and
- * 2 n doubles plus GSL's wavetable of heap memory per call.
+ * Cost: O(n log n) for any n.  GSL's mixed-radix FFT when no prime factor of
+ * n exceeds 32 (2 n doubles and GSL's wavetable of heap memory), otherwise
+ * Bluestein's chirp-z transform over GSL's radix-2 FFT of length L, the power
+ * of two >= 2 n - 1 (2 n + 4 L more doubles): GSL's mixed-radix code alone
+ * is O(n p) for a prime factor p, O(n^2) for a prime n.
  *
  * GSL's error handler (abort by default) is switched off during a call and
  * restored after it; a call is therefore not safe against another thread

@@ -405,22 +405,29 @@ START_TEST(test_fft_end_behaviour)
 }
 END_TEST
 
-START_TEST(test_fft_prime_length)
+START_TEST(test_fft_any_length)
 {
-    /* the mixed-radix FFT takes any n, a prime too */
-    const size_t n = 1009;
-    const double dx = 1.0, f0 = 50.0 / 1009.0;
-    struct hres h = halloc(n);
-    size_t i;
-    for (i = 0; i < n; i++) {
-        h.c[i] = sin(2 * PI * f0 * (double)i);
-        h.fw[i] = f0;
-        h.aw[i] = 1.0;
+    /* small prime factors (mixed radix) and large ones (Bluestein): whole
+     * cycles are exact either way; odd and even n (the Nyquist bin) */
+    static const size_t ns[] = {1000, 1009, 2018, 3 * 5 * 7 * 11, 15601, 4, 5};
+    size_t q;
+    for (q = 0; q < sizeof ns / sizeof ns[0]; q++) {
+        const size_t n = ns[q];
+        const double dx = 0.01, f0 = (n > 8 ? 50.0 : 1.0) / ((double)n * dx);
+        struct hres h = halloc(n);
+        size_t i;
+        for (i = 0; i < n; i++) {
+            h.c[i] = 0.7 * sin(2 * PI * f0 * (double)i * dx + 0.2);
+            h.fw[i] = f0;
+            h.aw[i] = 0.7;
+        }
+        ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, h.p), 0);
+        ck_assert_msg(max_rel(h.f, h.fw, 0, n) < 1e-8, "n = %zu: frequency error %g", n,
+                      max_rel(h.f, h.fw, 0, n));
+        ck_assert_msg(max_rel(h.a, h.aw, 0, n) < 1e-8, "n = %zu: amplitude error %g", n,
+                      max_rel(h.a, h.aw, 0, n));
+        hfree(&h);
     }
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
-    ck_assert_double_lt(max_rel(h.f, h.fw, 0, n), 1e-8);
-    ck_assert_double_lt(max_rel(h.a, h.aw, 0, n), 1e-8);
-    hfree(&h);
 }
 END_TEST
 
@@ -575,7 +582,7 @@ static Suite *suite(void)
     tcase_add_test(fft, test_fft_chirp);
     tcase_add_test(fft, test_fft_am_tone);
     tcase_add_test(fft, test_fft_end_behaviour);
-    tcase_add_test(fft, test_fft_prime_length);
+    tcase_add_test(fft, test_fft_any_length);
     suite_add_tcase(s, fft);
     tcase_add_test(marg, test_marginal_tone);
     tcase_add_test(marg, test_marginal_binning);
