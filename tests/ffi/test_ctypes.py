@@ -8,6 +8,10 @@ share/emd/emd_cdef.h.  Then runs size -> init -> decompose on a workspace
 that is a ctypes array, checks the reconstruction (<= 1e-12 relative for
 double), drives the same decomposition step by step across a memcpy of the
 workspace (emd_attach), and provokes the documented argument errors.
+Ensembles and Hilbert analysis (double): emd_ens_opts and emd_hht_opts as
+Structures, a short EEMD equal bit for bit to the member-order mean of
+emd_eemd_member_f64, a CEEMDAN that reconstructs, the noise generator,
+emd_hht_f64 on a tone and the IMF metrics.
 
     test_ctypes.py --lib build/lib/emd/libemd.so --cdef build/share/emd/emd_cdef.h \
                    --version 100 [--no-f32] [--no-f64]
@@ -66,8 +70,33 @@ class EmdImfInfo(ctypes.Structure):
     ]
 
 
+class EmdEnsOpts(ctypes.Structure):
+    """typedef struct emd_ens_opts (append-only in C)."""
+    _fields_ = [
+        ("size", c_uint32),
+        ("method", c_int32),
+        ("members", c_uint32),
+        ("rows", c_uint32),
+        ("seed", c_uint64),
+        ("noise", c_double),
+    ]
+
+
+class EmdHhtOpts(ctypes.Structure):
+    """typedef struct emd_hht_opts (append-only in C)."""
+    _fields_ = [
+        ("size", c_uint32),
+        ("method", c_int32),
+        ("max_norm", c_uint32),
+        ("reserved", c_uint32),
+        ("dx", c_double),
+    ]
+
+
 P_OPTS = POINTER(EmdOpts)
 P_INFO = POINTER(EmdImfInfo)
+P_ENS = POINTER(EmdEnsOpts)
+P_HHT = POINTER(EmdHhtOpts)
 
 
 def signatures(real, tag):
@@ -90,6 +119,30 @@ def signatures(real, tag):
         ("emd_residual_" + tag, c_int, [c_void_p, p_real]),
         ("emd_decompose_" + tag, c_int,
          [c_void_p, p_real, p_real, c_size_t, POINTER(c_size_t), P_INFO]),
+        # ensembles
+        ("emd_ens_opts_init", None, [P_ENS]),
+        ("emd_ens_opts_check", c_int, [P_ENS]),
+        ("emd_ens_rows", c_size_t, [c_size_t, P_ENS]),
+        ("emd_ens_workspace_size_" + tag, c_size_t, [c_size_t, P_OPTS, P_ENS]),
+        ("emd_ens_init_" + tag, c_int,
+         [POINTER(c_void_p), c_void_p, c_size_t, c_size_t, P_OPTS, P_ENS]),
+        ("emd_ens_decompose_" + tag, c_int,
+         [c_void_p, p_real, p_real, c_size_t, POINTER(c_size_t)]),
+        ("emd_eemd_member_" + tag, c_int, [c_void_p, p_real, c_uint32, p_real, c_size_t]),
+        ("emd_ceemdan_member_" + tag, c_int, [c_void_p, p_real, c_uint32, c_uint32, p_real]),
+        ("emd_ceemdan_more_" + tag, c_int, [c_void_p, p_real, p_real]),
+        ("emd_noise_" + tag, None, [c_uint64, c_uint32, p_real, c_size_t]),
+        # Hilbert analysis and IMF metrics
+        ("emd_hht_opts_init", None, [P_HHT]),
+        ("emd_hht_opts_check", c_int, [P_HHT]),
+        ("emd_hht_workspace_size_" + tag, c_size_t, [c_size_t]),
+        ("emd_hht_" + tag, c_int,
+         [P_HHT, c_void_p, c_size_t, p_real, c_size_t, p_real, p_real, p_real]),
+        ("emd_energy_" + tag, c_int,
+         [p_real, c_size_t, c_size_t, c_size_t, POINTER(c_double)]),
+        ("emd_orthogonality_" + tag, c_int,
+         [p_real, c_size_t, c_size_t, c_size_t, POINTER(c_double)]),
+        ("emd_end_effect_" + tag, c_int, [p_real, c_size_t, POINTER(c_double)]),
     ]
 
 
@@ -146,8 +199,10 @@ def ctype_of(decl):
         return POINTER(c_void_p)
     if re.fullmatch(r"emd_(ens_)?f(32|64) \*", d):
         return c_void_p       # opaque handle
-    if d in ("emd_ens_opts *", "emd_hht_opts *"):
-        return c_void_p       # not called by this test (tests/ffi: ensembles, Hilbert)
+    if d == "emd_ens_opts *":
+        return P_ENS
+    if d == "emd_hht_opts *":
+        return P_HHT
     if d == "emd_opts *":
         return P_OPTS
     if d == "emd_imf_info *":
@@ -191,7 +246,8 @@ def check_bindings(ck, text, lib, tags):
     consts = cdef_constants(text)
     ck.check(consts.get("EMD_OK") == 0 and consts.get("EMD_DONE", 0) > 0
              and consts.get("EMD_EINVAL", 0) < 0, "status constants in the cdef")
-    for cname, cls in (("emd_opts", EmdOpts), ("emd_imf_info", EmdImfInfo)):
+    for cname, cls in (("emd_opts", EmdOpts), ("emd_imf_info", EmdImfInfo),
+                       ("emd_ens_opts", EmdEnsOpts), ("emd_hht_opts", EmdHhtOpts)):
         fields = cdef_struct(text, cname)
         if not ck.check(fields is not None, "struct %s not found in the cdef" % cname):
             continue
@@ -354,6 +410,129 @@ def check_decompose(ck, lib, real, tag, consts, tol, n=1000):
              % (tag, rc))
 
 
+def check_ensembles(ck, lib, consts, n=300, members=4):
+    """EEMD = the member-order mean of emd_eemd_member_f64, bit for bit;
+    CEEMDAN reconstructs; the noise generator; the documented size errors."""
+    ok, einval, espace = consts["EMD_OK"], consts["EMD_EINVAL"], consts["EMD_ESPACE"]
+    e = EmdEnsOpts()
+    ctypes.memset(byref(e), 0xA5, sizeof(e))
+    lib.emd_ens_opts_init(byref(e))
+    ck.check(e.size == sizeof(EmdEnsOpts) and e.method == consts["EMD_ENS_EEMD"]
+             and e.members == 100 and e.rows == 0 and e.seed == 0 and e.noise == 0.2,
+             "emd_ens_opts_init defaults: size %d method %d members %d rows %d seed %d noise %g"
+             % (e.size, e.method, e.members, e.rows, e.seed, e.noise))
+    ck.check(lib.emd_ens_opts_check(byref(e)) == ok, "default ensemble opts do not check")
+    o = EmdOpts()
+    lib.emd_opts_init(byref(o))
+    ck.check(lib.emd_opts_preset(byref(o), consts["EMD_PRESET_EEMD"]) == ok,
+             "emd_opts_preset(EMD_PRESET_EEMD)")
+    e.members, e.seed = members, 2 ** 64 - 3
+    m = lib.emd_ens_rows(n, byref(e))
+    ck.check(m == int(math.floor(math.log2(n))), "emd_ens_rows(%d) = %d" % (n, m))
+    size = lib.emd_ens_workspace_size_f64(n, byref(o), byref(e))
+    if not ck.check(size > 0 and m >= 2, "ensemble workspace %d bytes, %d rows" % (size, m)):
+        return
+    ws = workspace(size)
+    st = c_void_p()
+    ck.check(lib.emd_ens_init_f64(byref(st), ws, size - 1, n, byref(o), byref(e)) == espace,
+             "emd_ens_init_f64 one byte short is not EMD_ESPACE")
+    rc = lib.emd_ens_init_f64(byref(st), ws, size, n, byref(o), byref(e))
+    if not ck.check(rc == ok, "emd_ens_init_f64 -> %d" % rc):
+        return
+    x = (c_double * n)(*signal(n))
+    rows = (c_double * (m * n))()
+    n_rows = c_size_t(m - 1)
+    ck.check(lib.emd_ens_decompose_f64(st, x, rows, n, byref(n_rows)) == espace,
+             "emd_ens_decompose_f64 with %d rows is not EMD_ESPACE" % (m - 1))
+    n_rows = c_size_t(m)
+    rc = lib.emd_ens_decompose_f64(st, x, rows, n, byref(n_rows))
+    if not ck.check(rc == ok and n_rows.value == m, "emd_ens_decompose_f64 (EEMD) -> %d" % rc):
+        return
+    # the ensemble is the member-order sum (member 0 stored, the others added) / members
+    acc = None
+    buf = (c_double * (m * n))()
+    for i in range(members):
+        rc = lib.emd_eemd_member_f64(st, x, i, buf, n)
+        if not ck.check(rc == ok, "emd_eemd_member_f64(%d) -> %d" % (i, rc)):
+            return
+        acc = list(buf) if acc is None else [a + b for a, b in zip(acc, buf)]
+    mean = [a / members for a in acc]
+    same = all(a == b for a, b in zip(mean, rows))
+    ck.check(same, "EEMD differs from the member-order mean of emd_eemd_member_f64")
+    rc = lib.emd_eemd_member_f64(st, x, members, buf, n)
+    ck.check(rc == einval, "emd_eemd_member_f64(member = members) -> %d, expected EMD_EINVAL" % rc)
+    print("ensembles: EEMD of %d samples, %d members, %d rows: %s the member-order mean"
+          % (n, members, m, "equal to" if same else "DIFFERENT from"))
+
+    pct = (c_double * m)()
+    io = c_double()
+    ck.check(lib.emd_energy_f64(rows, m, n, n, pct) == ok
+             and abs(sum(pct) - 100.0) < 1e-9, "emd_energy_f64: the shares add up to %g" % sum(pct))
+    ck.check(lib.emd_orthogonality_f64(rows, m, n, n, byref(io)) == ok and io.value >= 0.0,
+             "emd_orthogonality_f64 -> %g" % io.value)
+
+    # CEEMDAN: exact reconstruction
+    e.method = consts["EMD_ENS_CEEMDAN"]
+    size = lib.emd_ens_workspace_size_f64(n, byref(o), byref(e))
+    ws = workspace(size)
+    rc = lib.emd_ens_init_f64(byref(st), ws, size, n, byref(o), byref(e))
+    n_rows = c_size_t(m)
+    rc = rc or lib.emd_ens_decompose_f64(st, x, rows, n, byref(n_rows))
+    if ck.check(rc == ok, "CEEMDAN -> %d" % rc):
+        peak = max(abs(v) for v in x)
+        err = max(abs(sum(rows[k * n + i] for k in range(m)) - x[i]) for i in range(n))
+        ck.check(err <= 1e-12 * peak, "CEEMDAN reconstruction error %.3g relative" % (err / peak))
+        ck.check(lib.emd_ceemdan_more_f64(st, x, x) == 1, "emd_ceemdan_more_f64(x) is not 1")
+        print("ensembles: CEEMDAN reconstruction error %.3g relative" % (err / peak))
+
+    # the noise: a function of (seed, member, index) only
+    w1, w2, w3 = (c_double * 1000)(), (c_double * 1000)(), (c_double * 1000)()
+    lib.emd_noise_f64(7, 3, w1, 1000)
+    lib.emd_noise_f64(7, 3, w2, 1000)
+    lib.emd_noise_f64(7, 4, w3, 1000)
+    mu = sum(w1) / 1000
+    sd = math.sqrt(sum((v - mu) ** 2 for v in w1) / 1000)
+    ck.check(list(w1) == list(w2) and list(w1) != list(w3) and abs(mu) < 0.2 and 0.8 < sd < 1.2,
+             "emd_noise_f64: mean %g, std %g, repeatable, member-dependent" % (mu, sd))
+    e.members = 0
+    ck.check(lib.emd_ens_opts_check(byref(e)) == einval, "members = 0 checks")
+
+
+def check_hht(ck, lib, consts, n=2000):
+    """emd_hht_f64 on a tone of 0.731 cycles per unit, dx = 0.05; emd_end_effect_f64."""
+    ok = consts["EMD_OK"]
+    h = EmdHhtOpts()
+    ctypes.memset(byref(h), 0xA5, sizeof(h))
+    lib.emd_hht_opts_init(byref(h))
+    ck.check(h.size == sizeof(EmdHhtOpts) and h.method == consts["EMD_HHT_NHT_DQ"]
+             and h.max_norm == 10 and h.dx == 1.0, "emd_hht_opts_init defaults")
+    h.dx = 0.05
+    ck.check(lib.emd_hht_opts_check(byref(h)) == ok, "emd_hht_opts_check")
+    size = lib.emd_hht_workspace_size_f64(n)
+    if not ck.check(size > 0, "emd_hht_workspace_size_f64(%d) = 0" % n):
+        return
+    ws = workspace(size)
+    f0 = 0.731
+    c = (c_double * n)(*[1.5 * math.cos(2 * math.pi * f0 * i * 0.05 + 0.3) for i in range(n)])
+    amp, freq, phase = (c_double * n)(), (c_double * n)(), (c_double * n)()
+    rc = lib.emd_hht_f64(byref(h), ws, size, c, n, amp, freq, phase)
+    if not ck.check(rc == ok, "emd_hht_f64 -> %d" % rc):
+        return
+    lo, hi = n // 10, n - n // 10
+    ef = max(abs(freq[i] / f0 - 1) for i in range(lo, hi))
+    ea = max(abs(amp[i] / 1.5 - 1) for i in range(lo, hi))
+    ck.check(ef < 0.01 and ea < 0.01, "emd_hht_f64 on a tone: frequency error %.3g, amplitude "
+             "error %.3g in the interior" % (ef, ea))
+    ck.check(lib.emd_hht_f64(byref(h), ws, size - 1, c, n, amp, None, None)
+             == consts["EMD_ESPACE"], "emd_hht_f64 one byte short is not EMD_ESPACE")
+    ratio = (c_double * 2)()
+    rc = lib.emd_end_effect_f64(c, n, ratio)
+    ck.check(rc == ok and abs(ratio[0] - 1) < 0.05 and abs(ratio[1] - 1) < 0.05,
+             "emd_end_effect_f64 on a tone -> %d, %g, %g" % (rc, ratio[0], ratio[1]))
+    print("hht: tone 0.731/unit, frequency error %.3g, amplitude error %.3g; end effect %.4g %.4g"
+          % (ef, ea, ratio[0], ratio[1]))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--lib", required=True, help="path of libemd.so")
@@ -387,6 +566,9 @@ def main():
 
     for real, tag in tags:
         check_decompose(ck, lib, real, tag, consts, 1e-12 if real is c_double else 1e-5)
+    if not a.no_f64:
+        check_ensembles(ck, lib, consts)
+        check_hht(ck, lib, consts)
 
     print("%d checks passed, %d failed" % (ck.passed, ck.failed))
     return 1 if ck.failed else 0
