@@ -1,6 +1,10 @@
 /* libemd ensembles: options (EEMD, CEEMDAN).  Freestanding. */
 #include "emd_internal.h"
 
+/* members <= 2^31: the noise counter (member << 32 | pair) * 2 + b of
+ * emd_noise_*() is injective only for member < 2^31 (ens_tmpl.h) */
+#define EMDI_ENS_MAX_MEMBERS 0x80000000u
+
 EMD_API void
 emd_ens_opts_init(emd_ens_opts *e)
 {
@@ -15,17 +19,50 @@ emd_ens_opts_init(emd_ens_opts *e)
     e->noise = 0.2;
 }
 
+/* The caller's options over the defaults, honouring e->size (append-only:
+ * fields beyond it keep their defaults), then validated.  Also used by the
+ * real-type templates (declared there). */
+int emdi_ens_opts_load(emd_ens_opts *dst, const emd_ens_opts *src);
+
+int
+emdi_ens_opts_load(emd_ens_opts *dst, const emd_ens_opts *src)
+{
+    emd_ens_opts_init(dst);
+    if (src == NULL || src->size < sizeof(uint32_t))
+        return EMD_EINVAL;
+    size_t sz = src->size;
+    if (sz > sizeof *dst)
+        sz = sizeof *dst;
+    memcpy(dst, src, sz);
+    dst->size = (uint32_t)sizeof *dst;
+    if (dst->method != EMD_ENS_EEMD && dst->method != EMD_ENS_CEEMDAN)
+        return EMD_EINVAL;
+    if (dst->members < 1 || dst->members > EMDI_ENS_MAX_MEMBERS)
+        return EMD_EINVAL;
+    if (dst->rows == 1)
+        return EMD_EINVAL;
+    if (!(dst->noise >= 0.0 && dst->noise <= DBL_MAX)) /* NaN fails too */
+        return EMD_EINVAL;
+    return EMD_OK;
+}
+
 EMD_API int
 emd_ens_opts_check(const emd_ens_opts *e)
 {
-    (void)e;
-    return EMD_EINVAL; /* not implemented yet */
+    emd_ens_opts c;
+    return emdi_ens_opts_load(&c, e) == EMD_OK ? EMD_OK : EMD_EINVAL;
 }
 
 EMD_API size_t
 emd_ens_rows(size_t n, const emd_ens_opts *e)
 {
-    (void)n;
-    (void)e;
-    return 0;
+    emd_ens_opts c;
+    if (n < EMD_MIN_SAMPLES || emdi_ens_opts_load(&c, e) != EMD_OK)
+        return 0;
+    if (c.rows != 0)
+        return (size_t)c.rows;
+    size_t l = 0; /* floor(log2 n) >= 2 */
+    while ((n >> (l + 1)) != 0)
+        l++;
+    return l;
 }

@@ -1,77 +1,614 @@
 /* libemd ensembles (EEMD, CEEMDAN) in the real type R: included by
- * emd_f32.c / emd_f64.c after emd_tmpl.h and emd_math_tmpl.h. */
+ * emd_f32.c / emd_f64.c after emd_tmpl.h and emd_math_tmpl.h.
+ *
+ * Memory O(n) whatever the number of members: one workspace holds a header,
+ * one inner EMD workspace (emd_init_*() with the inner options, max_imfs =
+ * M - 1) and two vectors of n reals (A, B).  The noise of a member is
+ * regenerated from (seed, member) when needed, never stored.  Offsets only:
+ * the block may be moved with memcpy between calls.
+ *
+ * f32: no double arithmetic (-Wdouble-promotion); the double options are
+ * converted to R once, in emd_ens_init_f32(), with integer operations. */
 #ifndef FN
 #error "ens_tmpl.h is included by emd_f32.c / emd_f64.c only"
 #endif
 
+/* ens_common.c: the caller's options over the defaults (honouring size),
+ * validated; EMD_OK or EMD_EINVAL */
+int emdi_ens_opts_load(emd_ens_opts *dst, const emd_ens_opts *src);
+
+#if EMD_R_IS_F32
+#define ENS_MAGIC 0x454e5333u /* "ENS3" */
+#else
+#define ENS_MAGIC 0x454e5336u /* "ENS6" */
+#endif
+#define ENS_BLOCK 256u /* blocked sums: partial sums of 256 samples */
+
+struct EST {
+    uint32_t magic;
+    uint32_t abi;
+    uint32_t elem; /* sizeof(R) */
+    uint32_t state; /* EMDI_READY */
+    uint64_t n;
+    uint64_t bytes;    /* bytes used, header included */
+    uint64_t rows;     /* M: IMF rows + the residue */
+    uint64_t off_emd;  /* inner EMD workspace, bytes from the header */
+    uint64_t emd_bytes;
+    uint64_t off_a, off_b; /* two vectors of n reals */
+    emd_opts o;        /* validated inner options, max_imfs = M - 1 */
+    emd_ens_opts e;    /* validated ensemble options */
+    R noise;           /* e.noise in R */
+    R tol;             /* residue tolerance of the inner EMD in R (f32: >= 1e-5,
+                          as emd_tmpl.h ctx_load) */
+};
+
+#define EPTR(st, off) ((R *)(void *)((unsigned char *)(st) + (size_t)(off)))
+
+static ST *
+ens_inner(EST *st)
+{
+    return (ST *)(void *)((unsigned char *)st + (size_t)st->off_emd);
+}
+
+static int
+ens_check(const EST *st)
+{
+    if (st == NULL)
+        return EMD_EINVAL;
+    if (((uintptr_t)(const void *)st & (uintptr_t)(EMD_ALIGN - 1)) != 0)
+        return EMD_EALIGN;
+    if (st->magic != ENS_MAGIC || st->abi != EMDI_ABI || st->elem != sizeof(R) ||
+        st->state != EMDI_READY || st->rows < 2 || st->n < EMD_MIN_SAMPLES)
+        return EMD_ESTATE;
+    return EMD_OK;
+}
+
+static int
+ens_finite(const R *x, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!rfinite(x[i]))
+            return 0;
+    return 1;
+}
+
+static R
+ens_maxabs(const R *x, size_t n)
+{
+    R mx = (R)0;
+    for (size_t i = 0; i < n; i++)
+        if (rabs(x[i]) > mx)
+            mx = rabs(x[i]);
+    return mx;
+}
+
+/* population standard deviation of x[n] (finite), computed on x / max|x| by
+ * two passes of blocked sums (no overflow, float-accurate in f32) */
+static R
+ens_std(const R *x, size_t n)
+{
+    R mx = ens_maxabs(x, n);
+    if (!(mx > (R)0))
+        return (R)0;
+    R s = (R)1 / mx, tot = (R)0;
+    for (size_t i = 0; i < n; i += ENS_BLOCK) {
+        size_t e = n - i < ENS_BLOCK ? n : i + ENS_BLOCK;
+        R p = (R)0;
+        for (size_t j = i; j < e; j++)
+            p += x[j] * s;
+        tot += p;
+    }
+    R mean = tot / (R)n;
+    tot = (R)0;
+    for (size_t i = 0; i < n; i += ENS_BLOCK) {
+        size_t e = n - i < ENS_BLOCK ? n : i + ENS_BLOCK;
+        R p = (R)0;
+        for (size_t j = i; j < e; j++) {
+            R d = x[j] * s - mean;
+            p += d * d;
+        }
+        tot += p;
+    }
+    return mx * FN(emdi_sqrt)(tot / (R)n);
+}
+
+/* 1 if x[n] has >= 3 extrema with at least one maximum and one minimum,
+ * counted as emd_tmpl.h scan() does: an extremum lies between consecutive
+ * non-zero steps of opposite sign; a flat run between them is one extremum
+ * (none with EMD_PLATEAU_DROP); flat runs touching an end are none */
+static int
+ens_three_extrema(const R *x, size_t n, int32_t plateau)
+{
+    size_t nM = 0, nm = 0, i = 1;
+    while (i < n && x[i] == x[i - 1])
+        i++;
+    if (i >= n)
+        return 0;
+    int up = x[i] > x[i - 1], flat = 0;
+    for (i++; i < n; i++) {
+        if (x[i] == x[i - 1]) {
+            flat = 1;
+            continue;
+        }
+        int up1 = x[i] > x[i - 1];
+        if (up1 != up && !(flat && plateau == EMD_PLATEAU_DROP)) {
+            if (up)
+                nM++;
+            else
+                nm++;
+        }
+        up = up1;
+        flat = 0;
+    }
+    return nM >= 1 && nm >= 1 && nM + nm >= 3;
+}
+
+/* ------------------------------------------------------------------------ */
+/* noise                                                                    */
+/* ------------------------------------------------------------------------ */
+
+/* h(k): the splitmix64 finaliser of seed + (k + 1) * 0x9E3779B97F4A7C15, i.e.
+ * output k + 1 of splitmix64 started at seed (all mod 2^64) */
+static uint64_t
+ens_hash(uint64_t seed, uint64_t k)
+{
+    uint64_t z = seed + (k + 1u) * 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+/* v 2^-bits for an integer 0 <= v < 2^53 (bits = 51 or 53): exact in
+ * double; in float from two exact parts (24 + up to 29 bits), float only */
+static R
+ens_unit(uint64_t v, int bits)
+{
+#if EMD_R_IS_F32
+    R hi = (R)(uint32_t)(v >> 29);
+    R lo = (R)(uint32_t)(v & 0x1FFFFFFFu);
+    return (hi + lo * 0x1p-29f) * (bits == 53 ? 0x1p-24f : 0x1p-22f);
+#else
+    return (R)v * (bits == 53 ? 0x1p-53 : 0x1p-51);
+#endif
+}
+
+/* ln u1, u1 = v1 2^-53 (v1 odd, < 2^53).  f32: for u1 >= 1/2 from the exact
+ * complement d = 1 - u1 as -2 atanh(d / (2 - d)) (u1 rounded to float would
+ * lose the radius of small samples); below, emdi_log of u1 in float */
+static R
+ens_log_u1(uint64_t v1)
+{
+#if EMD_R_IS_F32
+    if ((v1 >> 52) != 0) {
+        R d = ens_unit(((uint64_t)1 << 53) - v1, 53);
+        R s = d / ((R)2 - d), s2 = s * s, t = s, sum = (R)0; /* s <= 1/3 */
+        for (int k = 1; k <= 15; k += 2) {
+            sum += t / (R)k;
+            t *= s2;
+        }
+        return (R)-2 * sum;
+    }
+#endif
+    return FN(emdi_log)(ens_unit(v1, 53));
+}
+
+/*
+ * The noise w[0..n-1] of member m (libemd(3), docs/libemd.md "Ensembles"):
+ *   pair p = floor(i / 2) mod 2^32, counter c = (m << 32 | p), mod 2^64:
+ *   h0 = h(2c), h1 = h(2c + 1)                 (h above; m < 2^31 injective)
+ *   u1 = ((h0 >> 11) | 1) 2^-53                in (0, 1), odd multiples of 2^-53
+ *   u2 = (h1 >> 11) 2^-53                      in [0, 1)
+ *   w[2p] = sqrt(-2 ln u1) cos(2 pi u2),  w[2p + 1] = sqrt(-2 ln u1) sin(2 pi u2)
+ * (an odd n drops the last sine).  Member m reads splitmix64(seed) outputs
+ * m 2^33 + 1 ... m 2^33 + 2^33.  Evaluation: the quadrant q = floor(4 u2)
+ * is taken from the two top bits, sincos of (pi/2) frac(4 u2) rotated by q;
+ * f64 in double with emdi_log / emdi_sqrt / emdi_sincos; f32 the same in
+ * float (ln u1 near 1 from 1 - u1, ens_log_u1).
+ */
+EMD_API void
+FN(emd_noise)(uint64_t seed, uint32_t member, R *w, size_t n)
+{
+    if (w == NULL)
+        return;
+    const uint64_t base = (uint64_t)member << 33;
+    for (size_t i = 0; i < n; i += 2) {
+        uint64_t k = base | ((uint64_t)(uint32_t)(i >> 1) << 1);
+        uint64_t h0 = ens_hash(seed, k), h1 = ens_hash(seed, k | 1u);
+        R rad = FN(emdi_sqrt)((R)-2 * ens_log_u1((h0 >> 11) | 1u));
+        uint64_t v2 = h1 >> 11;
+        R f = ens_unit(v2 & (((uint64_t)1 << 51) - 1u), 51), sn, cs;
+        FN(emdi_sincos)((R)1.57079632679489661923 * f, &sn, &cs);
+        R c, s;
+        switch ((unsigned)(v2 >> 51)) { /* + q pi/2 */
+        case 0:
+            c = cs;
+            s = sn;
+            break;
+        case 1:
+            c = -sn;
+            s = cs;
+            break;
+        case 2:
+            c = -cs;
+            s = -sn;
+            break;
+        default:
+            c = sn;
+            s = -cs;
+            break;
+        }
+        w[i] = rad * c;
+        if (i + 1 < n)
+            w[i + 1] = rad * s;
+    }
+}
+
+/* ------------------------------------------------------------------------ */
+/* workspace                                                                */
+/* ------------------------------------------------------------------------ */
+
+/* An option (double, finite, >= 0 or its negation) in R.  f32: from the
+ * IEEE binary64 bits, rounded to nearest even, with integer operations only,
+ * so that the f32 object needs no soft-double routine (__aeabi_d*); results
+ * below FLT_MIN flush to 0, above FLT_MAX give FLT_MAX. */
+static R
+ens_opt_r(double d)
+{
+#if EMD_R_IS_F32
+    uint64_t u;
+    memcpy(&u, &d, sizeof u);
+    uint32_t sign = (uint32_t)(u >> 63) << 31, b;
+    int e = (int)((u >> 52) & 0x7FFu) - 1023;
+    if (e < -126) {
+        b = 0;
+    } else if (e > 127) {
+        b = 0x7F7FFFFFu;
+    } else {
+        uint32_t mf = (uint32_t)((u >> 29) & 0x7FFFFFu), rest = (uint32_t)(u & 0x1FFFFFFFu);
+        b = ((uint32_t)(e + 127) << 23) | mf;
+        if (rest > 0x10000000u || (rest == 0x10000000u && (mf & 1u)))
+            b++; /* a carry into the exponent is the correct rounding */
+        if (b >= 0x7F800000u)
+            b = 0x7F7FFFFFu;
+    }
+    b |= sign;
+    R f;
+    memcpy(&f, &b, sizeof f);
+    return f;
+#else
+    return d;
+#endif
+}
+
+/* loads and validates both option sets; *io = inner options with max_imfs
+ * M - 1; returns M (0 = invalid) */
+static size_t
+ens_load(size_t n, const emd_opts *o, const emd_ens_opts *e, emd_opts *io, emd_ens_opts *eo)
+{
+    if (emdi_ens_opts_load(eo, e) != EMD_OK || emdi_opts_load(io, o) != EMD_OK)
+        return 0;
+    size_t M = emd_ens_rows(n, eo);
+    if (M < 2)
+        return 0;
+    io->max_imfs = (uint32_t)(M - 1u);
+    return M;
+}
+
+/* bytes of the layout for n samples and the inner options io; fills the
+ * offsets of *h (may be NULL); 0 on overflow or an invalid n */
+static size_t
+ens_layout(size_t n, const emd_opts *io, EST *h)
+{
+    size_t eb = FN(emd_workspace_size)(n, io); /* also bounds n (<= SIZE_MAX / 64) */
+    if (eb == 0)
+        return 0;
+    size_t vec = emdi_align_up(n * sizeof(R));
+    size_t pos = emdi_align_up(sizeof(EST));
+    if (eb > SIZE_MAX - pos || 2u * vec > SIZE_MAX - pos - eb)
+        return 0;
+    if (h != NULL) {
+        h->off_emd = (uint64_t)pos;
+        h->emd_bytes = (uint64_t)eb;
+        h->off_a = (uint64_t)(pos + eb);
+        h->off_b = (uint64_t)(pos + eb + vec);
+    }
+    return pos + eb + 2u * vec;
+}
+
 EMD_API size_t
 FN(emd_ens_workspace_size)(size_t n, const emd_opts *o, const emd_ens_opts *e)
 {
-    (void)n;
-    (void)o;
-    (void)e;
-    return 0;
+    emd_opts io;
+    emd_ens_opts eo;
+    if (ens_load(n, o, e, &io, &eo) == 0)
+        return 0;
+    return ens_layout(n, &io, NULL);
 }
 
 EMD_API int
-FN(emd_ens_init)(EST **st, void *mem, size_t bytes, size_t n, const emd_opts *o, const emd_ens_opts *e)
+FN(emd_ens_init)(EST **out, void *mem, size_t bytes, size_t n, const emd_opts *o,
+                 const emd_ens_opts *e)
 {
-    (void)st;
-    (void)mem;
-    (void)bytes;
-    (void)n;
-    (void)o;
-    (void)e;
-    return EMD_EINVAL;
+    if (out == NULL || mem == NULL || o == NULL || e == NULL)
+        return EMD_EINVAL;
+    emd_opts io;
+    emd_ens_opts eo;
+    if (emdi_ens_opts_load(&eo, e) != EMD_OK || emdi_opts_load(&io, o) != EMD_OK)
+        return EMD_EINVAL;
+    if (n < EMD_MIN_SAMPLES)
+        return EMD_ESHORT;
+    size_t M = emd_ens_rows(n, &eo); /* >= 2 */
+    io.max_imfs = (uint32_t)(M - 1u);
+    if (((uintptr_t)mem & (uintptr_t)(EMD_ALIGN - 1)) != 0)
+        return EMD_EALIGN;
+    EST h;
+    memset(&h, 0, sizeof h);
+    size_t need = ens_layout(n, &io, &h);
+    if (need == 0)
+        return EMD_EINVAL;
+    if (bytes < need)
+        return EMD_ESPACE;
+    h.magic = ENS_MAGIC;
+    h.abi = EMDI_ABI;
+    h.elem = (uint32_t)sizeof(R);
+    h.state = EMDI_READY;
+    h.n = (uint64_t)n;
+    h.bytes = (uint64_t)need;
+    h.rows = (uint64_t)M;
+    h.o = io;
+    h.e = eo;
+    /* the only double -> R conversions of the ensembles */
+    h.noise = ens_opt_r(eo.noise);
+    h.tol = ens_opt_r(io.residue_tol);
+#if EMD_R_IS_F32
+    if (h.tol < (R)1e-5)
+        h.tol = (R)1e-5;
+#endif
+    ST *inner = NULL;
+    int rc = FN(emd_init)(&inner, (unsigned char *)mem + (size_t)h.off_emd, (size_t)h.emd_bytes,
+                          n, &io);
+    if (rc != EMD_OK)
+        return rc;
+    EST *st = (EST *)mem;
+    memcpy(st, &h, sizeof h);
+    *out = st;
+    return EMD_OK;
 }
 
-EMD_API int
-FN(emd_ens_decompose)(EST *st, const R *x, R *rows, size_t ld, size_t *n_rows)
+/* ------------------------------------------------------------------------ */
+/* EEMD                                                                     */
+/* ------------------------------------------------------------------------ */
+
+/* The M rows of member i: stored into rows (add = 0; unreached IMF rows are
+ * 0) or added to them (add = 1, through the vector A; unreached rows get
+ * + 0, exactly what adding the stored rows does).  x finite. */
+static int
+ens_eemd_run(EST *st, const R *x, uint32_t member, R *rows, size_t ld, int add)
 {
-    (void)st;
-    (void)x;
-    (void)rows;
-    (void)ld;
-    (void)n_rows;
-    return EMD_EINVAL;
+    size_t n = (size_t)st->n, M = (size_t)st->rows;
+    ST *in = ens_inner(st);
+    R *A = EPTR(st, st->off_a);
+    R a = st->noise * ens_std(x, n);
+    int rc;
+    if (a != (R)0) {
+        FN(emd_noise)(st->e.seed, member, A, n);
+        for (size_t i = 0; i < n; i++)
+            A[i] = x[i] + a * A[i];
+        rc = FN(emd_begin)(in, A);
+    } else {
+        rc = FN(emd_begin)(in, x); /* y = x exactly: EMD bit for bit */
+    }
+    if (rc != EMD_OK)
+        return rc;
+    size_t k = 0;
+    for (; k + 1 < M; k++) {
+        R *row = rows + k * ld;
+        rc = FN(emd_next)(in, add ? A : row, NULL);
+        if (rc == EMD_DONE || rc == EMD_TRUNCATED)
+            break;
+        if (rc != EMD_OK)
+            return rc;
+        if (add)
+            for (size_t i = 0; i < n; i++)
+                row[i] += A[i];
+    }
+    for (; k + 1 < M; k++) {
+        R *row = rows + k * ld;
+        if (add)
+            for (size_t i = 0; i < n; i++)
+                row[i] += (R)0;
+        else
+            memset(row, 0, n * sizeof(R));
+    }
+    R *res = rows + (M - 1u) * ld;
+    rc = FN(emd_residual)(in, add ? A : res);
+    if (rc != EMD_OK)
+        return rc;
+    if (add)
+        for (size_t i = 0; i < n; i++)
+            res[i] += A[i];
+    return EMD_OK;
+}
+
+/* common argument checks of the row-writing calls */
+static int
+ens_rows_ok(const EST *st, size_t ld)
+{
+    size_t n = (size_t)st->n, M = (size_t)st->rows;
+    if (ld < n || ld > SIZE_MAX / sizeof(R) / M)
+        return 0;
+    return 1;
 }
 
 EMD_API int
 FN(emd_eemd_member)(EST *st, const R *x, uint32_t member, R *rows, size_t ld)
 {
-    (void)st;
-    (void)x;
-    (void)member;
-    (void)rows;
-    (void)ld;
-    return EMD_EINVAL;
+    int rc = ens_check(st);
+    if (rc != EMD_OK)
+        return rc;
+    if (x == NULL || rows == NULL || member >= st->e.members || !ens_rows_ok(st, ld))
+        return EMD_EINVAL;
+    if (!ens_finite(x, (size_t)st->n))
+        return EMD_ENONFINITE;
+    return ens_eemd_run(st, x, member, rows, ld, 0);
+}
+
+/* ------------------------------------------------------------------------ */
+/* CEEMDAN                                                                  */
+/* ------------------------------------------------------------------------ */
+
+/* d = IMF1(r + B) - B, B = b E / std(E), E the (stage+1)-th EMD mode of the
+ * member's noise, b = noise std(r); B = 0 when b = 0 or the noise has fewer
+ * modes (then d = IMF1(r) exactly).  IMF1 of a signal without one is 0.
+ * d may be the vector A; r finite, 0 <= stage <= M - 2. */
+static int
+ens_ceemdan_run(EST *st, const R *r, uint32_t stage, uint32_t member, R *d)
+{
+    size_t n = (size_t)st->n;
+    ST *in = ens_inner(st);
+    R *A = EPTR(st, st->off_a), *B = EPTR(st, st->off_b);
+    R b = st->noise * ens_std(r, n);
+    int have = 0, rc;
+    if (b != (R)0) {
+        FN(emd_noise)(st->e.seed, member, A, n);
+        rc = FN(emd_begin)(in, A);
+        if (rc != EMD_OK)
+            return rc;
+        for (uint32_t j = 0; j <= stage; j++) {
+            rc = FN(emd_next)(in, B, NULL);
+            if (rc != EMD_OK)
+                break;
+        }
+        if (rc < 0)
+            return rc;
+        if (rc == EMD_OK) {
+            R s = ens_std(B, n);
+            if (s > (R)0) {
+                R beta = b / s;
+                for (size_t i = 0; i < n; i++)
+                    B[i] *= beta;
+                have = 1;
+            }
+        }
+    }
+    if (have) {
+        for (size_t i = 0; i < n; i++)
+            A[i] = r[i] + B[i];
+        rc = FN(emd_begin)(in, A);
+    } else {
+        rc = FN(emd_begin)(in, r);
+    }
+    if (rc != EMD_OK)
+        return rc;
+    rc = FN(emd_next)(in, d, NULL); /* d may be A: emd_begin copied it */
+    if (rc == EMD_DONE || rc == EMD_TRUNCATED)
+        memset(d, 0, n * sizeof(R));
+    else if (rc != EMD_OK)
+        return rc;
+    if (have)
+        for (size_t i = 0; i < n; i++)
+            d[i] -= B[i];
+    return EMD_OK;
 }
 
 EMD_API int
 FN(emd_ceemdan_member)(EST *st, const R *r, uint32_t stage, uint32_t member, R *d)
 {
-    (void)st;
-    (void)r;
-    (void)stage;
-    (void)member;
-    (void)d;
-    return EMD_EINVAL;
+    int rc = ens_check(st);
+    if (rc != EMD_OK)
+        return rc;
+    if (r == NULL || d == NULL || member >= st->e.members || (uint64_t)stage + 2u > st->rows)
+        return EMD_EINVAL;
+    if (!ens_finite(r, (size_t)st->n))
+        return EMD_ENONFINITE;
+    return ens_ceemdan_run(st, r, stage, member, d);
+}
+
+static int
+ens_more(const EST *st, R xmax, const R *r)
+{
+    size_t n = (size_t)st->n;
+    if (!(ens_maxabs(r, n) > st->tol * xmax))
+        return 0;
+    return ens_three_extrema(r, n, st->o.plateau);
 }
 
 EMD_API int
 FN(emd_ceemdan_more)(const EST *st, const R *x, const R *r)
 {
-    (void)st;
-    (void)x;
-    (void)r;
-    return EMD_EINVAL;
+    int rc = ens_check(st);
+    if (rc != EMD_OK)
+        return rc;
+    if (x == NULL || r == NULL)
+        return EMD_EINVAL;
+    size_t n = (size_t)st->n;
+    if (!ens_finite(x, n) || !ens_finite(r, n))
+        return EMD_ENONFINITE;
+    return ens_more(st, ens_maxabs(x, n), r);
 }
 
-EMD_API void
-FN(emd_noise)(uint64_t seed, uint32_t member, R *w, size_t n)
+/* ------------------------------------------------------------------------ */
+/* the whole ensemble                                                       */
+/* ------------------------------------------------------------------------ */
+
+EMD_API int
+FN(emd_ens_decompose)(EST *st, const R *x, R *rows, size_t ld, size_t *n_rows)
 {
-    (void)seed;
-    (void)member;
-    for (size_t i = 0; i < n; i++)
-        w[i] = (R)0;
+    int rc = ens_check(st);
+    if (rc != EMD_OK)
+        return rc;
+    if (x == NULL || rows == NULL || n_rows == NULL || !ens_rows_ok(st, ld))
+        return EMD_EINVAL;
+    size_t n = (size_t)st->n, M = (size_t)st->rows;
+    uint32_t members = st->e.members;
+    if (*n_rows < M)
+        return EMD_ESPACE;
+    if (!ens_finite(x, n))
+        return EMD_ENONFINITE;
+    const R div = (R)members;
+    if (st->e.method == EMD_ENS_EEMD) {
+        /* sum_i rows(i) in member order (member 0 stored, the others added),
+         * then / members */
+        for (uint32_t i = 0; i < members; i++) {
+            rc = ens_eemd_run(st, x, i, rows, ld, i > 0);
+            if (rc != EMD_OK)
+                return rc;
+        }
+        for (size_t k = 0; k < M; k++) {
+            R *row = rows + k * ld;
+            for (size_t t = 0; t < n; t++)
+                row[t] /= div;
+        }
+    } else {
+        R *res = rows + (M - 1u) * ld;
+        R *A = EPTR(st, st->off_a);
+        R xmax = ens_maxabs(x, n);
+        memmove(res, x, n * sizeof(R));
+        size_t k = 0;
+        for (; k + 1 < M; k++) {
+            if (!ens_more(st, xmax, res))
+                break;
+            R *row = rows + k * ld;
+            for (uint32_t i = 0; i < members; i++) {
+                rc = ens_ceemdan_run(st, res, (uint32_t)k, i, i > 0 ? A : row);
+                if (rc != EMD_OK)
+                    return rc;
+                if (i > 0)
+                    for (size_t t = 0; t < n; t++)
+                        row[t] += A[t];
+            }
+            for (size_t t = 0; t < n; t++) {
+                row[t] /= div;
+                res[t] -= row[t];
+            }
+        }
+        for (; k + 1 < M; k++)
+            memset(rows + k * ld, 0, n * sizeof(R));
+    }
+    *n_rows = M;
+    return EMD_OK;
 }
+
+#undef EPTR
+#undef ENS_MAGIC
+#undef ENS_BLOCK
