@@ -23,3 +23,17 @@ target_link_libraries(check_truth PRIVATE emd)
 emd_check(check_blocks ${PROJECT_SOURCE_DIR}/lib/emd/emd_common.c)
 target_include_directories(check_blocks PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+
+# ensembles (EEMD, CEEMDAN) and their noise through the public API; reads
+# the PyEMD golden files data/golden/emd/ens_pyemd_*.csv
+emd_check(check_ens)
+target_link_libraries(check_ens PRIVATE emd)
+target_compile_definitions(check_ens PRIVATE VTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# the golden files above against PyEMD itself (skipped, exit 77, when
+# VTC_PYTHON has no numpy/PyEMD; -DVTC_PYTHON=<venv with emd-signal 1.10>)
+if(VTC_PYTHON)
+  add_test(NAME emd_ens_pyemd_live
+           COMMAND ${VTC_PYTHON} ${PROJECT_SOURCE_DIR}/data/gen/ens_pyemd_golden.py --check)
+  set_tests_properties(emd_ens_pyemd_live PROPERTIES LABELS "pyemd" SKIP_RETURN_CODE 77
+                       TIMEOUT 600)
+endif()
