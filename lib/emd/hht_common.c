@@ -1,6 +1,11 @@
 /* libemd Hilbert spectral analysis: options.  Freestanding. */
 #include "emd_internal.h"
 
+/* Shared with hht_tmpl.h (declared there too; not exported: hidden
+ * visibility).  Copies the caller's options over the defaults, honouring
+ * src->size (append-only struct), and validates them. */
+int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
+
 EMD_API void
 emd_hht_opts_init(emd_hht_opts *h)
 {
@@ -13,9 +18,35 @@ emd_hht_opts_init(emd_hht_opts *h)
     h->dx = 1.0;
 }
 
+/* upper bound of max_norm: every pass is O(n); the normalisation converges
+ * in 1-4 passes on IMFs (docs/libemd.md) */
+#define EMDI_HHT_MAX_NORM 1000u
+
+int
+emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src)
+{
+    emd_hht_opts_init(dst);
+    if (src == NULL || src->size < sizeof(uint32_t))
+        return EMD_EINVAL;
+    size_t sz = src->size;
+    if (sz > sizeof *dst)
+        sz = sizeof *dst;
+    memcpy(dst, src, sz);
+    dst->size = (uint32_t)sizeof *dst;
+    if (dst->method != EMD_HHT_NHT_DQ)
+        return EMD_EINVAL;
+    if (dst->max_norm < 1u || dst->max_norm > EMDI_HHT_MAX_NORM)
+        return EMD_EINVAL;
+    if (dst->reserved != 0u) /* kept for a later option */
+        return EMD_EINVAL;
+    if (!(dst->dx > 0.0 && dst->dx <= DBL_MAX))
+        return EMD_EINVAL;
+    return EMD_OK;
+}
+
 EMD_API int
 emd_hht_opts_check(const emd_hht_opts *h)
 {
-    (void)h;
-    return EMD_EINVAL; /* not implemented yet */
+    emd_hht_opts c;
+    return emdi_hht_opts_load(&c, h);
 }

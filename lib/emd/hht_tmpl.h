@@ -1,58 +1,597 @@
 /* libemd Hilbert spectral analysis (NHT + direct quadrature) and IMF
- * metrics in the real type R: included by emd_f32.c / emd_f64.c. */
+ * metrics in the real type R: included by emd_f32.c / emd_f64.c after
+ * emd_tmpl.h (extrema: scan, merge_lists; spline: spline_solve, cur_*;
+ * knots: dedupe) and emd_math_tmpl.h (emdi_sqrt, emdi_atan2).
+ *
+ * emd_hht_*: normalised Hilbert transform + direct quadrature (Huang et al.
+ * 2009, "On instantaneous frequency"), float-only in the f32 instantiation
+ * (no double arithmetic: Cortex-M4F).  The metrics accumulate in double
+ * (their outputs are double; they are not inner loops of the firmware). */
 #ifndef FN
 #error "hht_tmpl.h is included by emd_f32.c / emd_f64.c only"
 #endif
 
+/* defined in hht_common.c */
+int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
+
+/* ------------------------------------------------------------------------ */
+/* workspace: six arrays of reals                                           */
+/*   F[n]   the carrier, c divided by the envelopes                          */
+/*   E[n]   the product of the envelopes (the amplitude)                     */
+/*   A[cap] maxima positions | minima positions  -> spline M -> increments   */
+/*   B[cap] maxima values    | minima values     -> spline scratch           */
+/*   P[cap] scan scratch     -> knot positions                              */
+/*   V[cap] scan scratch     -> knot values                                 */
+/* ------------------------------------------------------------------------ */
+
+enum { FN(hhti_pad) = 2 }; /* free slots before the extrema: a left end vertex, the end knot */
+
+static size_t
+FN(hhti_cap)(size_t n)
+{
+    size_t cap = n + 8u; /* n - 2 sample extrema, 2 end vertices, 2 end knots, pad */
+    return cap + (cap & 1u);
+}
+
+static size_t
+FN(hhti_reals)(size_t n)
+{
+    if (n < EMD_MIN_SAMPLES)
+        return 0;
+#if EMD_R_IS_F32
+    if (n > ((size_t)1 << 24))
+        return 0; /* sample positions must stay exact in float */
+#endif
+    if (n > (SIZE_MAX / sizeof(R) - 64u) / 6u - 16u)
+        return 0;
+    return 2u * n + 4u * FN(hhti_cap)(n);
+}
+
 EMD_API size_t
 FN(emd_hht_workspace_size)(size_t n)
 {
-    (void)n;
-    return 0;
+    size_t r = FN(hhti_reals)(n);
+    return r == 0 ? 0 : emdi_align_up(r * sizeof(R));
+}
+
+typedef struct FN(hhti) {
+    R *F, *E, *A, *B, *P, *V;
+    size_t n, half;
+    emd_opts so; /* extrema detection: centred plateaus, parabolic refinement */
+    R knot_tol;
+} FN(hhti);
+
+/* |amplitude| of the sinusoid A cos(w k + b) through (-1, ym), (0, y0),
+ * (1, yp): cos w = (ym + yp) / (2 y0) = 1 - u, A^2 = y0^2 + ((yp - ym) / 2)^2
+ * / sin^2 w.  Exact on a sampled sinusoid, where the parabola through the
+ * three samples is biased (by 1e-4 at 20 samples per period); |alt| when
+ * the three samples do not fit a sinusoid centred on zero (u outside (0, 2)). */
+static R
+FN(hhti_sinamp)(R ym, R y0, R yp, R alt)
+{
+    R d2 = ym - (R)2 * y0 + yp;
+    if (y0 != (R)0) {
+        R u = -d2 / ((R)2 * y0);
+        if (u > (R)0 && u < (R)2) {
+            R h = (R)0.5 * (yp - ym);
+            return FN(emdi_sqrt)(y0 * y0 + h * h / (u * ((R)2 - u)));
+        }
+    }
+    return rabs(alt);
+}
+
+/* An extremum inside the first (left) or last sample interval, which the
+ * sample scan cannot see: the three end samples are strictly monotone and
+ * the parabola through them has its vertex strictly between the end sample
+ * and its neighbour.  Returns 1 with its position, its value (the
+ * sinusoid's amplitude through the three samples, signed) and its kind. */
+static int
+FN(hhti_end_vertex)(const R *x, size_t n, int left, R *pos, R *val, int *is_max)
+{
+    size_t q = left ? 1u : n - 2u;
+    R ym = x[q - 1], y0 = x[q], yp = x[q + 1];
+    int rise = y0 > ym && yp > y0, fall = y0 < ym && yp < y0;
+    if (!rise && !fall)
+        return 0;
+    R num = (R)0.5 * (ym - yp), den = ym - (R)2 * y0 + yp;
+    if (den == (R)0)
+        return 0;
+    R d = num / den; /* vertex at q + d */
+    if (left ? !(d > (R)-1 && d < (R)0) : !(d > (R)0 && d < (R)1))
+        return 0;
+    /* left: rising away from the vertex = a minimum; right: rising into it */
+    *is_max = left ? fall : rise;
+    *pos = (R)q + d;
+    R v = FN(hhti_sinamp)(ym, y0, yp, y0 - (R)0.5 * num * d);
+    *val = *is_max ? v : -v;
+    return 1;
+}
+
+/* Extrema of F in position order: the sample extrema of scan() (refined),
+ * and an extremum inside either end interval (hhti_end_vertex).  Positions
+ * at *t[0..K), values (when want_v: the sinusoid amplitude through the
+ * extremum sample and its neighbours, plateaus keep their value) at *z;
+ * *first_max the kind of the first (kinds alternate).  At least one free
+ * slot stays before *t / *z and after the last one. */
+static size_t
+FN(hhti_extrema)(FN(hhti) *w, int want_v, R **t, R **z, int *first_max)
+{
+    scanres sr;
+    size_t pad = (size_t)FN(hhti_pad), n = w->n;
+    const R *F = w->F;
+    R *A = w->A, *B = w->B, *P = w->P + pad, *V = w->V + pad;
+    scan(F, n, &w->so, 0, A, B, A + w->half, B + w->half, w->P, w->V, &sr);
+    size_t K = merge_lists(A, B, sr.nM, A + w->half, B + w->half, sr.nm, P, V, first_max);
+    if (want_v) {
+        for (size_t j = 0; j < K; j++) {
+            /* the extremum sample: floor or ceil of the refined position */
+            int is_max = (*first_max != 0) == ((j & 1u) == 0);
+            size_t a = (size_t)P[j];
+            int done = 0;
+            for (size_t q = a; q <= a + 1u && !done; q++) {
+                if (q < 1 || q + 1 >= n)
+                    continue;
+                R ym = F[q - 1], y0 = F[q], yp = F[q + 1];
+                if (is_max ? (y0 > ym && y0 > yp) : (y0 < ym && y0 < yp)) {
+                    V[j] = FN(hhti_sinamp)(ym, y0, yp, V[j]);
+                    done = 1;
+                }
+            }
+            /* a flat top of exactly two samples F[a] = F[a+1], centre a + 1/2
+             * (a sinusoid sampled symmetrically about its extremum): y0 = A
+             * cos(w/2), ym = A cos(3w/2) give cos^2(w/2) = (ym/y0 + 3)/4 */
+            if (done || (R)a + (R)0.5 != P[j] || a < 1 || a + 2 >= n || F[a] != F[a + 1] ||
+                F[a - 1] == F[a] || F[a + 2] == F[a])
+                continue;
+            R r = (F[a - 1] + F[a + 2]) / ((R)2 * F[a]), c2 = (r + (R)3) * (R)0.25;
+            if (c2 > (R)0 && c2 < (R)1)
+                V[j] = rabs(F[a]) / FN(emdi_sqrt)(c2);
+        }
+    }
+    R pos, val;
+    int km;
+    if (FN(hhti_end_vertex)(F, n, 0, &pos, &val, &km)) {
+        P[K] = pos;
+        V[K] = val;
+        if (K == 0)
+            *first_max = km;
+        K++;
+    }
+    if (FN(hhti_end_vertex)(F, n, 1, &pos, &val, &km)) {
+        P--;
+        V--;
+        P[0] = pos;
+        V[0] = val;
+        *first_max = km;
+        K++;
+    }
+    *t = P;
+    *z = V;
+    return K;
+}
+
+/* x - 2 pi k in (-pi, pi] for |x| < 3 pi */
+static R
+FN(hhti_wrap)(R x)
+{
+    const R pi = (R)3.14159265358979323846, twopi = (R)6.28318530717958647692;
+    if (x > pi)
+        return x - twopi;
+    if (x <= -pi)
+        return x + twopi;
+    return x;
+}
+
+/* One normalisation pass: e = cubic spline (not-a-knot) through |F| at the
+ * extrema of F, with one knot at each end sample holding the value of the
+ * outermost extremum (raised to |F| at the end sample when that is larger);
+ * F /= e, E *= e.  Returns 0 (nothing done) when F has < 2 extrema, else 1
+ * with max |e - 1| in *dev. */
+static int
+FN(hhti_pass)(FN(hhti) *w, R *dev)
+{
+    size_t n = w->n;
+    int first_max;
+    R *t, *z;
+    size_t K = FN(hhti_extrema)(w, 1, &t, &z, &first_max);
+    if (K < 2)
+        return 0;
+    R *F = w->F, *E = w->E;
+    t--; /* the left end knot */
+    z--;
+    R zmax = (R)0;
+    for (size_t j = 1; j <= K; j++) {
+        z[j] = rabs(z[j]);
+        if (z[j] > zmax)
+            zmax = z[j];
+    }
+    R f0 = rabs(F[0]), f1 = rabs(F[n - 1]);
+    t[0] = (R)0;
+    t[K + 1] = (R)(n - 1);
+    /* end knots: the line through the two outermost extrema, within a
+     * factor 2 of the outermost one, raised to |F| at the end sample */
+    z[0] = z[1] + (z[2] - z[1]) * (t[0] - t[1]) / (t[2] - t[1]);
+    z[K + 1] = z[K] + (z[K] - z[K - 1]) * (t[K + 1] - t[K]) / (t[K] - t[K - 1]);
+    for (int e = 0; e < 2; e++) {
+        R *ze = e ? &z[K + 1] : &z[0], zo = e ? z[K] : z[1], fe = e ? f1 : f0;
+        if (*ze > (R)2 * zo)
+            *ze = (R)2 * zo;
+        if (*ze < (R)0.5 * zo)
+            *ze = (R)0.5 * zo;
+        if (*ze < fe)
+            *ze = fe;
+    }
+    size_t k = dedupe(t, z, NULL, K + 2u, w->knot_tol, (R)0.5 * (R)(n - 1));
+    R *M = w->A, *ih = w->B; /* the extrema lists are consumed */
+    spline_solve(t, z, M, ih, k, 0, 0);
+    /* e >= |F|/2 keeps |F| <= 2 and the sign of F where the spline
+     * undershoots; e >= 1e-6 max knot keeps it positive */
+    R floor = (R)1e-6 * zmax;
+    if (!(floor >= R_MIN))
+        floor = R_MIN;
+    cur cu;
+    cur_init(&cu, t, z, M, ih, k, 0);
+    R dm = (R)0;
+    for (size_t i = 0; i < n; i++) {
+        while (cu.next <= i)
+            cur_set(&cu, cu.j + 1);
+        R e = cur_val(&cu, i), af = rabs(F[i]);
+        if (e < (R)0.5 * af)
+            e = (R)0.5 * af;
+        if (e < floor)
+            e = floor;
+        F[i] /= e;
+        E[i] *= e;
+        if (rabs(e - (R)1) > dm)
+            dm = rabs(e - (R)1);
+    }
+    *dev = dm;
+    return 1;
 }
 
 EMD_API int
 FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n, R *amp, R *freq,
             R *phase)
 {
-    (void)h;
-    (void)mem;
-    (void)bytes;
-    (void)c;
-    (void)n;
-    (void)amp;
-    (void)freq;
-    (void)phase;
-    return EMD_EINVAL;
+    static const R pi = (R)3.14159265358979323846, twopi = (R)6.28318530717958647692;
+#if EMD_R_IS_F32
+    static const R conv = (R)2e-6; /* the envelope moved F by less: converged */
+#else
+    static const R conv = (R)1e-10;
+#endif
+    emd_hht_opts o;
+    if (h == NULL || mem == NULL || c == NULL)
+        return EMD_EINVAL;
+    if (emdi_hht_opts_load(&o, h) != EMD_OK)
+        return EMD_EINVAL;
+    if (n < EMD_MIN_SAMPLES)
+        return EMD_ESHORT;
+    size_t need = FN(emd_hht_workspace_size)(n);
+    if (need == 0)
+        return EMD_EINVAL;
+    if (((uintptr_t)mem & (uintptr_t)(EMD_ALIGN - 1)) != 0)
+        return EMD_EALIGN;
+    if (bytes < need)
+        return EMD_ESPACE;
+    R dx = (R)o.dx; /* the one conversion of an option */
+    if (!(dx > (R)0) || !rfinite(dx))
+        return EMD_EINVAL;
+    R fscale = (R)1 / (twopi * dx); /* rad per sample -> cycles per axis unit */
+    if (!rfinite(fscale))
+        return EMD_EINVAL;
+    R cmax = (R)0;
+    for (size_t i = 0; i < n; i++) {
+        if (!rfinite(c[i]))
+            return EMD_ENONFINITE;
+        if (rabs(c[i]) > cmax)
+            cmax = rabs(c[i]);
+    }
+    if (amp == NULL && freq == NULL && phase == NULL)
+        return EMD_OK;
+
+    FN(hhti) w;
+    size_t cap = FN(hhti_cap)(n);
+    w.n = n;
+    w.half = cap / 2u;
+    w.F = (R *)mem;
+    w.E = w.F + n;
+    w.A = w.E + n;
+    w.B = w.A + cap;
+    w.P = w.B + cap;
+    w.V = w.P + cap;
+    emd_opts_init(&w.so);
+    w.so.plateau = EMD_PLATEAU_CENTER;
+    w.so.refine = 1;
+#if EMD_R_IS_F32
+    w.knot_tol = (R)1e-4 + (R)n * (R)4 * FLT_EPSILON; /* as the sifting (emd_tmpl.h) */
+#else
+    w.knot_tol = (R)1e-9 * (R)n;
+#endif
+    /* c is read only here: the outputs may alias it */
+    for (size_t i = 0; i < n; i++) {
+        w.F[i] = c[i];
+        w.E[i] = (R)1;
+    }
+    int normalised = 0;
+    for (uint32_t p = 0; p < o.max_norm; p++) {
+        R dev;
+        if (!FN(hhti_pass)(&w, &dev))
+            break;
+        normalised = 1;
+        if (dev <= conv)
+            break;
+    }
+    if (!normalised) { /* < 2 extrema: no oscillation to measure */
+        for (size_t i = 0; i < n; i++) {
+            if (amp)
+                amp[i] = cmax;
+            if (freq)
+                freq[i] = (R)0;
+            if (phase)
+                phase[i] = (R)0;
+        }
+        return EMD_OK;
+    }
+    if (amp)
+        for (size_t i = 0; i < n; i++)
+            amp[i] = w.E[i];
+
+    /* direct quadrature: phi = atan2(q, F), q = s sqrt(1 - F^2), s = +1
+     * where F falls (after a maximum of F, before the next minimum), -1 where
+     * it rises; the kinds of the (refined) extrema of F give s, which stays
+     * right next to the extrema where the slope of F cannot.  At a sample
+     * extremum, where sqrt(1 - F^2) amplifies the errors of F most (by 1/q,
+     * q -> 0), q comes from the neighbours instead: the sinusoid through
+     * F[i-1], F[i], F[i+1] gives q = (F[i-1] - F[i+1]) / (2 sin w) with cos w
+     * = (F[i-1] + F[i+1]) / (2 F[i]).  The raw phase goes to `ph`. */
+    const R *F = w.F;
+    int first_max;
+    R *pe, *pv;
+    size_t K = FN(hhti_extrema)(&w, 0, &pe, &pv, &first_max);
+    R *ph = w.A; /* raw phase, then its increments (the extrema lists are consumed) */
+    size_t j = 0;
+    for (size_t i = 0; i < n; i++) {
+        R f = F[i], q = (R)0;
+        while (j < K && pe[j] <= (R)i)
+            j++;
+        int local = 0;
+        if (i > 0 && i + 1 < n) {
+            R fm = F[i - 1], fp = F[i + 1];
+            if ((f > fm && f > fp) || (f < fm && f < fp)) { /* a sample extremum */
+                R u = -(fm - (R)2 * f + fp) / ((R)2 * f);
+                if (u > (R)0 && u < (R)2) {
+                    q = (fm - fp) / ((R)2 * FN(emdi_sqrt)(u * ((R)2 - u)));
+                    local = 1;
+                }
+            }
+        }
+        if (!local) {
+            /* F falls after a maximum (extremum j - 1); before the first
+             * extremum it moves towards it */
+            int falls;
+            if (K == 0)
+                falls = 1;
+            else if (j == 0)
+                falls = !first_max;
+            else
+                falls = (first_max != 0) == (((j - 1) & 1u) == 0);
+            if (f > (R)1)
+                f = (R)1;
+            if (f < (R)-1)
+                f = (R)-1;
+            q = FN(emdi_sqrt)(((R)1 - f) * ((R)1 + f));
+            if (!falls)
+                q = -q;
+        }
+        ph[i] = FN(emdi_atan2)(q, f);
+    }
+    /* an end sample near an extremum has no neighbour for the local
+     * quadrature: its phase continues the next increment */
+    if (rabs(F[0]) > (R)0.9)
+        ph[0] = ph[1] - FN(hhti_wrap)(ph[2] - ph[1]);
+    if (rabs(F[n - 1]) > (R)0.9)
+        ph[n - 1] = ph[n - 2] + FN(hhti_wrap)(ph[n - 2] - ph[n - 3]);
+    /* unwrap to a non-decreasing phase: d = the wrapped increment of the raw
+     * phase; D = how far the running maximum lies above the unwrapped raw
+     * phase; the increments (small numbers, accurate in float) replace ph */
+    R prev = ph[0], top = ph[0], D = (R)0;
+    long wraps = 0;
+    if (phase)
+        phase[0] = top;
+    ph[0] = (R)0;
+    for (size_t i = 1; i < n; i++) {
+        R raw = ph[i], d = raw - prev;
+        if (d > pi) {
+            d -= twopi;
+            wraps--;
+        } else if (d <= -pi) {
+            d += twopi;
+            wraps++;
+        }
+        R Dn = D - d;
+        if (Dn < (R)0)
+            Dn = (R)0;
+        ph[i] = d + Dn - D;
+        D = Dn;
+        R u = raw + (R)wraps * twopi;
+        if (u > top)
+            top = u;
+        if (phase)
+            phase[i] = top;
+        prev = raw;
+    }
+    const R *inc = ph;
+    if (freq) {
+        /* central differences of the phase; second-order one-sided at the
+         * ends, within [0, Nyquist] */
+        R h2 = (R)0.5 * fscale;
+        for (size_t i = 1; i + 1 < n; i++)
+            freq[i] = (inc[i] + inc[i + 1]) * h2;
+        R f0 = ((R)3 * inc[1] - inc[2]) * h2, f1 = ((R)3 * inc[n - 1] - inc[n - 2]) * h2;
+        R nyq = pi * fscale;
+        freq[0] = f0 > (R)0 ? (f0 < nyq ? f0 : nyq) : (R)0;
+        freq[n - 1] = f1 > (R)0 ? (f1 < nyq ? f1 : nyq) : (R)0;
+    }
+    return EMD_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* IMF metrics (double accumulation)                                        */
+/* ------------------------------------------------------------------------ */
+
+/* rows[n_rows][ld]: arguments valid, every sample finite; *s = max |sample| */
+static int
+FN(hhti_rows_scan)(const R *rows, size_t n_rows, size_t n, size_t ld, double *s)
+{
+    if (rows == NULL || n_rows == 0 || n == 0 || ld < n)
+        return EMD_EINVAL;
+    if (n_rows > 1 && ld > SIZE_MAX / sizeof(R) / n_rows)
+        return EMD_EINVAL;
+    double m = 0.0;
+    for (size_t k = 0; k < n_rows; k++) {
+        const R *r = rows + k * ld;
+        for (size_t t = 0; t < n; t++) {
+            if (!rfinite(r[t]))
+                return EMD_ENONFINITE;
+            double a = (double)rabs(r[t]);
+            if (a > m)
+                m = a;
+        }
+    }
+    *s = m;
+    return EMD_OK;
 }
 
 EMD_API int
 FN(emd_energy)(const R *rows, size_t n_rows, size_t n, size_t ld, double *pct)
 {
-    (void)rows;
-    (void)n_rows;
-    (void)n;
-    (void)ld;
-    (void)pct;
-    return EMD_EINVAL;
+    double s;
+    if (pct == NULL)
+        return EMD_EINVAL;
+    int rc = FN(hhti_rows_scan)(rows, n_rows, n, ld, &s);
+    if (rc != EMD_OK)
+        return rc;
+    if (s == 0.0) { /* no energy: no shares */
+        for (size_t k = 0; k < n_rows; k++)
+            pct[k] = 0.0;
+        return EMD_DONE;
+    }
+    /* scaled by the largest sample: no overflow for any finite input */
+    double inv = 1.0 / s, tot = 0.0;
+    for (size_t k = 0; k < n_rows; k++) {
+        const R *r = rows + k * ld;
+        double e = 0.0;
+        for (size_t t = 0; t < n; t++) {
+            double v = (double)r[t] * inv;
+            e += v * v;
+        }
+        pct[k] = e;
+        tot += e;
+    }
+    for (size_t k = 0; k < n_rows; k++)
+        pct[k] = 100.0 * (pct[k] / tot);
+    return EMD_OK;
 }
 
 EMD_API int
 FN(emd_orthogonality)(const R *rows, size_t n_rows, size_t n, size_t ld, double *io)
 {
-    (void)rows;
-    (void)n_rows;
-    (void)n;
-    (void)ld;
-    (void)io;
-    return EMD_EINVAL;
+    double s;
+    if (io == NULL)
+        return EMD_EINVAL;
+    int rc = FN(hhti_rows_scan)(rows, n_rows, n, ld, &s);
+    if (rc != EMD_OK)
+        return rc;
+    *io = 0.0;
+    if (s == 0.0)
+        return EMD_DONE;
+    double inv = 1.0 / s, xx = 0.0, cross = 0.0;
+    for (size_t t = 0; t < n; t++) { /* <x, x>, x = the sum of the rows */
+        double x = 0.0;
+        for (size_t k = 0; k < n_rows; k++)
+            x += (double)rows[k * ld + t] * inv;
+        xx += x * x;
+    }
+    /* 0.5 sum_{i != j} |<c_i, c_j>| = sum_{i < j} |<c_i, c_j>| */
+    for (size_t i = 0; i + 1 < n_rows; i++) {
+        const R *a = rows + i * ld;
+        for (size_t k = i + 1; k < n_rows; k++) {
+            const R *b = rows + k * ld;
+            double d = 0.0;
+            for (size_t t = 0; t < n; t++)
+                d += ((double)a[t] * inv) * ((double)b[t] * inv);
+            cross += d < 0.0 ? -d : d;
+        }
+    }
+    if (!(xx > 0.0)) /* the rows cancel: undefined */
+        return EMD_DONE;
+    *io = cross / xx;
+    return EMD_OK;
+}
+
+/* Value of the first two extrema of c seen from one end (left: from c[0]),
+ * with the rules of scan(): an extremum lies between non-zero steps of
+ * opposite sign, a flat top is one extremum (its value), plateaus touching
+ * the end are none, strict extrema take the value of the parabola through
+ * the three samples.  A walk from the end, O(distance): the metric has no
+ * workspace for scan().  Returns the count found (0..2). */
+static size_t
+FN(hhti_end_extrema)(const R *c, size_t n, int left, R v[2])
+{
+#define XV(q) (c[left ? (q) : n - 1 - (q)])
+    size_t got = 0, i = 1;
+    while (i < n && XV(i) == XV(i - 1))
+        i++;
+    if (i >= n)
+        return 0;
+    int up = XV(i) > XV(i - 1);
+    while (i + 1 < n && got < 2) {
+        R xi = XV(i), xn = XV(i + 1);
+        if (xn != xi) {
+            int up1 = xn > xi;
+            if (up1 != up) {
+                R xp = XV(i - 1), val = xi;
+                R n1 = (R)0.5 * (xp - xn), d1 = xp - (R)2 * xi + xn;
+                if (d1 != (R)0 && rabs(n1) < (R)0.5 * rabs(d1))
+                    val = xi - (R)0.5 * n1 * (n1 / d1);
+                v[got++] = val;
+            }
+            up = up1;
+            i++;
+            continue;
+        }
+        size_t b = i + 1;
+        while (b + 1 < n && XV(b + 1) == XV(b))
+            b++;
+        if (b + 1 >= n)
+            break; /* touches the other end */
+        int up2 = XV(b + 1) > XV(b);
+        if (up2 != up)
+            v[got++] = xi;
+        up = up2;
+        i = b + 1;
+    }
+    return got;
+#undef XV
 }
 
 EMD_API int
 FN(emd_end_effect)(const R *c, size_t n, double ratio[2])
 {
-    (void)c;
-    (void)n;
-    (void)ratio;
-    return EMD_EINVAL;
+    if (c == NULL || ratio == NULL || n == 0)
+        return EMD_EINVAL;
+    for (size_t i = 0; i < n; i++)
+        if (!rfinite(c[i]))
+            return EMD_ENONFINITE;
+    int rc = EMD_OK;
+    for (int e = 0; e < 2; e++) {
+        R v[2];
+        ratio[e] = 0.0;
+        if (FN(hhti_end_extrema)(c, n, e == 0, v) < 2 || v[1] == (R)0) {
+            rc = EMD_DONE;
+            continue;
+        }
+        ratio[e] = (double)rabs(v[0]) / (double)rabs(v[1]);
+    }
+    return rc;
 }
