@@ -37,3 +37,7 @@ if(VTC_PYTHON)
   set_tests_properties(emd_ens_pyemd_live PROPERTIES LABELS "pyemd" SKIP_RETURN_CODE 77
                        TIMEOUT 600)
 endif()
+
+# Hilbert spectral analysis (NHT + direct quadrature) and the IMF metrics
+emd_check(check_hht)
+target_link_libraries(check_hht PRIVATE emd)
