@@ -264,6 +264,12 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
         return EMD_EINVAL;
     if (emdi_hht_opts_load(&o, h) != EMD_OK)
         return EMD_EINVAL;
+    R dx = (R)o.dx; /* the one conversion of an option */
+    if (!(dx > (R)0) || !rfinite(dx))
+        return EMD_EINVAL;
+    R fscale = (R)1 / (twopi * dx); /* rad per sample -> cycles per axis unit */
+    if (!rfinite(fscale))
+        return EMD_EINVAL;
     if (n < EMD_MIN_SAMPLES)
         return EMD_ESHORT;
     size_t need = FN(emd_hht_workspace_size)(n);
@@ -273,12 +279,6 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
         return EMD_EALIGN;
     if (bytes < need)
         return EMD_ESPACE;
-    R dx = (R)o.dx; /* the one conversion of an option */
-    if (!(dx > (R)0) || !rfinite(dx))
-        return EMD_EINVAL;
-    R fscale = (R)1 / (twopi * dx); /* rad per sample -> cycles per axis unit */
-    if (!rfinite(fscale))
-        return EMD_EINVAL;
     R cmax = (R)0;
     for (size_t i = 0; i < n; i++) {
         if (!rfinite(c[i]))
@@ -335,6 +335,8 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
     if (amp)
         for (size_t i = 0; i < n; i++)
             amp[i] = w.E[i];
+    if (freq == NULL && phase == NULL)
+        return EMD_OK;
 
     /* direct quadrature: phi = atan2(q, F), q = s sqrt(1 - F^2), s = +1
      * where F falls (after a maximum of F, before the next minimum), -1 where
