@@ -343,11 +343,13 @@ EMD_API int emd_hht_f64(const emd_hht_opts *h, void *mem, size_t bytes, const do
 
 /* ---- IMF metrics (rows as returned by the decompositions: IMFs, residue last) ---- */
 /** Energy percentage of each row: 100 E_k / sum_j E_j, E_k = sum_t rows[k][t]^2
- *  (the residue counted as the last component).  pct[n_rows]. */
+ *  (the residue counted as the last component).  pct[n_rows].  EMD_OK, or
+ *  EMD_DONE with all shares 0 when every row is 0. */
 EMD_API int emd_energy_f32(const float *rows, size_t n_rows, size_t n, size_t ld, double *pct);
 EMD_API int emd_energy_f64(const double *rows, size_t n_rows, size_t n, size_t ld, double *pct);
 /** Orthogonality index of the rows (emd.m): 0.5 sum_{i != j} |<c_i, c_j>| / <x, x>,
- *  x = the sum of the rows; into *io. */
+ *  x = the sum of the rows (pass the residue row too to include it, as emd.m
+ *  does); into *io.  EMD_OK, or EMD_DONE with 0 when x = 0. */
 EMD_API int emd_orthogonality_f32(const float *rows, size_t n_rows, size_t n, size_t ld, double *io);
 EMD_API int emd_orthogonality_f64(const double *rows, size_t n_rows, size_t n, size_t ld,
                                   double *io);

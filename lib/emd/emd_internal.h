@@ -25,6 +25,9 @@ void *memset(void *dst, int c, size_t n);
 #define EMD_ATTR
 #endif
 
+/* emd_hht_opts: validated copy honouring the caller's size (hht_common.c). */
+int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
+
 #define EMDI_MAGIC_F32 0x454d4433u /* "EMD3" */
 #define EMDI_MAGIC_F64 0x454d4436u /* "EMD6" */
 #define EMDI_ABI 1u

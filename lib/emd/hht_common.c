@@ -4,7 +4,6 @@
 /* Shared with hht_tmpl.h (declared there too; not exported: hidden
  * visibility).  Copies the caller's options over the defaults, honouring
  * src->size (append-only struct), and validates them. */
-int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
 
 EMD_API void
 emd_hht_opts_init(emd_hht_opts *h)

@@ -12,7 +12,6 @@
 #endif
 
 /* defined in hht_common.c */
-int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
 
 /* ------------------------------------------------------------------------ */
 /* workspace: six arrays of reals                                           */
