@@ -55,3 +55,21 @@ add_custom_target(bench_vtc_run
   VERBATIM
   COMMENT "libvtc benchmark -> docs/benchmarks.md (section libvtc)")
 add_dependencies(bench bench_vtc_run)
+
+# libemd ensembles vs PyEMD (issue 4) -> docs/benchmarks.md (section ensembles)
+add_executable(bench_ens bench_ens.c)
+target_compile_options(bench_ens PRIVATE ${VTC_WARNINGS})
+target_link_libraries(bench_ens PRIVATE vtc_appcommon)
+add_custom_target(bench_ens_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_ens.sh
+          --bench $<TARGET_FILE:bench_ens>
+          --python ${VTC_PYTHON}
+          --out ${PROJECT_SOURCE_DIR}/docs/benchmarks.md
+          --runs 3
+          --flags "${_bench_flags}"
+  DEPENDS bench_ens
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "libemd ensembles vs PyEMD -> docs/benchmarks.md (section ensembles)")
+add_dependencies(bench bench_ens_run)
