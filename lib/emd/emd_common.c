@@ -36,6 +36,24 @@ emd_opts_init(emd_opts *o)
     o->residue_tol = 1e-10;
 }
 
+int
+emdi_load_sized(void *dst, size_t dst_size, const void *src)
+{
+    uint32_t sz32;
+    if (src == NULL)
+        return EMD_EINVAL;
+    memcpy(&sz32, src, sizeof sz32);
+    size_t sz = sz32;
+    if (sz < sizeof(uint32_t))
+        return EMD_EINVAL;
+    if (sz > dst_size)
+        sz = dst_size;
+    memcpy(dst, src, sz);
+    sz32 = (uint32_t)dst_size;
+    memcpy(dst, &sz32, sizeof sz32);
+    return EMD_OK;
+}
+
 EMD_API int
 emd_opts_preset(emd_opts *o, int32_t preset)
 {
@@ -96,15 +114,8 @@ int
 emdi_opts_load(emd_opts *dst, const emd_opts *src)
 {
     emd_opts_init(dst);
-    if (src == NULL)
+    if (emdi_load_sized(dst, sizeof *dst, src) != EMD_OK)
         return EMD_EINVAL;
-    size_t sz = src->size;
-    if (sz < sizeof(uint32_t))
-        return EMD_EINVAL;
-    if (sz > sizeof(*dst))
-        sz = sizeof(*dst);
-    memcpy(dst, src, sz);
-    dst->size = (uint32_t)sizeof(*dst);
     const emd_opts *o = dst;
     if (o->method != EMD_METHOD_EMD && o->method != EMD_METHOD_IEMD)
         return EMD_EINVAL;

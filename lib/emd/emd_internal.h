@@ -25,6 +25,11 @@ void *memset(void *dst, int c, size_t n);
 #define EMD_ATTR
 #endif
 
+/* Copy an append-only options struct (uint32_t size first) of the caller
+ * over dst, which holds the defaults: at most dst_size bytes, then dst's
+ * size field = dst_size.  EMD_OK, or EMD_EINVAL (NULL, size < 4). */
+int emdi_load_sized(void *dst, size_t dst_size, const void *src);
+
 /* emd_hht_opts: validated copy honouring the caller's size (hht_common.c). */
 int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
 

@@ -28,13 +28,8 @@ int
 emdi_ens_opts_load(emd_ens_opts *dst, const emd_ens_opts *src)
 {
     emd_ens_opts_init(dst);
-    if (src == NULL || src->size < sizeof(uint32_t))
+    if (emdi_load_sized(dst, sizeof *dst, src) != EMD_OK)
         return EMD_EINVAL;
-    size_t sz = src->size;
-    if (sz > sizeof *dst)
-        sz = sizeof *dst;
-    memcpy(dst, src, sz);
-    dst->size = (uint32_t)sizeof *dst;
     if (dst->method != EMD_ENS_EEMD && dst->method != EMD_ENS_CEEMDAN)
         return EMD_EINVAL;
     if (dst->members < 1 || dst->members > EMDI_ENS_MAX_MEMBERS)

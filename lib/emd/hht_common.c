@@ -25,13 +25,8 @@ int
 emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src)
 {
     emd_hht_opts_init(dst);
-    if (src == NULL || src->size < sizeof(uint32_t))
+    if (emdi_load_sized(dst, sizeof *dst, src) != EMD_OK)
         return EMD_EINVAL;
-    size_t sz = src->size;
-    if (sz > sizeof *dst)
-        sz = sizeof *dst;
-    memcpy(dst, src, sz);
-    dst->size = (uint32_t)sizeof *dst;
     if (dst->method != EMD_HHT_NHT_DQ)
         return EMD_EINVAL;
     if (dst->max_norm < 1u || dst->max_norm > EMDI_HHT_MAX_NORM)
