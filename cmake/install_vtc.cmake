@@ -74,6 +74,13 @@ install(FILES "${VTC_CDEF_HEADER}"
 # --- CMake package: find_package(vtc) ---
 install(EXPORT vtcTargets NAMESPACE vtc:: FILE vtcTargets.cmake
   DESTINATION "${VTC_INSTALL_CMAKEDIR}" COMPONENT vtc_dev)
+# built with the SUNDIALS integrators (lib/vtc): vtcConfig finds SUNDIALS for
+# libvtc.a, libvtc.pc lists its libraries in Libs.private
+if(VTC_SUNDIALS_FOUND)
+  set(VTC_PKG_SUNDIALS 1)
+else()
+  set(VTC_PKG_SUNDIALS 0)
+endif()
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/vtcConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/cmake/vtcConfig.cmake"
   INSTALL_DESTINATION "${VTC_INSTALL_CMAKEDIR}"
@@ -132,6 +139,9 @@ if(NOT VTC_PC_REQUIRES_PRIVATE)
   if(_vtc_klu_sys EQUAL -1)
     set(VTC_PC_LIBS_PRIVATE "-L${VTC_KLU_LIBDIR} ${VTC_PC_LIBS_PRIVATE}")
   endif()
+endif()
+if(VTC_SUNDIALS_FOUND)
+  set(VTC_PC_LIBS_PRIVATE "-lsundials_cvode -lsundials_arkode -lsundials_nvecserial -lsundials_sunmatrixsparse -lsundials_sunlinsolklu ${VTC_PC_LIBS_PRIVATE}")
 endif()
 configure_file("${PROJECT_SOURCE_DIR}/lib/vtc/libvtc.pc.in"
                "${PROJECT_BINARY_DIR}/lib/pkgconfig/libvtc.pc" @ONLY)

@@ -144,7 +144,35 @@ typedef struct vtc_params {
     double zhai_psi;                   /* Zhai's psi */
     double zhai_phi;                   /* Zhai's phi */
     double runaway_m;                  /* divergence: |displacement| above this */
+    /* integrators (append-only from here) */
+    double rtol;                       /* SUNDIALS: relative tolerance (1e-6) */
+    double atol_m;                     /* SUNDIALS: absolute tolerance of displacements (1e-9 m) */
+    double atol_m_s;                   /* SUNDIALS: absolute tolerance of velocities (1e-6 m/s) */
+    double max_step_s;                 /* SUNDIALS: largest step, 0 = none */
+    int32_t integrator;                /* enum vtc_method (VTC_METHOD_ZHAI) */
+    int32_t reserved1;
 } vtc_params;
+
+/** params.integrator */
+enum vtc_method {
+    VTC_METHOD_ZHAI = 0,       /* Zhai's explicit two-step method, fixed step */
+    VTC_METHOD_CVODE_BDF = 1,  /* CVODE, BDF + Newton, SUNLinSol_KLU on the analytic Jacobian */
+    VTC_METHOD_ARKODE_ERK = 2, /* ARKODE ERKStep, explicit adaptive Runge-Kutta (default order 4) */
+    VTC_METHOD_ARKODE_DIRK = 3 /* ARKODE ARKStep, implicit DIRK + Newton with KLU */
+};
+
+/** Counters of a run (vtc_sim_stats()). */
+typedef struct vtc_sim_stats {
+    uint32_t size;            /* sizeof(vtc_sim_stats): set by the caller */
+    uint32_t reserved;
+    int64_t steps;            /* integrator steps */
+    int64_t rhs_evals;        /* right-hand-side evaluations (Zhai: one per step) */
+    int64_t jac_evals;        /* Jacobian evaluations */
+    int64_t lin_setups;       /* linear solver setups (factorisations) */
+    int64_t nonlin_iters;     /* Newton iterations */
+    int64_t err_fails;        /* error-test failures */
+    int64_t restarts;         /* re-initialisations (contact changes, section shifts) */
+} vtc_sim_stats;
 
 /** Description of one parameter (vtc_param_describe()). */
 typedef struct vtc_param_desc {
@@ -206,6 +234,10 @@ typedef int (*vtc_irreg_fn)(void *user, double x_m, double *z_m);
 
 /* ---- versions and errors ---- */
 VTC_API const char *vtc_version_string(void);
+/** The SUNDIALS version libvtc was built with, or "none". */
+VTC_API const char *vtc_sundials_version_string(void);
+/** 1 if the method (enum vtc_method) is built into this library, else 0. */
+VTC_API int vtc_method_available(int32_t method);
 VTC_API uint32_t vtc_version_number(void);
 VTC_API const char *vtc_strerror(int status);
 
@@ -295,6 +327,8 @@ VTC_API int vtc_sim_probes(const vtc_sim *s, double *row, size_t n);
 /** Displacements, velocities, accelerations of every DOF (n = ndof; any
  *  pointer may be NULL), for the track section at its current position. */
 VTC_API int vtc_sim_state(const vtc_sim *s, double *x, double *v, double *a, size_t n);
+/** Counters of the run so far; out->size set by the caller. */
+VTC_API int vtc_sim_stats_get(const vtc_sim *s, vtc_sim_stats *out);
 /** Track position of the section's first node / the modal rail's start. */
 VTC_API double vtc_sim_track_origin(const vtc_sim *s);
 

@@ -23,3 +23,13 @@ uint32_t vtc_version_number(void)
 {
     return (uint32_t)VTC_VERSION_NUMBER;
 }
+
+const char *vtc_sundials_version_string(void)
+{
+    return vtci_sun_version();
+}
+
+int vtc_method_available(int32_t method)
+{
+    return method == VTC_METHOD_ZHAI ? 1 : vtci_sun_available(method);
+}

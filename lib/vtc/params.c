@@ -25,7 +25,7 @@ enum { NPARAM = sizeof table / sizeof table[0] };
 
 /* The table must list the struct's fields in order and cover all of it. */
 typedef char vtci_params_table_covers_struct
-    [(sizeof(vtc_params) == offsetof(vtc_params, runaway_m) + sizeof(double)) ? 1 : -1];
+    [(sizeof(vtc_params) == offsetof(vtc_params, reserved1) + sizeof(int32_t)) ? 1 : -1];
 
 static double get_field(const vtc_params *p, const pdesc *d)
 {

@@ -77,21 +77,6 @@ void vtci_zhai_predict(double *x, double *v, const double *a, const double *ao, 
 }
 
 /* ---- the sim ---- */
-struct vtc_sim {
-    vtc_model *m;
-    double dt, psi, phi, speed;
-    long long step;
-    double t;
-    double origin; /* track position of the rail / section start */
-    double *x, *v, *a, *ao, *work;
-    int64_t *ix;
-    double *w;
-    size_t *hints; /* 4 wheels x irregularities */
-    double P[4], zr[4], z0[4];
-    int failed;
-    int counted; /* holds the model read-only */
-    char msg[VTCI_MSG];
-};
 
 static const char *const probe_names[] = {
     "t_s",     "x_m",       "z_c_m",     "beta_c_rad", "a_c_m_s2",  "z_t1_m",    "beta_t1_rad",
@@ -101,13 +86,7 @@ static const char *const probe_names[] = {
     "z0_w2_m", "z0_w3_m",   "z0_w4_m"};
 enum { NPROBE = sizeof probe_names / sizeof probe_names[0] };
 
-static void sim_msg(vtc_sim *s, const char *fmt, ...)
-#if defined(__GNUC__) || defined(__clang__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void sim_msg(vtc_sim *s, const char *fmt, ...)
+void vtci_sim_msg(vtc_sim *s, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -115,18 +94,18 @@ static void sim_msg(vtc_sim *s, const char *fmt, ...)
     va_end(ap);
 }
 
-static double wheel_x(const vtc_sim *s, int j, double t)
+double vtci_wheel_x(const vtc_sim *s, int j, double t)
 {
     return s->m->p.x_start_m + s->m->woff[j] + s->speed * t;
 }
 
 /* a = M^-1 (F(t, x) - C v - K x); records P, z_r, z0 under the wheels */
-static int accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
+int vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
 {
     const vtc_model *m = s->m;
     vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
     for (int j = 0; j < 4; j++) {
-        double xw = wheel_x(s, j, t);
+        double xw = vtci_wheel_x(s, j, t);
         size_t c = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);
         double zr = 0.0, z0 = 0.0;
         for (size_t q = 0; q < c; q++)
@@ -154,14 +133,21 @@ int vtc_sim_create(vtc_sim **out, vtc_model *m)
     *out = NULL;
     if (!m)
         return VTC_EINVAL;
+    int32_t method = m->p.integrator;
+    if (method != VTC_METHOD_ZHAI && !vtci_sun_available(method)) {
+        vtci_model_msg(m, "integrator %d is not built into this libvtc (SUNDIALS %s)", (int)method,
+                       vtci_sun_version());
+        return VTC_EUNSUP;
+    }
     double dt = vtci_model_dt(m);
-    int rc = vtci_model_check_dt(m, dt);
+    int rc = method == VTC_METHOD_ZHAI ? vtci_model_check_dt(m, dt) : VTC_OK;
     if (rc)
         return rc;
     vtc_sim *s = calloc(1, sizeof *s);
     if (!s)
         return VTC_ENOMEM;
     s->m = m;
+    s->method = method;
     s->dt = dt;
     s->psi = m->p.zhai_psi;
     s->phi = m->p.zhai_phi;
@@ -186,7 +172,12 @@ int vtc_sim_create(vtc_sim **out, vtc_model *m)
             vtci_model_msg(m, "static equilibrium: the irregularity callback failed");
     }
     if (!rc)
-        rc = accel(s, 0.0, s->x, s->v, s->a);
+        rc = vtci_sim_accel(s, 0.0, s->x, s->v, s->a);
+    if (!rc && method != VTC_METHOD_ZHAI) {
+        rc = vtci_sun_create(s);
+        if (rc)
+            vtci_model_msg(m, "%s", s->msg[0] ? s->msg : "cannot set up the SUNDIALS integrator");
+    }
     if (rc) {
         vtc_sim_free(s);
         return rc;
@@ -203,6 +194,7 @@ void vtc_sim_free(vtc_sim *s)
         return;
     if (s->counted && s->m->nsims > 0)
         s->m->nsims--;
+    vtci_sun_free(s);
     free(s->x);
     free(s->v);
     free(s->a);
@@ -216,7 +208,7 @@ void vtc_sim_free(vtc_sim *s)
 
 /* Shift the element rail's section by one bay: drop the rear bay, append a
  * bay at rest in front (the mesh is uniform, so M, C, K are unchanged). */
-static void shift_array(const vtc_model *m, double *y)
+void vtci_shift_array(const vtc_model *m, double *y)
 {
     size_t J = m->nj, e = (size_t)m->e;
     /* rail nodes: new node j <- old node j + e */
@@ -244,7 +236,7 @@ static void shift_array(const vtc_model *m, double *y)
     y[m->ib + ns - 1] = 0.0;
 }
 
-static int check_state(vtc_sim *s)
+int vtci_sim_check(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     size_t n = m->n;
@@ -257,9 +249,9 @@ static int check_state(vtc_sim *s)
         sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
     for (int j = 0; j < 4; j++)
         sum += s->zr[j] + s->P[j];
-    double xw1 = wheel_x(s, 0, s->t);
+    double xw1 = vtci_wheel_x(s, 0, s->t);
     if (!isfinite(sum)) {
-        sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t, xw1);
+        vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t, xw1);
         return VTC_EDIVERGED;
     }
     double lim = m->p.runaway_m;
@@ -267,13 +259,13 @@ static int check_state(vtc_sim *s)
                                       "beta_t2", "z_w1", "z_w2", "z_w3", "z_w4"};
     for (size_t k = 0; k < VTCI_NV; k++)
         if (fabs(s->x[m->iv + k]) > lim) {
-            sim_msg(s, "diverged at t=%.6g s, x=%.6g m: |%s| = %.4g exceeds runaway_m = %g m", s->t,
+            vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: |%s| = %.4g exceeds runaway_m = %g m", s->t,
                     xw1, nm[k], fabs(s->x[m->iv + k]), lim);
             return VTC_EDIVERGED;
         }
     for (int j = 0; j < 4; j++)
         if (fabs(s->zr[j]) > lim) {
-            sim_msg(s, "diverged at t=%.6g s, x=%.6g m: rail under wheel %d moved %.4g m (runaway_m = %g m)",
+            vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: rail under wheel %d moved %.4g m (runaway_m = %g m)",
                     s->t, xw1, j + 1, fabs(s->zr[j]), lim);
             return VTC_EDIVERGED;
         }
@@ -289,35 +281,37 @@ static int step(vtc_sim *s)
     double *x = s->x, *v = s->v, *a = s->a, *ao = s->ao;
     vtci_zhai_predict(x, v, a, ao, n, dt, ps, ph);
     s->step++;
+    s->n_steps++;
+    s->n_rhs++;
     s->t = (double)s->step * dt;
     /* new acceleration into the old buffer */
     s->ao = a;
     s->a = ao;
     if (m->rail == VTC_RAIL_MODAL) {
         double end = s->origin + m->L - m->p.sleeper_spacing_m;
-        double xw1 = wheel_x(s, 0, s->t);
+        double xw1 = vtci_wheel_x(s, 0, s->t);
         if (xw1 > end) {
-            sim_msg(s, "at t=%.6g s wheelset 1 (x=%.6g m) reached the end of the modal rail "
+            vtci_sim_msg(s, "at t=%.6g s wheelset 1 (x=%.6g m) reached the end of the modal rail "
                        "(%.6g m long, ending at x=%.6g m): raise rail_length_m or run_length_m",
                     s->t, xw1, m->L, s->origin + m->L);
             return VTC_ETRACK;
         }
     }
-    int rc = accel(s, s->t, x, v, s->a);
+    int rc = vtci_sim_accel(s, s->t, x, v, s->a);
     if (rc) {
-        sim_msg(s, "at t=%.6g s, x=%.6g m: the irregularity callback failed", s->t, wheel_x(s, 0, s->t));
+        vtci_sim_msg(s, "at t=%.6g s, x=%.6g m: the irregularity callback failed", s->t, vtci_wheel_x(s, 0, s->t));
         return rc;
     }
-    rc = check_state(s);
+    rc = vtci_sim_check(s);
     if (rc)
         return rc;
     if (m->rail == VTC_RAIL_ELEMENT) {
         double ls = m->p.sleeper_spacing_m;
-        while (wheel_x(s, 3, s->t) - s->origin >= m->margin + ls) {
-            shift_array(m, s->x);
-            shift_array(m, s->v);
-            shift_array(m, s->a);
-            shift_array(m, s->ao);
+        while (vtci_wheel_x(s, 3, s->t) - s->origin >= m->margin + ls) {
+            vtci_shift_array(m, s->x);
+            vtci_shift_array(m, s->v);
+            vtci_shift_array(m, s->a);
+            vtci_shift_array(m, s->ao);
             s->origin += ls;
         }
     }
@@ -330,6 +324,14 @@ int vtc_sim_advance(vtc_sim *s, double t_out)
         return VTC_EINVAL;
     if (s->failed)
         return VTC_ESTATE;
+    if (s->method != VTC_METHOD_ZHAI) {
+        if (t_out < s->t)
+            return VTC_EINVAL;
+        int rc = vtci_sun_advance(s, t_out);
+        if (rc)
+            s->failed = 1;
+        return rc;
+    }
     double k = (t_out - s->t) / s->dt;
     if (k < -0.5)
         return VTC_EINVAL;
@@ -381,7 +383,7 @@ int vtc_sim_probes(const vtc_sim *s, double *row, size_t n)
     const double *x = s->x, *a = s->a;
     size_t iv = m->iv, k = 0;
     row[k++] = s->t;
-    row[k++] = wheel_x(s, 0, s->t);
+    row[k++] = vtci_wheel_x(s, 0, s->t);
     row[k++] = x[iv];
     row[k++] = x[iv + 1];
     row[k++] = a[iv];
@@ -416,6 +418,32 @@ int vtc_sim_state(const vtc_sim *s, double *x, double *v, double *a, size_t n)
         memcpy(v, s->v, b);
     if (a)
         memcpy(a, s->a, b);
+    return VTC_OK;
+}
+
+double vtci_next_shift_time(const vtc_sim *s)
+{
+    const vtc_model *m = s->m;
+    if (m->rail != VTC_RAIL_ELEMENT)
+        return HUGE_VAL;
+    /* x_w4(t) - origin = margin + l_s */
+    return (s->origin + m->margin + m->p.sleeper_spacing_m - m->p.x_start_m - m->woff[3]) / s->speed;
+}
+
+int vtc_sim_stats_get(const vtc_sim *s, vtc_sim_stats *out)
+{
+    if (!s || !out || out->size < 8 || out->size > sizeof(vtc_sim_stats))
+        return VTC_EINVAL;
+    vtc_sim_stats st;
+    memset(&st, 0, sizeof st);
+    st.size = out->size;
+    if (s->method == VTC_METHOD_ZHAI) {
+        st.steps = s->n_steps;
+        st.rhs_evals = s->n_rhs;
+    } else {
+        vtci_sun_stats(s, &st);
+    }
+    memcpy(out, &st, out->size);
     return VTC_OK;
 }
 

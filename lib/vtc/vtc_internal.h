@@ -123,4 +123,49 @@ void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, do
 /* M^-1 r in place. */
 void vtci_model_minv(const vtc_model *m, double *r);
 
+/* ---- a run (sim.c; integ_sundials.c drives the same state) ---- */
+struct vtci_sun;
+struct vtc_sim {
+    vtc_model *m;
+    double dt, psi, phi, speed;
+    long long step;
+    double t;
+    double origin; /* track position of the rail / section start */
+    double *x, *v, *a, *ao, *work;
+    int64_t *ix;
+    double *w;
+    size_t *hints; /* 4 wheels x irregularities */
+    double P[4], zr[4], z0[4];
+    int failed;
+    int counted; /* holds the model read-only */
+    int32_t method; /* enum vtc_method */
+    struct vtci_sun *sun; /* SUNDIALS state (integ_sundials.c), NULL for Zhai */
+    int64_t n_steps, n_rhs; /* Zhai's counters */
+    char msg[VTCI_MSG];
+};
+
+void vtci_sim_msg(vtc_sim *s, const char *fmt, ...)
+#if defined(__GNUC__) || defined(__clang__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+double vtci_wheel_x(const vtc_sim *s, int j, double t);
+/* a = M^-1 (F(t, x) - C v - K x); records P, z_r, z0 */
+int vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a);
+/* non-finite state or runaway: VTC_EDIVERGED with the message */
+int vtci_sim_check(vtc_sim *s);
+/* element rail: shift the section by one bay in y[0..n) */
+void vtci_shift_array(const vtc_model *m, double *y);
+/* time at which the element section must next move (HUGE_VAL: never) */
+double vtci_next_shift_time(const vtc_sim *s);
+
+/* integ_sundials.c (stubs when built without SUNDIALS) */
+int vtci_sun_create(vtc_sim *s);
+int vtci_sun_advance(vtc_sim *s, double t_out);
+void vtci_sun_free(vtc_sim *s);
+void vtci_sun_stats(const vtc_sim *s, vtc_sim_stats *st);
+int vtci_sun_available(int32_t method);
+const char *vtci_sun_version(void);
+int vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J);
+
 #endif

@@ -88,6 +88,12 @@ class VtcParams(ctypes.Structure):
         ("zhai_psi", c_double),
         ("zhai_phi", c_double),
         ("runaway_m", c_double),
+        ("rtol", c_double),
+        ("atol_m", c_double),
+        ("atol_m_s", c_double),
+        ("max_step_s", c_double),
+        ("integrator", c_int32),
+        ("reserved1", c_int32),
     ]
 
 

@@ -73,7 +73,7 @@ if grep -n '^[[:space:]]*#\|__attribute__' "$prefix/share/vtc/vtc_cdef.h"; then
     fail "installed vtc_cdef.h is not cdef-clean"
 fi
 # the static target names KLU through vtc::klu, never by a path of this machine
-grep -q 'INTERFACE_LINK_LIBRARIES "vtc::klu;m"' "$libdir/cmake/vtc/vtcTargets.cmake" ||
+grep -Eq 'INTERFACE_LINK_LIBRARIES "(SUNDIALS::[a-z]+;)*vtc::klu;m"' "$libdir/cmake/vtc/vtcTargets.cmake" ||
     fail "vtc::vtc_static's link interface is not vtc::klu;m: $(grep INTERFACE_LINK_LIBRARIES \
         "$libdir/cmake/vtc/vtcTargets.cmake")"
 # libvtc(3) and one .so page per exported function
