@@ -3,10 +3,11 @@
  * libvtc and stream the response as CSV, one row per output time.  The
  * contract is cli.md and vtsim(1); the CSV dialect is vtc-csv(5).
  *
- * Order of work: options; parameter files (-p), then -s, --speed, --dt;
- * irregularity profiles; run length; the model (step chosen or checked);
- * the simulation from static equilibrium; then the rows, written as they
- * are computed.  Nothing is written before the run can start, so a usage
+ * Order of work: options; parameter files (-p), then -s, --speed, --dt,
+ * --integrator, --rtol, --atol, --max-step; irregularity profiles; run
+ * length; the model (Zhai: step chosen or checked; SUNDIALS: no step); the
+ * simulation from static equilibrium; then the rows, written as they are
+ * computed.  Nothing is written before the run can start, so a usage
  * or data error leaves the output untouched.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -34,8 +35,8 @@
 
 static const char usage_line[] =
     "usage: vtsim [-hV] [-i spec]... [-o file] [-p file]... [-s key=value]... "
-    "[--channels list] [--dt s] [--dx m | --fs hz] [--integrator name] [--length m] "
-    "[--list-channels] [--list-params] [--speed kmh]";
+    "[--atol a] [--channels list] [--dt s] [--dx m | --fs hz] [--integrator name] "
+    "[--length m] [--list-channels] [--list-params] [--max-step s] [--rtol r] [--speed kmh]";
 
 static const char help_text[] =
     "\n"
@@ -50,7 +51,12 @@ static const char help_text[] =
     "  -s, --set KEY=VALUE   set one parameter (key or alias); repeatable\n"
     "      --speed KMH       vehicle speed in km/h (default 300)\n"
     "      --dt S            Zhai time step in s (default: automatic)\n"
-    "      --integrator NAME zhai (the only one in this build)\n"
+    "      --integrator NAME zhai (default), cvode (BDF + KLU), arkode (explicit\n"
+    "                        Runge-Kutta) or arkode-dirk (implicit DIRK + KLU)\n"
+    "      --rtol R          SUNDIALS relative tolerance, 0 < R <= 0.1 (1e-6)\n"
+    "      --atol A          SUNDIALS absolute tolerance of displacements in m\n"
+    "                        (1e-9; velocities: atol_m_s, 1e-6 m/s)\n"
+    "      --max-step S      SUNDIALS largest step in s (default: no limit)\n"
     "\n"
     "Excitation (several -i add up; default: the seed's harmonic\n"
     "harmonic:wavelength=10,depth=0.005,from=25,to=125):\n"
@@ -63,18 +69,20 @@ static const char help_text[] =
     "      --length M        distance wheelset 1 travels (default: the end of\n"
     "                        the irregularities + 5 m, or 130 m)\n"
     "      --dx M            one row per M metres travelled\n"
-    "      --fs HZ           HZ rows per second (default 10000)\n"
+    "      --fs HZ           HZ rows per second (default 10000); with zhai the\n"
+    "                        output interval must be a multiple of the step\n"
     "      --channels LIST   comma-separated columns, in this order (default all)\n"
     "      --list-channels   print the channels with unit and meaning and exit\n"
     "      --list-params     print the parameters and derived values and exit\n"
     "  -o, --output FILE     write to FILE instead of standard output\n"
     "\n"
     "  -h, --help            print this help and exit\n"
-    "  -V, --version         print the versions of vtsim and libvtc and exit\n"
+    "  -V, --version         print the versions of vtsim, libvtc and SUNDIALS and\n"
+    "                        exit\n"
     "\n"
-    "Exit status: 0 success, 1 the run failed (diverged, end of rail), 64 usage\n"
-    "error, 65 bad data, 66 cannot open input, 70 internal error, 71 out of\n"
-    "memory, 73 cannot create output, 74 I/O error.\n";
+    "Exit status: 0 success, 1 the run failed (diverged, end of rail, SUNDIALS\n"
+    "failure), 64 usage error, 65 bad data, 66 cannot open input, 70 internal\n"
+    "error, 71 out of memory, 73 cannot create output, 74 I/O error.\n";
 
 /* ---------------------------------------------------------------------- */
 /* configuration */
@@ -88,7 +96,10 @@ enum {
     OPT_FS,
     OPT_CHANNELS,
     OPT_LIST_PARAMS,
-    OPT_LIST_CHANNELS
+    OPT_LIST_CHANNELS,
+    OPT_RTOL,
+    OPT_ATOL,
+    OPT_MAX_STEP
 };
 
 static const struct option long_opts[] = {
@@ -107,6 +118,9 @@ static const struct option long_opts[] = {
     {"channels", required_argument, NULL, OPT_CHANNELS},
     {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
     {"list-channels", no_argument, NULL, OPT_LIST_CHANNELS},
+    {"rtol", required_argument, NULL, OPT_RTOL},
+    {"atol", required_argument, NULL, OPT_ATOL},
+    {"max-step", required_argument, NULL, OPT_MAX_STEP},
     {NULL, 0, NULL, 0}};
 
 enum { IRR_HARMONIC, IRR_COSINE, IRR_PROFILE };
@@ -128,6 +142,7 @@ struct config {
     struct irreg *irr; /* -i, in order */
     size_t nirr, cap_irr;
     const char *speed_arg, *dt_arg, *length_arg, *dx_arg, *fs_arg;
+    const char *integrator_arg, *rtol_arg, *atol_arg, *max_step_arg;
     double speed_kmh, dt, length, dx, fs;
     const char *channels; /* --channels */
     const char *output;   /* -o */
@@ -309,6 +324,9 @@ static const struct enum_name enum_names[] = {
     {"tread", "worn", VTC_TREAD_WORN},           {"tread", "conical", VTC_TREAD_CONICAL},
     {"ballast_end", "fixed", VTC_BALLAST_END_FIXED},
     {"ballast_end", "free", VTC_BALLAST_END_FREE},
+    {"integrator", "zhai", VTC_METHOD_ZHAI},     {"integrator", "cvode", VTC_METHOD_CVODE_BDF},
+    {"integrator", "arkode", VTC_METHOD_ARKODE_ERK},
+    {"integrator", "arkode-dirk", VTC_METHOD_ARKODE_DIRK},
     {NULL, NULL, 0}};
 
 static const char *enum_name_of(const char *key, double v)
@@ -532,6 +550,31 @@ static void read_param_file(const char *path)
     G.pf = NULL;
 }
 
+/* Name of an integrator (enum vtc_method) for messages. */
+static const char *method_name(int32_t method)
+{
+    const char *nm = enum_name_of("integrator", (double)method);
+    return nm != NULL ? nm : "?";
+}
+
+static int sundials_method(void)
+{
+    return G.p.integrator != VTC_METHOD_ZHAI;
+}
+
+/* The integrator must be built in; --dt belongs to Zhai's method. */
+static void check_integrator(void)
+{
+    if (!vtc_method_available(G.p.integrator))
+        vtc_die_usage("integrator '%s' is not available in this build (libvtc %s, SUNDIALS %s)",
+                      method_name(G.p.integrator), vtc_version_string(),
+                      vtc_sundials_version_string());
+    if (sundials_method() && G.cfg.dt_arg != NULL)
+        vtc_die_usage("--dt: the step is Zhai's; integrator '%s' chooses its own steps "
+                      "(see --rtol, --atol, --max-step)",
+                      method_name(G.p.integrator));
+}
+
 static void apply_parameters(void)
 {
     struct origin o;
@@ -569,6 +612,23 @@ static void apply_parameters(void)
         o.opt = "--dt: ";
         apply_setting("dt_s", G.cfg.dt_arg, &o);
     }
+    if (G.cfg.integrator_arg != NULL) {
+        o.opt = "--integrator: ";
+        apply_setting("integrator", G.cfg.integrator_arg, &o);
+    }
+    if (G.cfg.rtol_arg != NULL) {
+        o.opt = "--rtol: ";
+        apply_setting("rtol", G.cfg.rtol_arg, &o);
+    }
+    if (G.cfg.atol_arg != NULL) {
+        o.opt = "--atol: ";
+        apply_setting("atol_m", G.cfg.atol_arg, &o);
+    }
+    if (G.cfg.max_step_arg != NULL) {
+        o.opt = "--max-step: ";
+        apply_setting("max_step_s", G.cfg.max_step_arg, &o);
+    }
+    check_integrator();
 }
 
 /* After every setting: the library's own check (also the consistency of
@@ -859,7 +919,8 @@ static double positive_arg(const char *opt, const char *arg, const char *what)
 
 static void print_version(void)
 {
-    printf("vtsim %s (libvtc %s)\n", VTC_VERSION, vtc_version_string());
+    printf("vtsim %s (libvtc %s, SUNDIALS %s)\n", VTC_VERSION, vtc_version_string(),
+           vtc_sundials_version_string());
     finish_stdout();
 }
 
@@ -920,12 +981,22 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             cfg->fs_arg = optarg;
             break;
         case OPT_INTEGRATOR:
-            if (strcmp(optarg, "zhai") == 0)
-                break;
-            if (strcmp(optarg, "cvode") == 0 || strcmp(optarg, "arkode") == 0)
-                vtc_die_usage("--integrator: integrator '%s' is not available in this build",
-                          optarg);
-            vtc_die_usage("--integrator: unknown integrator '%s' (zhai, cvode, arkode)", optarg);
+            if (strcmp(optarg, "zhai") != 0 && strcmp(optarg, "cvode") != 0 &&
+                strcmp(optarg, "arkode") != 0 && strcmp(optarg, "arkode-dirk") != 0)
+                vtc_die_usage("--integrator: unknown integrator '%s' "
+                              "(zhai, cvode, arkode, arkode-dirk)",
+                              optarg);
+            cfg->integrator_arg = optarg;
+            break;
+        case OPT_RTOL:
+            cfg->rtol_arg = optarg;
+            break;
+        case OPT_ATOL:
+            cfg->atol_arg = optarg;
+            break;
+        case OPT_MAX_STEP:
+            cfg->max_step_arg = optarg;
+            break;
         case OPT_CHANNELS:
             cfg->channels = optarg;
             break;
@@ -1031,13 +1102,21 @@ static void run_setup(void)
     if (!(g_delta > 0.0) || !isfinite(g_delta))
         vtc_die_usage("bad output interval");
 
-    /* model */
-    rc = vtc_model_create(&G.m, &G.p);
+    /* model; the SUNDIALS integrators choose their own steps, so a dt_s of
+     * a parameter file is not used (and not checked) with them */
+    {
+        vtc_params pm = G.p;
+        if (sundials_method())
+            pm.dt_s = 0.0;
+        rc = vtc_model_create(&G.m, &pm);
+    }
     if (rc != VTC_OK)
         die_model(rc, "vtc_model_create");
     add_irregularities();
+    if (sundials_method())
+        return; /* any output interval: the output is interpolated */
 
-    /* step: divides the output interval */
+    /* Zhai's step: divides the output interval */
     memset(&d, 0, sizeof d);
     d.size = (uint32_t)sizeof d;
     if ((rc = vtc_model_derived(G.m, &d)) != VTC_OK)
@@ -1162,8 +1241,18 @@ static void list_params(void)
            d.omega_max_rad_s);
     printf("  zeta = %.5g  damping ratio estimated for that mode\n", d.zeta_max);
     printf("  dt_limit = %.5g s  Zhai steps above this are refused\n", d.dt_limit_s);
-    printf("  dt = %s s  step used (output interval %s s)\n", vtc_fmt_real(a, d.dt_s),
-           vtc_fmt_real(b, g_delta));
+    if (sundials_method()) {
+        char c[32], e[32], f[32];
+        printf("  integrator = %s  adaptive steps: rtol %s, atol %s m and %s m/s, largest step %s "
+               "(output interval %s s; dt_s not used)\n",
+               method_name(G.p.integrator), fmt_num(a, G.p.rtol), fmt_num(b, G.p.atol_m),
+               fmt_num(c, G.p.atol_m_s),
+               G.p.max_step_s > 0.0 ? strcat(fmt_num(e, G.p.max_step_s), " s") : "none",
+               vtc_fmt_real(f, g_delta));
+    } else {
+        printf("  dt = %s s  step used (output interval %s s)\n", vtc_fmt_real(a, d.dt_s),
+               vtc_fmt_real(b, g_delta));
+    }
     printf("  run = %s m  distance wheelset 1 travels\n", fmt_num(a, g_length));
 }
 

@@ -1,0 +1,11 @@
+#!/bin/sh
+# CVODE takes at most 100000 steps per output interval: at 1 km/h with a
+# largest step of 1e-6 s and one row per second it gives up at t = 0.1 s,
+# exit 1, with the rows written until then (the header and t = 0).
+# 1e5 CVODE steps take seconds: not under valgrind.
+vtsim -V | grep -q 'SUNDIALS none' && exit 77 # needs the SUNDIALS integrators
+if [ -n "${VTC_EXEC_PREFIX:-}" ]; then exit 77; fi
+vtsim --integrator cvode --speed 1 --max-step 1e-6 --fs 1 --length 1 --channels t_s,F_wr1_N > out.csv
+echo "exit $?"
+cat out.csv
+echo
