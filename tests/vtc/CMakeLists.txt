@@ -15,3 +15,6 @@ endfunction()
 
 vtc_check(check_vtc unit)
 vtc_check(seed_vtc physics)
+# SUNDIALS integrators against Zhai (issue 5): heavy, "physics"; not named
+# check_* so that scripts/valgrind-tests leaves it out
+vtc_check(sun_vtc physics)
