@@ -238,6 +238,7 @@ static int lib_exit(int rc)
     case VTC_ESTEP:
     case VTC_EKEY:
     case VTC_ENONFINITE:
+    case VTC_EUNSUP: /* a method or combination not built in */
         return EX_USAGE;
     case VTC_EDIVERGED:
     case VTC_ETRACK:

@@ -19,3 +19,6 @@ vtsim -s integrator=4
 echo "exit $?"
 vtsim -s integrator=1.5
 echo "exit $?"
+# a combination the SUNDIALS back end does not support: a usage error
+vtsim --integrator cvode -s rail_lumped_mass=0 --length 1
+echo "exit $?"
