@@ -73,3 +73,24 @@ add_custom_target(bench_ens_run
   VERBATIM
   COMMENT "libemd ensembles vs PyEMD -> docs/benchmarks.md (section ensembles)")
 add_dependencies(bench bench_ens_run)
+
+# Work-precision of the integrators (issue 5): Zhai at several steps, CVODE /
+# ARKODE at several tolerances, against a fine Zhai reference ->
+# docs/benchmarks.md (section workprecision) and docs/workprecision.svg
+add_executable(bench_wp bench_wp.c)
+target_compile_options(bench_wp PRIVATE ${VTC_WARNINGS})
+target_link_libraries(bench_wp PRIVATE vtc_static)
+add_custom_target(bench_wp_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_wp.sh
+          --bench $<TARGET_FILE:bench_wp>
+          --out ${PROJECT_SOURCE_DIR}/docs/benchmarks.md
+          --svg ${PROJECT_SOURCE_DIR}/docs/workprecision.svg
+          --work ${CMAKE_CURRENT_BINARY_DIR}/wp-work
+          --python ${VTC_PYTHON}
+          --flags "${_bench_flags}"
+  DEPENDS bench_wp
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "work-precision of the integrators -> docs/benchmarks.md (section workprecision), docs/workprecision.svg")
+add_dependencies(bench bench_wp_run)
