@@ -5,7 +5,7 @@
 #   --data-dir data tests/cli/iemd/<case>.sh
 find_program(VTC_SH sh REQUIRED)
 
-foreach(app iemd vtsim)
+foreach(app iemd vtsim vtsweep vtplot)
   file(GLOB cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/*.sh)
   foreach(case_file ${cases})
     get_filename_component(case ${case_file} NAME_WE)
