@@ -12,9 +12,13 @@ add_library(vtc_appcommon STATIC
   common/cli.c
   common/csv.c
   common/colname.c
+  common/vtspec.c
   common/ens_host.c
   common/hilbert_fft.c)
 target_include_directories(vtc_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+# vtspec.c (vtsim, vtsweep) uses libvtc's header; the programs that use it
+# link vtc themselves, so iemd and vtplot do not depend on libvtc
+target_include_directories(vtc_appcommon PRIVATE $<TARGET_PROPERTY:vtc,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(vtc_appcommon PRIVATE ${VTC_WARNINGS})
 if(VTC_HAVE_SYSEXITS_H)
   target_compile_definitions(vtc_appcommon PUBLIC VTC_HAVE_SYSEXITS_H)

@@ -28,6 +28,7 @@
 #include "cli.h"
 #include "colname.h"
 #include "csv.h"
+#include "vtspec.h"
 
 #ifndef VTC_VERSION
 #define VTC_VERSION "0.0.0"
@@ -88,62 +89,29 @@ static const char help_text[] =
 /* configuration */
 
 enum {
-    OPT_SPEED = 256,
-    OPT_LENGTH,
-    OPT_DT,
-    OPT_INTEGRATOR,
-    OPT_DX,
+    OPT_DX = VTSPEC_OPT_END,
     OPT_FS,
     OPT_CHANNELS,
     OPT_LIST_PARAMS,
-    OPT_LIST_CHANNELS,
-    OPT_RTOL,
-    OPT_ATOL,
-    OPT_MAX_STEP
+    OPT_LIST_CHANNELS
 };
 
 static const struct option long_opts[] = {
-    {"params", required_argument, NULL, 'p'},
-    {"set", required_argument, NULL, 's'},
-    {"irregularity", required_argument, NULL, 'i'},
+    VTSPEC_LONG_OPTIONS,
     {"output", required_argument, NULL, 'o'},
     {"help", no_argument, NULL, 'h'},
     {"version", no_argument, NULL, 'V'},
-    {"speed", required_argument, NULL, OPT_SPEED},
-    {"length", required_argument, NULL, OPT_LENGTH},
-    {"dt", required_argument, NULL, OPT_DT},
-    {"integrator", required_argument, NULL, OPT_INTEGRATOR},
     {"dx", required_argument, NULL, OPT_DX},
     {"fs", required_argument, NULL, OPT_FS},
     {"channels", required_argument, NULL, OPT_CHANNELS},
     {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
     {"list-channels", no_argument, NULL, OPT_LIST_CHANNELS},
-    {"rtol", required_argument, NULL, OPT_RTOL},
-    {"atol", required_argument, NULL, OPT_ATOL},
-    {"max-step", required_argument, NULL, OPT_MAX_STEP},
     {NULL, 0, NULL, 0}};
 
-enum { IRR_HARMONIC, IRR_COSINE, IRR_PROFILE };
-
-struct irreg {
-    int kind;
-    const char *spec; /* the -i argument, for messages */
-    double wavelength, depth, from, to, phase, at;
-    const char *path; /* profile */
-    double *x, *z;
-    size_t n;
-};
-
 struct config {
-    const char **pfiles; /* -p, in order */
-    size_t npfiles, cap_pfiles;
-    const char **sets; /* -s, in order */
-    size_t nsets, cap_sets;
-    struct irreg *irr; /* -i, in order */
-    size_t nirr, cap_irr;
-    const char *speed_arg, *dt_arg, *length_arg, *dx_arg, *fs_arg;
-    const char *integrator_arg, *rtol_arg, *atol_arg, *max_step_arg;
-    double speed_kmh, dt, length, dx, fs;
+    vtspec spec;          /* -p, -s, -i, --speed, --length, --dt, ... */
+    const char *dx_arg, *fs_arg;
+    double dx, fs;
     const char *channels; /* --channels */
     const char *output;   /* -o */
     int list_params, list_channels;
@@ -154,16 +122,10 @@ struct config {
 
 static struct {
     struct config cfg;
-    vtc_params p;
-    int run_length_set; /* run_length_m given with -p or -s */
+    vtspec_run run; /* the parameters and the run length */
     vtc_model *m;
     vtc_sim *s;
     FILE *out;
-    FILE *pf; /* parameter or profile file being read */
-    char *line;
-    size_t line_cap;
-    vtc_csv csv;
-    int have_csv;
     size_t *sel; /* selected probe indices */
     size_t nsel;
     double *row;
@@ -172,81 +134,20 @@ static struct {
 
 static void cleanup(void)
 {
-    size_t i;
     if (G.out != NULL && G.out != stdout)
         fclose(G.out);
     G.out = NULL;
-    if (G.have_csv)
-        vtc_csv_free(&G.csv);
-    G.have_csv = 0;
-    if (G.pf != NULL && G.pf != stdin)
-        fclose(G.pf);
-    G.pf = NULL;
-    free(G.line);
-    G.line = NULL;
     vtc_sim_free(G.s);
     G.s = NULL;
     vtc_model_free(G.m);
     G.m = NULL;
-    for (i = 0; i < G.cfg.nirr; i++) {
-        free(G.cfg.irr[i].x);
-        free(G.cfg.irr[i].z);
-    }
-    free(G.cfg.irr);
-    G.cfg.irr = NULL;
-    G.cfg.nirr = 0;
-    free(G.cfg.pfiles);
-    G.cfg.pfiles = NULL;
-    free(G.cfg.sets);
-    G.cfg.sets = NULL;
+    vtspec_free(&G.cfg.spec);
     free(G.sel);
     G.sel = NULL;
     free(G.row);
     G.row = NULL;
     free(G.chan_copy);
     G.chan_copy = NULL;
-}
-
-
-/* Room for element n of an array p of elements of size sz with capacity
- * *cap: returns p or its reallocation (on failure p stays valid and owned
- * by the caller, and the program exits). */
-static void *grow(void *p, size_t *cap, size_t n, size_t sz)
-{
-    if (n == *cap) {
-        size_t c = *cap != 0 ? 2 * *cap : 4;
-        void *g;
-        if (c > SIZE_MAX / sz)
-            vtc_die_nomem();
-        g = realloc(p, c * sz);
-        if (g == NULL)
-            vtc_die_nomem();
-        *cap = c;
-        return g;
-    }
-    return p;
-}
-
-/* Exit status for a libvtc failure that is not the user's fault. */
-static int lib_exit(int rc)
-{
-    switch (rc) {
-    case VTC_ENOMEM:
-        return EX_OSERR;
-    case VTC_ERANGE:
-    case VTC_EINVAL:
-    case VTC_ESTEP:
-    case VTC_EKEY:
-    case VTC_ENONFINITE:
-    case VTC_EUNSUP: /* a method or combination not built in */
-        return EX_USAGE;
-    case VTC_EDIVERGED:
-    case VTC_ETRACK:
-    case VTC_ESOLVER:
-        return EX_FAIL; /* the computation failed on valid input */
-    default:
-        return EX_SOFTWARE;
-    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -313,610 +214,7 @@ static void finish_stdout(void)
 }
 
 /* ---------------------------------------------------------------------- */
-/* parameters */
-
-struct enum_name {
-    const char *key, *name;
-    int value;
-};
-
-static const struct enum_name enum_names[] = {
-    {"rail_model", "element", VTC_RAIL_ELEMENT}, {"rail_model", "modal", VTC_RAIL_MODAL},
-    {"tread", "worn", VTC_TREAD_WORN},           {"tread", "conical", VTC_TREAD_CONICAL},
-    {"ballast_end", "fixed", VTC_BALLAST_END_FIXED},
-    {"ballast_end", "free", VTC_BALLAST_END_FREE},
-    {"integrator", "zhai", VTC_METHOD_ZHAI},     {"integrator", "cvode", VTC_METHOD_CVODE_BDF},
-    {"integrator", "arkode", VTC_METHOD_ARKODE_ERK},
-    {"integrator", "arkode-dirk", VTC_METHOD_ARKODE_DIRK},
-    {NULL, NULL, 0}};
-
-static const char *enum_name_of(const char *key, double v)
-{
-    const struct enum_name *e;
-    for (e = enum_names; e->key != NULL; e++)
-        if (strcmp(e->key, key) == 0 && (double)e->value == v)
-            return e->name;
-    return NULL;
-}
-
-/* "element|modal" into buf, or "" when the key has no names. */
-static void enum_list(const char *key, char *buf, size_t n)
-{
-    const struct enum_name *e;
-    size_t len = 0;
-    buf[0] = '\0';
-    for (e = enum_names; e->key != NULL && len < n; e++) {
-        int w;
-        if (strcmp(e->key, key) != 0)
-            continue;
-        w = snprintf(buf + len, n - len, "%s%s", len ? "|" : "", e->name);
-        if (w < 0)
-            break;
-        len += (size_t)w;
-    }
-}
-
-/* Shortest %g text that reads back exactly, with at least 6 significant
- * digits of room so that 52000 is not written 5.2e+04. */
-static char *fmt_num(char *buf, double v)
-{
-    int prec;
-    for (prec = 6; prec < 17; prec++) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            return buf;
-    }
-    snprintf(buf, 32, "%.17g", v);
-    return buf;
-}
-
-static int has_unit(const char *unit)
-{
-    return unit[0] != '\0' && strcmp(unit, "1") != 0 && strcmp(unit, "enum") != 0;
-}
-
-/* "(0, 10000] kg or 0 (auto)" */
-static void fmt_range(const vtc_param_desc *d, char *buf, size_t n)
-{
-    char lo[32], hi[32], names[64];
-    int len;
-    fmt_num(lo, d->lo);
-    fmt_num(hi, d->hi);
-    len = snprintf(buf, n, "%c%s, %s]", d->lo_open ? '(' : '[', lo, hi);
-    if (len < 0 || (size_t)len >= n)
-        return;
-    if (has_unit(d->unit))
-        len += snprintf(buf + len, n - (size_t)len, " %s", d->unit);
-    enum_list(d->key, names, sizeof names);
-    if (names[0] != '\0' && (size_t)len < n)
-        len += snprintf(buf + len, n - (size_t)len, " (%s)", names);
-    if (d->zero_auto && (size_t)len < n)
-        snprintf(buf + len, n - (size_t)len, " or 0 (auto)");
-}
-
-static int in_range(const vtc_param_desc *d, double v)
-{
-    if (d->zero_auto && v == 0.0)
-        return 1;
-    if (d->is_integer && v != floor(v))
-        return 0;
-    if (v < d->lo || v > d->hi || (d->lo_open && v <= d->lo))
-        return 0;
-    return 1;
-}
-
-/* Where a setting comes from: a file line (errors exit 65) or the command
- * line (usage errors, 64; opt names the option, "" for -s). */
-struct origin {
-    const char *file;
-    unsigned long line;
-    const char *opt;
-};
-
-static VTC_NORETURN void setting_error(const struct origin *o, const char *fmt, ...)
-    VTC_PRINTF(2, 3);
-static void setting_error(const struct origin *o, const char *fmt, ...)
-{
-    char msg[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    if (o->file != NULL) {
-        vtc_diag_at(o->file, o->line, "%s", msg);
-        vtc_die(EX_DATAERR);
-    }
-    vtc_die_usage("%s%s", o->opt, msg);
-}
-
-/* Strict integer syntax: optional sign and decimal digits. */
-static int int_syntax(const char *s)
-{
-    if (*s == '+' || *s == '-')
-        s++;
-    if (*s == '\0' || strlen(s) > 12)
-        return 0;
-    return strspn(s, "0123456789") == strlen(s);
-}
-
-/* Set key (a key or an alias) from the text value. */
-static void apply_setting(const char *key, const char *text, const struct origin *o)
-{
-    vtc_param_desc d;
-    size_t idx, run_idx;
-    double v;
-    char range[160];
-    const struct enum_name *e;
-    int rc, named = 0;
-
-    if (vtc_param_index(key, &idx) != VTC_OK || vtc_param_describe(idx, &d) != VTC_OK)
-        setting_error(o, "unknown parameter '%s' (see vtsim --list-params)", key);
-    for (e = enum_names; e->key != NULL; e++) {
-        if (strcmp(e->key, d.key) == 0 && strcmp(e->name, text) == 0) {
-            v = (double)e->value;
-            named = 1;
-            break;
-        }
-    }
-    fmt_range(&d, range, sizeof range);
-    if (!named) {
-        char names[64];
-        enum_list(d.key, names, sizeof names);
-        if (names[0] != '\0' && !int_syntax(text))
-            setting_error(o, "%s = %s: not %s or a number in [%g, %g]", d.key, text, names, d.lo,
-                          d.hi);
-        if (d.is_integer) {
-            if (!int_syntax(text) || vtc_parse_real(text, &v) != 0)
-                setting_error(o, "%s = %s: not an integer; range %s", d.key, text, range);
-        } else if (vtc_parse_real(text, &v) != 0) {
-            setting_error(o, "%s = %s: not a number", d.key, text);
-        }
-    }
-    if (!in_range(&d, v))
-        setting_error(o, "%s = %s: out of range %s", d.key, text, range);
-    rc = vtc_params_set(&G.p, d.key, v);
-    if (rc == VTC_ERANGE)
-        setting_error(o, "%s = %s: out of range %s", d.key, text, range);
-    if (rc != VTC_OK)
-        setting_error(o, "%s = %s: %s", d.key, text, vtc_strerror(rc));
-    if (vtc_param_index("run_length_m", &run_idx) == VTC_OK && run_idx == idx)
-        G.run_length_set = 1;
-}
-
-static char *trim(char *s)
-{
-    char *end;
-    while (*s == ' ' || *s == '\t')
-        s++;
-    end = s + strlen(s);
-    while (end > s && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r' || end[-1] == '\n'))
-        *--end = '\0';
-    return s;
-}
-
-static void read_param_file(const char *path)
-{
-    struct origin o;
-    struct stat sb;
-    ssize_t len;
-    o.file = path;
-    o.line = 0;
-    o.opt = "";
-    G.pf = fopen(path, "r");
-    if (G.pf == NULL) {
-        vtc_diag("%s: cannot open: %s", path, strerror(errno));
-        vtc_die(EX_NOINPUT);
-    }
-    if (fstat(fileno(G.pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        vtc_die(EX_NOINPUT);
-    }
-    for (;;) {
-        char *s, *eq, *hash, *key, *val;
-        errno = 0;
-        len = getline(&G.line, &G.line_cap, G.pf);
-        if (len < 0) {
-            if (ferror(G.pf)) {
-                vtc_diag_at(path, o.line + 1, "read error: %s",
-                            strerror(errno != 0 ? errno : EIO));
-                vtc_die(EX_IOERR);
-            }
-            if (errno == ENOMEM)
-                vtc_die_nomem();
-            break;
-        }
-        o.line++;
-        if (memchr(G.line, '\0', (size_t)len) != NULL)
-            setting_error(&o, "NUL byte in line");
-        s = G.line;
-        hash = strchr(s, '#');
-        if (hash != NULL)
-            *hash = '\0';
-        s = trim(s);
-        if (*s == '\0')
-            continue;
-        eq = strchr(s, '=');
-        if (eq == NULL)
-            setting_error(&o, "expected 'key = value', found \"%.60s\"", s);
-        *eq = '\0';
-        key = trim(s);
-        val = trim(eq + 1);
-        if (*key == '\0')
-            setting_error(&o, "missing key before '='");
-        if (*val == '\0')
-            setting_error(&o, "%s: missing value after '='", key);
-        apply_setting(key, val, &o);
-    }
-    fclose(G.pf);
-    G.pf = NULL;
-}
-
-/* Name of an integrator (enum vtc_method) for messages. */
-static const char *method_name(int32_t method)
-{
-    const char *nm = enum_name_of("integrator", (double)method);
-    return nm != NULL ? nm : "?";
-}
-
-static int sundials_method(void)
-{
-    return G.p.integrator != VTC_METHOD_ZHAI;
-}
-
-/* The integrator must be built in; --dt belongs to Zhai's method. */
-static void check_integrator(void)
-{
-    if (!vtc_method_available(G.p.integrator))
-        vtc_die_usage("integrator '%s' is not available in this build (libvtc %s, SUNDIALS %s)",
-                      method_name(G.p.integrator), vtc_version_string(),
-                      vtc_sundials_version_string());
-    if (sundials_method() && G.cfg.dt_arg != NULL)
-        vtc_die_usage("--dt: the step is Zhai's; integrator '%s' chooses its own steps "
-                      "(see --rtol, --atol, --max-step)",
-                      method_name(G.p.integrator));
-}
-
-static void apply_parameters(void)
-{
-    struct origin o;
-    size_t i;
-    char buf[48];
-    o.file = NULL;
-    o.line = 0;
-    for (i = 0; i < G.cfg.npfiles; i++)
-        read_param_file(G.cfg.pfiles[i]);
-    o.opt = "";
-    for (i = 0; i < G.cfg.nsets; i++) {
-        const char *arg = G.cfg.sets[i];
-        const char *eq = strchr(arg, '=');
-        char key[128];
-        size_t klen;
-        if (eq == NULL || eq == arg)
-            vtc_die_usage("-s: expected KEY=VALUE, found '%s'", arg);
-        klen = (size_t)(eq - arg);
-        if (klen >= sizeof key)
-            vtc_die_usage("unknown parameter '%.*s' (see vtsim --list-params)", (int)klen, arg);
-        memcpy(key, arg, klen);
-        key[klen] = '\0';
-        if (eq[1] == '\0')
-            vtc_die_usage("-s: %s: missing value after '='", key);
-        apply_setting(key, eq + 1, &o);
-    }
-    if (G.cfg.speed_arg != NULL) {
-        char opt[96];
-        snprintf(opt, sizeof opt, "--speed %s: ", G.cfg.speed_arg);
-        o.opt = opt;
-        fmt_num(buf, G.cfg.speed_kmh / 3.6);
-        apply_setting("speed_m_s", buf, &o);
-    }
-    if (G.cfg.dt_arg != NULL) {
-        o.opt = "--dt: ";
-        apply_setting("dt_s", G.cfg.dt_arg, &o);
-    }
-    if (G.cfg.integrator_arg != NULL) {
-        o.opt = "--integrator: ";
-        apply_setting("integrator", G.cfg.integrator_arg, &o);
-    }
-    if (G.cfg.rtol_arg != NULL) {
-        o.opt = "--rtol: ";
-        apply_setting("rtol", G.cfg.rtol_arg, &o);
-    }
-    if (G.cfg.atol_arg != NULL) {
-        o.opt = "--atol: ";
-        apply_setting("atol_m", G.cfg.atol_arg, &o);
-    }
-    if (G.cfg.max_step_arg != NULL) {
-        o.opt = "--max-step: ";
-        apply_setting("max_step_s", G.cfg.max_step_arg, &o);
-    }
-    check_integrator();
-}
-
-/* After every setting: the library's own check (also the consistency of
- * the values).  The bad key is reported like a bad setting. */
-static void check_parameters(void)
-{
-    size_t bad = 0;
-    char why[256];
-    int rc = vtc_params_explain(&G.p, &bad, why, sizeof why);
-    vtc_param_desc d;
-    double v;
-    char val[32], range[160];
-    if (rc == VTC_OK)
-        return;
-    if (vtc_param_describe(bad, &d) != VTC_OK || vtc_params_get(&G.p, d.key, &v) != VTC_OK) {
-        vtc_diag("the parameters are rejected by libvtc: %s", vtc_strerror(rc));
-        vtc_die(lib_exit(rc));
-    }
-    fmt_num(val, v);
-    fmt_range(&d, range, sizeof range);
-    if (!in_range(&d, v))
-        vtc_die_usage("%s = %s: out of range %s", d.key, val, range);
-    vtc_die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
-}
-
-/* ---------------------------------------------------------------------- */
-/* irregularities */
-
-static VTC_NORETURN void bad_spec(const struct irreg *r, const char *fmt, ...) VTC_PRINTF(2, 3);
-static void bad_spec(const struct irreg *r, const char *fmt, ...)
-{
-    char msg[320];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    vtc_die_usage("-i '%s': %s", r->spec, msg);
-}
-
-static void parse_irreg(struct irreg *r, const char *spec)
-{
-    static const char *const hfields[] = {"wavelength", "depth", "from", "to", "phase", NULL};
-    static const char *const cfields[] = {"wavelength", "depth", "at", NULL};
-    const char *const *names;
-    const char *colon = strchr(spec, ':');
-    const char *p;
-    unsigned seen = 0;
-    double val[5] = {0, 0, 0, 0, 0};
-    size_t klen;
-
-    memset(r, 0, sizeof *r);
-    r->spec = spec;
-    if (colon == NULL)
-        bad_spec(r, "expected KIND:FIELDS, KIND one of harmonic, cosine, profile");
-    klen = (size_t)(colon - spec);
-    if (klen == 7 && strncmp(spec, "profile", 7) == 0) {
-        r->kind = IRR_PROFILE;
-        r->path = colon + 1;
-        if (*r->path == '\0')
-            bad_spec(r, "profile needs a file name (profile:FILE)");
-        return;
-    }
-    if (klen == 8 && strncmp(spec, "harmonic", 8) == 0) {
-        r->kind = IRR_HARMONIC;
-        names = hfields;
-    } else if (klen == 6 && strncmp(spec, "cosine", 6) == 0) {
-        r->kind = IRR_COSINE;
-        names = cfields;
-    } else {
-        bad_spec(r, "unknown kind '%.*s' (harmonic, cosine, profile)", (int)klen, spec);
-    }
-    p = colon + 1;
-    if (*p == '\0')
-        bad_spec(r, "no fields after '%.*s:'", (int)klen, spec);
-    for (;;) {
-        const char *comma = strchr(p, ',');
-        size_t flen = comma != NULL ? (size_t)(comma - p) : strlen(p);
-        const char *eq = memchr(p, '=', flen);
-        char num[64];
-        size_t nlen, vlen;
-        int k;
-        if (flen == 0)
-            bad_spec(r, "empty field");
-        if (eq == NULL)
-            bad_spec(r, "expected NAME=VALUE, found '%.*s'", (int)flen, p);
-        nlen = (size_t)(eq - p);
-        for (k = 0; names[k] != NULL; k++)
-            if (strlen(names[k]) == nlen && strncmp(names[k], p, nlen) == 0)
-                break;
-        if (names[k] == NULL)
-            bad_spec(r, "unknown field '%.*s' (%s)", (int)nlen, p,
-                     r->kind == IRR_HARMONIC ? "wavelength, depth, from, to, phase"
-                                             : "wavelength, depth, at");
-        if (seen & (1u << k))
-            bad_spec(r, "field '%s' given twice", names[k]);
-        seen |= 1u << k;
-        vlen = flen - nlen - 1;
-        if (vlen >= sizeof num || vlen == 0 ||
-            (memcpy(num, eq + 1, vlen), num[vlen] = '\0', vtc_parse_real(num, &val[k]) != 0))
-            bad_spec(r, "%s: not a number: '%.*s'", names[k], (int)vlen, eq + 1);
-        if (comma == NULL)
-            break;
-        p = comma + 1;
-    }
-    if (!(seen & 1u))
-        bad_spec(r, "missing wavelength=L");
-    if (!(seen & 2u))
-        bad_spec(r, "missing depth=A");
-    r->wavelength = val[0];
-    r->depth = val[1];
-    if (!(r->wavelength > 0.0))
-        bad_spec(r, "wavelength must be > 0");
-    if (r->kind == IRR_COSINE) {
-        if (!(seen & 4u))
-            bad_spec(r, "missing at=X");
-        r->at = val[2];
-        return;
-    }
-    r->from = (seen & 4u) ? val[2] : -HUGE_VAL;
-    r->to = (seen & 8u) ? val[3] : HUGE_VAL;
-    r->phase = (seen & 16u) ? val[4] : 0.0;
-    if (!(r->from < r->to))
-        bad_spec(r, "from must be below to");
-}
-
-static VTC_NORETURN void die_profile(const char *path, int rc)
-{
-    switch (rc) {
-    case VTC_CSV_ENOMEM:
-        vtc_die_nomem();
-    case VTC_CSV_EIO:
-        vtc_diag_at(path, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
-        vtc_die(EX_IOERR);
-    default:
-        vtc_diag_at(path, G.csv.err_line, "%s", G.csv.msg);
-        vtc_die(EX_DATAERR);
-    }
-}
-
-static void load_profile(struct irreg *r)
-{
-    const int use_stdin = strcmp(r->path, "-") == 0;
-    const char *name = use_stdin ? "<stdin>" : r->path;
-    size_t ix, iz, cap = 0;
-    struct stat sb;
-    int rc;
-
-    if (use_stdin) {
-        G.pf = stdin;
-    } else {
-        G.pf = fopen(r->path, "r");
-        if (G.pf == NULL) {
-            vtc_diag("%s: cannot open: %s", r->path, strerror(errno));
-            vtc_die(EX_NOINPUT);
-        }
-        if (fstat(fileno(G.pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-            vtc_diag("%s: cannot open: %s", r->path, strerror(EISDIR));
-            vtc_die(EX_NOINPUT);
-        }
-    }
-    vtc_csv_init(&G.csv, G.pf, name);
-    G.have_csv = 1;
-    if ((rc = vtc_csv_read_header(&G.csv)) != VTC_CSV_OK)
-        die_profile(name, rc);
-    if ((rc = vtc_csv_find_column(&G.csv, "x_m", &ix)) != VTC_CSV_OK ||
-        (rc = vtc_csv_find_column(&G.csv, "z_m", &iz)) != VTC_CSV_OK)
-        die_profile(name, rc);
-    for (;;) {
-        double x, z;
-        rc = vtc_csv_read_row(&G.csv);
-        if (rc == VTC_CSV_EOF)
-            break;
-        if (rc != VTC_CSV_OK)
-            die_profile(name, rc);
-        if ((rc = vtc_csv_number(&G.csv, ix, &x)) != VTC_CSV_OK ||
-            (rc = vtc_csv_number(&G.csv, iz, &z)) != VTC_CSV_OK)
-            die_profile(name, rc);
-        if (r->n > 0 && !(x > r->x[r->n - 1])) {
-            char a[32], b[32];
-            vtc_csv_fail(&G.csv, 0, "x_m not increasing (%s after %s)", vtc_fmt_real(a, x),
-                         vtc_fmt_real(b, r->x[r->n - 1]));
-            die_profile(name, VTC_CSV_EDATA);
-        }
-        if (r->n == cap) {
-            size_t c2 = cap;
-            r->x = grow(r->x, &c2, r->n, sizeof *r->x);
-            r->z = grow(r->z, &cap, r->n, sizeof *r->z);
-        }
-        r->x[r->n] = x;
-        r->z[r->n] = z;
-        r->n++;
-    }
-    if (r->n < 2) {
-        vtc_csv_fail(&G.csv, G.csv.line + 1, "%zu data row%s, at least 2 needed", r->n,
-                     r->n == 1 ? "" : "s");
-        die_profile(name, VTC_CSV_EDATA);
-    }
-    vtc_csv_free(&G.csv);
-    G.have_csv = 0;
-    if (G.pf != stdin)
-        fclose(G.pf);
-    G.pf = NULL;
-}
-
-static void load_profiles(void)
-{
-    size_t i, nstdin = 0;
-    for (i = 0; i < G.cfg.nirr; i++)
-        if (G.cfg.irr[i].kind == IRR_PROFILE && strcmp(G.cfg.irr[i].path, "-") == 0)
-            nstdin++;
-    if (nstdin > 1)
-        vtc_die_usage("-i: only one profile can come from the standard input");
-    for (i = 0; i < G.cfg.nirr; i++)
-        if (G.cfg.irr[i].kind == IRR_PROFILE)
-            load_profile(&G.cfg.irr[i]);
-}
-
-/* The seed's case when no -i is given. */
-static void default_irreg(void)
-{
-    struct irreg *r;
-    G.cfg.irr = grow(G.cfg.irr, &G.cfg.cap_irr, G.cfg.nirr, sizeof *G.cfg.irr);
-    r = &G.cfg.irr[G.cfg.nirr++];
-    memset(r, 0, sizeof *r);
-    r->kind = IRR_HARMONIC;
-    r->spec = "harmonic:wavelength=10,depth=0.005,from=25,to=125";
-    r->wavelength = 10.0;
-    r->depth = 0.005;
-    r->from = 25.0;
-    r->to = 125.0;
-}
-
-/* Largest finite end of the irregularities, or -HUGE_VAL. */
-static double irreg_end(void)
-{
-    double end = -HUGE_VAL;
-    size_t i;
-    for (i = 0; i < G.cfg.nirr; i++) {
-        const struct irreg *r = &G.cfg.irr[i];
-        double e = r->kind == IRR_HARMONIC ? r->to
-                   : r->kind == IRR_COSINE ? r->at + r->wavelength
-                                           : r->x[r->n - 1];
-        if (isfinite(e) && e > end)
-            end = e;
-    }
-    return end;
-}
-
-static void add_irregularities(void)
-{
-    size_t i;
-    for (i = 0; i < G.cfg.nirr; i++) {
-        const struct irreg *r = &G.cfg.irr[i];
-        int rc;
-        switch (r->kind) {
-        case IRR_HARMONIC:
-            rc = vtc_model_add_harmonic(G.m, r->wavelength, r->depth, r->from, r->to, r->phase);
-            break;
-        case IRR_COSINE:
-            rc = vtc_model_add_cosine(G.m, r->wavelength, r->depth, r->at);
-            break;
-        default:
-            rc = vtc_model_add_profile(G.m, r->x, r->z, r->n);
-            break;
-        }
-        if (rc != VTC_OK) {
-            const char *msg = vtc_model_errmsg(G.m);
-            if (msg == NULL || *msg == '\0')
-                msg = vtc_strerror(rc);
-            if (lib_exit(rc) == EX_USAGE)
-                vtc_die_usage("-i '%s': %s", r->spec, msg);
-            vtc_diag("-i '%s': %s", r->spec, msg);
-            vtc_die(lib_exit(rc));
-        }
-    }
-}
-
-/* ---------------------------------------------------------------------- */
 /* option parsing */
-
-static double positive_arg(const char *opt, const char *arg, const char *what)
-{
-    double v;
-    if (vtc_parse_real(arg, &v) != 0 || !(v > 0.0))
-        vtc_die_usage("%s: bad %s '%s' (want a number > 0)", opt, what, arg);
-    return v;
-}
 
 static void print_version(void)
 {
@@ -931,22 +229,9 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 
     opterr = 0;
     while ((ch = getopt_long(argc, argv, ":hi:o:p:s:V", long_opts, NULL)) != -1) {
+        if (vtspec_option(&cfg->spec, ch, optarg))
+            continue;
         switch (ch) {
-        case 'p':
-            if (*optarg == '\0')
-                vtc_die_usage("-p: empty file name");
-            cfg->pfiles = grow(cfg->pfiles, &cfg->cap_pfiles, cfg->npfiles, sizeof *cfg->pfiles);
-            cfg->pfiles[cfg->npfiles++] = optarg;
-            break;
-        case 's':
-            cfg->sets = grow(cfg->sets, &cfg->cap_sets, cfg->nsets, sizeof *cfg->sets);
-            cfg->sets[cfg->nsets++] = optarg;
-            break;
-        case 'i':
-            cfg->irr = grow(cfg->irr, &cfg->cap_irr, cfg->nirr, sizeof *cfg->irr);
-            parse_irreg(&cfg->irr[cfg->nirr], optarg);
-            cfg->nirr++;
-            break;
         case 'o':
             if (*optarg == '\0')
                 vtc_die_usage("-o: empty file name");
@@ -961,42 +246,13 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         case 'V':
             print_version();
             vtc_die(EX_OK);
-        case OPT_SPEED:
-            cfg->speed_kmh = positive_arg("--speed", optarg, "speed");
-            cfg->speed_arg = optarg;
-            break;
-        case OPT_LENGTH:
-            cfg->length = positive_arg("--length", optarg, "length");
-            cfg->length_arg = optarg;
-            break;
-        case OPT_DT:
-            cfg->dt = positive_arg("--dt", optarg, "step");
-            cfg->dt_arg = optarg;
-            break;
         case OPT_DX:
-            cfg->dx = positive_arg("--dx", optarg, "distance");
+            cfg->dx = vtspec_positive_arg("--dx", optarg, "distance");
             cfg->dx_arg = optarg;
             break;
         case OPT_FS:
-            cfg->fs = positive_arg("--fs", optarg, "rate");
+            cfg->fs = vtspec_positive_arg("--fs", optarg, "rate");
             cfg->fs_arg = optarg;
-            break;
-        case OPT_INTEGRATOR:
-            if (strcmp(optarg, "zhai") != 0 && strcmp(optarg, "cvode") != 0 &&
-                strcmp(optarg, "arkode") != 0 && strcmp(optarg, "arkode-dirk") != 0)
-                vtc_die_usage("--integrator: unknown integrator '%s' "
-                              "(zhai, cvode, arkode, arkode-dirk)",
-                              optarg);
-            cfg->integrator_arg = optarg;
-            break;
-        case OPT_RTOL:
-            cfg->rtol_arg = optarg;
-            break;
-        case OPT_ATOL:
-            cfg->atol_arg = optarg;
-            break;
-        case OPT_MAX_STEP:
-            cfg->max_step_arg = optarg;
             break;
         case OPT_CHANNELS:
             cfg->channels = optarg;
@@ -1032,115 +288,33 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 /* ---------------------------------------------------------------------- */
 /* model and simulation */
 
-/* ceil(r), ignoring a relative excess of 1e-9 (rounding of r). */
-static double ceil_tol(double r)
-{
-    double n = ceil(r - 1e-9 * fabs(r));
-    return n < 1.0 ? 1.0 : n;
-}
-
 static VTC_NORETURN void die_model(int rc, const char *what)
 {
-    const char *msg = G.m != NULL ? vtc_model_errmsg(G.m) : NULL;
-    if (msg == NULL || *msg == '\0')
-        msg = vtc_strerror(rc);
-    if (lib_exit(rc) == EX_USAGE)
-        vtc_die_usage("%s", msg);
-    if (lib_exit(rc) == EX_SOFTWARE)
-        vtc_diag("%s: %s (status %d)", what, msg, rc);
-    else
-        vtc_diag("%s", msg);
-    vtc_die(lib_exit(rc));
+    char msg[512];
+    vtspec_die(vtspec_model_error(G.m, rc, what, msg, sizeof msg), msg);
 }
 
-static double g_delta;  /* output interval (s) */
-static double g_length; /* run length (m) */
+static double g_delta; /* output interval (s) */
 
+/* Run length and parameter check, the output interval, then the model
+ * (vtspec_model(): irregularities, Zhai's step dividing the interval). */
 static void run_setup(void)
 {
-    double end, speed;
-    vtc_derived d;
-    int rc;
+    char msg[512];
+    int code;
 
-    /* run length */
-    if (G.cfg.length_arg != NULL) {
-        g_length = G.cfg.length;
-    } else if (G.run_length_set) {
-        g_length = G.p.run_length_m;
-    } else {
-        end = irreg_end();
-        if (isfinite(end)) {
-            g_length = end + 5.0 - G.p.x_start_m;
-            if (!(g_length > 0.0))
-                vtc_die_usage("the irregularities end before wheelset 1 starts "
-                          "(x_start_m = %g m): give --length",
-                          G.p.x_start_m);
-        } else {
-            g_length = 130.0;
-        }
-    }
-    if ((rc = vtc_params_set(&G.p, "run_length_m", g_length)) != VTC_OK) {
-        char range[160];
-        vtc_param_desc pd;
-        size_t idx;
-        if (vtc_param_index("run_length_m", &idx) == VTC_OK &&
-            vtc_param_describe(idx, &pd) == VTC_OK) {
-            fmt_range(&pd, range, sizeof range);
-            vtc_die_usage("run length %g m: run_length_m out of range %s", g_length, range);
-        }
-        vtc_die_usage("run length %g m: %s", g_length, vtc_strerror(rc));
-    }
-    check_parameters();
-
-    /* output interval */
-    speed = G.p.speed_m_s;
+    vtspec_length(&G.cfg.spec, &G.run);
     if (G.cfg.fs_arg != NULL)
         g_delta = 1.0 / G.cfg.fs;
     else if (G.cfg.dx_arg != NULL)
-        g_delta = G.cfg.dx / speed;
+        g_delta = G.cfg.dx / G.run.p.speed_m_s;
     else
         g_delta = 1e-4;
     if (!(g_delta > 0.0) || !isfinite(g_delta))
         vtc_die_usage("bad output interval");
-
-    /* model; the SUNDIALS integrators choose their own steps, so a dt_s of
-     * a parameter file is not used (and not checked) with them */
-    {
-        vtc_params pm = G.p;
-        if (sundials_method())
-            pm.dt_s = 0.0;
-        rc = vtc_model_create(&G.m, &pm);
-    }
-    if (rc != VTC_OK)
-        die_model(rc, "vtc_model_create");
-    add_irregularities();
-    if (sundials_method())
-        return; /* any output interval: the output is interpolated */
-
-    /* Zhai's step: divides the output interval */
-    memset(&d, 0, sizeof d);
-    d.size = (uint32_t)sizeof d;
-    if ((rc = vtc_model_derived(G.m, &d)) != VTC_OK)
-        die_model(rc, "vtc_model_derived");
-    if (G.p.dt_s == 0.0) {
-        double n = ceil_tol(g_delta / d.dt_s);
-        rc = vtc_model_set_dt(G.m, g_delta / n);
-        if (rc != VTC_OK)
-            die_model(rc, "vtc_model_set_dt");
-    } else {
-        double r = g_delta / G.p.dt_s, n = floor(r + 0.5);
-        char a[32], b[32];
-        rc = vtc_model_set_dt(G.m, G.p.dt_s); /* VTC_ESTEP names the limit */
-        if (rc != VTC_OK)
-            die_model(rc, "vtc_model_set_dt");
-        if (n < 1.0 || fabs(r - n) > 1e-9 * r)
-            vtc_die_usage("the step dt_s = %s s does not divide the output interval %s s "
-                      "(choose --dt as the interval / N, or --fs, --dx)",
-                      vtc_fmt_real(a, G.p.dt_s), vtc_fmt_real(b, g_delta));
-        rc = vtc_model_set_dt(G.m, g_delta / n);
-        if (rc != VTC_OK)
-            die_model(rc, "vtc_model_set_dt");
-    }
+    code = vtspec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
+    if (code != 0)
+        vtspec_die(code, msg);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1184,23 +358,23 @@ static void list_params(void)
                 continue;
             if (!shown++)
                 printf("\n[%s]\n", groups[j]);
-            if (vtc_params_get(&G.p, pd.key, &v) != VTC_OK)
+            if (vtc_params_get(&G.run.p, pd.key, &v) != VTC_OK)
                 v = pd.def;
-            nm = enum_name_of(pd.key, v);
+            nm = vtspec_enum_name(pd.key, v);
             if (nm != NULL)
                 snprintf(val, sizeof val, "%s", nm);
             else
-                fmt_num(val, v);
-            nm = enum_name_of(pd.key, pd.def);
+                vtspec_fmt_num(val, v);
+            nm = vtspec_enum_name(pd.key, pd.def);
             if (nm != NULL)
                 snprintf(def, sizeof def, "%s", nm);
             else
-                fmt_num(def, pd.def);
+                vtspec_fmt_num(def, pd.def);
             {
                 /* the range without the unit (it has its own column) */
                 vtc_param_desc r = pd;
                 r.unit = "1";
-                fmt_range(&r, range, sizeof range);
+                vtspec_fmt_range(&r, range, sizeof range);
             }
             printf("  %-29s %-6s %-10s %-17s %-17s %-26s %s\n", pd.key,
                    pd.symbol[0] != '\0' ? pd.symbol : "-", pd.unit, val, def, range, pd.help);
@@ -1230,7 +404,7 @@ static void list_params(void)
     printf("  s0 = %.5g m  static secondary deflection (Mc/2) g / (2 Ksz)\n",
            d.secondary_static_deflection_m);
     printf("  L  = %.5g m  %s\n", d.rail_length_m,
-           G.p.rail_model == VTC_RAIL_MODAL ? "modal rail length" : "travelling rail section");
+           G.run.p.rail_model == VTC_RAIL_MODAL ? "modal rail length" : "travelling rail section");
     if (d.n_modes > 0)
         printf("  modes = %ld  modal rail modes\n", (long)d.n_modes);
     else
@@ -1242,19 +416,19 @@ static void list_params(void)
            d.omega_max_rad_s);
     printf("  zeta = %.5g  damping ratio estimated for that mode\n", d.zeta_max);
     printf("  dt_limit = %.5g s  Zhai steps above this are refused\n", d.dt_limit_s);
-    if (sundials_method()) {
+    if (vtspec_sundials(&G.run)) {
         char c[32], e[32], f[32];
         printf("  integrator = %s  adaptive steps: rtol %s, atol %s m and %s m/s, largest step %s "
                "(output interval %s s; dt_s not used)\n",
-               method_name(G.p.integrator), fmt_num(a, G.p.rtol), fmt_num(b, G.p.atol_m),
-               fmt_num(c, G.p.atol_m_s),
-               G.p.max_step_s > 0.0 ? strcat(fmt_num(e, G.p.max_step_s), " s") : "none",
+               vtspec_method_name(G.run.p.integrator), vtspec_fmt_num(a, G.run.p.rtol), vtspec_fmt_num(b, G.run.p.atol_m),
+               vtspec_fmt_num(c, G.run.p.atol_m_s),
+               G.run.p.max_step_s > 0.0 ? strcat(vtspec_fmt_num(e, G.run.p.max_step_s), " s") : "none",
                vtc_fmt_real(f, g_delta));
     } else {
         printf("  dt = %s s  step used (output interval %s s)\n", vtc_fmt_real(a, d.dt_s),
                vtc_fmt_real(b, g_delta));
     }
-    printf("  run = %s m  distance wheelset 1 travels\n", fmt_num(a, g_length));
+    printf("  run = %s m  distance wheelset 1 travels\n", vtspec_fmt_num(a, G.run.length_m));
 }
 
 /* Channel descriptions: '#' in a pattern matches one digit, which the
@@ -1385,17 +559,17 @@ static VTC_NORETURN void run_failed(int rc)
         if (!(G.out == stdout && errno == EPIPE))
             vtc_diag("%s: write error: %s", out_name(), strerror(errno));
     }
-    if (lib_exit(rc) == EX_SOFTWARE)
+    if (vtspec_lib_exit(rc) == EX_SOFTWARE)
         vtc_diag("vtc_sim_advance: %s (status %d)", msg, rc);
     else
         vtc_diag("%s", msg);
-    vtc_die(lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : lib_exit(rc));
+    vtc_die(vtspec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : vtspec_lib_exit(rc));
 }
 
 static void run(void)
 {
     size_t np = vtc_sim_probe_count(G.s), j;
-    double k, kmax = ceil_tol(g_length / (G.p.speed_m_s * g_delta));
+    double k, kmax = vtspec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
     int rc;
 
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
@@ -1436,12 +610,10 @@ int main(int argc, char **argv)
 
     vtc_cli_init("vtsim", usage_line);
     vtc_cli_atexit(cleanup);
-    vtc_params_init(&G.p);
+    vtspec_init(&G.cfg.spec);
     parse_args(argc, argv, &G.cfg);
-    apply_parameters();
-    if (G.cfg.nirr == 0)
-        default_irreg();
-    load_profiles();
+    vtspec_apply(&G.cfg.spec, &G.run);
+    vtspec_irregularities(&G.cfg.spec);
     run_setup();
 
     if (G.cfg.list_params) {
