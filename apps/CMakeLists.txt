@@ -47,7 +47,7 @@ target_compile_definitions(vtsweep PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vtsweep PRIVATE vtc_appcommon vtc GSL::gsl)
 install(TARGETS vtsweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(vtplot vtplot/vtplot.c)
+add_executable(vtplot vtplot/vtplot.c vtplot/draw.c)
 target_compile_options(vtplot PRIVATE ${VTC_WARNINGS})
 target_compile_definitions(vtplot PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vtplot PRIVATE vtc_appcommon)
