@@ -25,6 +25,7 @@
 #include "cli.h"
 #include "colname.h"
 #include "csv.h"
+#include "butter.h"
 #include "ens_host.h"
 #include "hilbert_fft.h"
 
@@ -34,7 +35,7 @@
 
 static const char usage_line[] =
     "usage: iemd [-hV] [-c column]... [-m method] [-n max_imfs] [-o file] [-x axis] "
-    "[--classic] [--ends rule] [--ensemble n] [--float] [--hilbert] [--hilbert-method method] "
+    "[--classic] [--ends rule] [--ensemble n] [--float] [--hilbert] [--hilbert-method method] [--lowpass f] "
     "[--marginal bins] [--max-sifts n] [--no-refine] [--noise r] [--plateau rule] [--seed s] "
     "[--show-opts] [--spline type] [--stats] [--stop rule] [--strict] [--threads n] "
     "[file | -]";
@@ -61,6 +62,8 @@ static const char help_text[] =
     "                        normalised Hilbert transform + direct quadrature\n"
     "      --marginal BINS   the marginal spectrum in BINS bins from 0 to the Nyquist\n"
     "                        frequency instead of the samples\n"
+    "      --lowpass F       filter each column first: zero-phase 4th-order\n"
+    "                        Butterworth, cut-off F per axis unit (1/m, Hz)\n"
     "\n"
     "Method (each method's defaults are listed in iemd(1)):\n"
     "  -m, --method METHOD   iemd (default), iemd-env, emd, pyemd, eemd, ceemdan\n"
@@ -113,7 +116,8 @@ enum {
     OPT_THREADS,
     OPT_HILBERT,
     OPT_HILBERT_METHOD,
-    OPT_MARGINAL
+    OPT_MARGINAL,
+    OPT_LOWPASS
 };
 
 static const struct option long_opts[] = {
@@ -142,6 +146,7 @@ static const struct option long_opts[] = {
     {"hilbert", no_argument, NULL, OPT_HILBERT},
     {"hilbert-method", required_argument, NULL, OPT_HILBERT_METHOD},
     {"marginal", required_argument, NULL, OPT_MARGINAL},
+    {"lowpass", required_argument, NULL, OPT_LOWPASS},
     {NULL, 0, NULL, 0}};
 
 struct name_val {
@@ -249,6 +254,9 @@ struct config {
     int hilbert;
     int32_t hht_method;
     int have_marginal;
+    int have_lowpass;   /* --lowpass F: cut-off in cycles per axis unit */
+    double lowpass;
+    const char *lowpass_arg;
     uint32_t bins;
 };
 
@@ -595,6 +603,13 @@ static void parse_args(int argc, char **argv, struct config *cfg)
                 vtc_die_usage("--marginal: bad number of bins '%s' (want an integer 1 .. %d)",
                               optarg, MAX_BINS);
             cfg->have_marginal = 1;
+            break;
+        case OPT_LOWPASS:
+            if (vtc_parse_real(optarg, &cfg->lowpass) != 0 || !(cfg->lowpass > 0.0))
+                vtc_die_usage("--lowpass: bad cut-off '%s' (want a number > 0, cycles per "
+                              "axis unit)", optarg);
+            cfg->have_lowpass = 1;
+            cfg->lowpass_arg = optarg;
             break;
         case ':':
             if (strncmp(argv[optind - 1], "--", 2) == 0)
@@ -1133,6 +1148,29 @@ static void check_uniform(void)
         }
     }
     G.dx = (G.axis[G.n - 1] - G.axis[0]) / (double)(G.n - 1);
+}
+
+/* --lowpass F: every selected column through the zero-phase Butterworth
+ * low-pass before the decomposition (an anti-alias / band-limiting step:
+ * the sum of the IMFs and the residue is then the filtered column). */
+static void lowpass(void)
+{
+    double r = G.cfg.lowpass * G.dx;
+    if (!(r < 0.5)) {
+        char a[32];
+        vtc_die_usage("--lowpass %s: not below the Nyquist frequency %s of axis '%s'",
+                      G.cfg.lowpass_arg, vtc_fmt_real(a, 0.5 / G.dx), G.csv.names[G.axis_idx]);
+    }
+    double *w = malloc(vtc_butter_work(G.n, r) * sizeof *w);
+    if (!w)
+        vtc_die_nomem();
+    for (size_t j = 0; j < G.ncol; j++)
+        if (vtc_butter_lowpass(G.col[j].x, G.n, r, w) != 0) {
+            free(w);
+            vtc_diag("--lowpass: fewer than 2 samples");
+            vtc_die(EX_DATAERR);
+        }
+    free(w);
 }
 
 static VTC_NORETURN void die_ens(const struct column *col, const char *fn, int rc)
@@ -1785,8 +1823,10 @@ int main(int argc, char **argv)
     read_rows();
 
     need_hht = G.cfg.hilbert || G.cfg.stats || G.cfg.have_marginal;
-    if (need_hht)
+    if (need_hht || G.cfg.have_lowpass)
         check_uniform();
+    if (G.cfg.have_lowpass)
+        lowpass();
     for (j = 0; j < G.ncol; j++) {
         if (G.cfg.ens != ENS_NONE)
             decompose_ens(&G.col[j], &o, &e);

@@ -1,7 +1,7 @@
 # The host layer of the programs (apps/common): threaded ensembles (ens_host)
 # and the FFT Hilbert analysis (hilbert_fft).  One Check suite, label "unit"
 # (also run under valgrind by scripts/valgrind-tests).
-add_executable(check_host check_host.c)
+add_executable(check_host check_host.c ${PROJECT_SOURCE_DIR}/apps/common/butter.c)
 target_compile_options(check_host PRIVATE ${VTC_WARNINGS} -Wno-missing-prototypes)
 target_compile_definitions(check_host PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(check_host PRIVATE vtc_appcommon emd PkgConfig::CHECK m)

@@ -7,6 +7,9 @@
  *            of an AM tone within 1 %, the end behaviour quoted in iemd(1)
  *   marginal vtc_marginal_f64: a pure tone peaks in its bin and integrates
  *            to amplitude x duration within 1 %
+ *   butter   vtc_butter_lowpass (iemd --lowpass): the gain on sines equals the
+ *            analytic zero-phase Butterworth response within 2e-4 of the
+ *            amplitude, zero phase, DC and a ramp pass, bad arguments refused
  *   errors   every error status of the two modules */
 #include <check.h>
 #include <emd/emd.h>
@@ -17,6 +20,7 @@
 #include <string.h>
 
 #include "../support/trun.h"
+#include "butter.h"
 #include "ens_host.h"
 #include "hilbert_fft.h"
 
@@ -484,6 +488,68 @@ END_TEST
 
 /* ---------------------------------------------------------------- errors */
 
+/* ------------------------------------------------------------- butter */
+
+/* Amplitude and phase of the tone cos(2 pi q i) in y over [a, b) by least
+ * squares on cos and sin (an independent measurement of the response). */
+static void tone_fit(const double *y, size_t a, size_t b, double q, double *amp, double *ph)
+{
+    double cc = 0, ss = 0, cs = 0, yc = 0, ys = 0;
+    for (size_t i = a; i < b; i++) {
+        double c = cos(2 * PI * q * (double)i), s = sin(2 * PI * q * (double)i);
+        cc += c * c;
+        ss += s * s;
+        cs += c * s;
+        yc += y[i] * c;
+        ys += y[i] * s;
+    }
+    double det = cc * ss - cs * cs, A = (yc * ss - ys * cs) / det, B = (ys * cc - yc * cs) / det;
+    *amp = hypot(A, B);
+    *ph = atan2(-B, A);
+}
+
+START_TEST(test_butter_gain)
+{
+    const size_t n = 6000;
+    const double r = 0.02, qs[] = {0.002, 0.01, 0.016, 0.02, 0.024, 0.03, 0.05};
+    double *x = malloc(n * sizeof *x), *w = malloc(vtc_butter_work(n, r) * sizeof *w);
+    ck_assert_ptr_nonnull(x);
+    ck_assert_ptr_nonnull(w);
+    for (size_t k = 0; k < sizeof qs / sizeof qs[0]; k++) {
+        for (size_t i = 0; i < n; i++)
+            x[i] = cos(2 * PI * qs[k] * (double)i);
+        ck_assert_int_eq(vtc_butter_lowpass(x, n, r, w), 0);
+        double amp, ph, g = vtc_butter_gain(qs[k], r);
+        tone_fit(x, 1500, 4500, qs[k], &amp, &ph);
+        if (getenv("VTC_TEST_VERBOSE"))
+            printf("butter: q/r = %.2f gain %.6f analytic %.6f phase %.2e\n", qs[k] / r, amp, g, ph);
+        ck_assert_double_eq_tol(amp, g, 2e-4);
+        if (g > 1e-2)
+            ck_assert_double_eq_tol(ph, 0.0, 1e-3);
+    }
+    /* the analytic response itself: -3 dB twice (zero-phase) at the cut-off */
+    ck_assert_double_eq_tol(vtc_butter_gain(r, r), 0.5, 1e-15);
+    /* DC passes exactly; a ramp passes (odd reflection continues it) */
+    for (size_t i = 0; i < n; i++)
+        x[i] = 3.25;
+    ck_assert_int_eq(vtc_butter_lowpass(x, n, r, w), 0);
+    for (size_t i = 0; i < n; i++)
+        ck_assert_double_eq_tol(x[i], 3.25, 1e-12);
+    for (size_t i = 0; i < n; i++)
+        x[i] = 0.5 + 1e-3 * (double)i;
+    ck_assert_int_eq(vtc_butter_lowpass(x, n, r, w), 0);
+    for (size_t i = 0; i < n; i++)
+        ck_assert_double_eq_tol(x[i], 0.5 + 1e-3 * (double)i, 1e-9);
+    /* bad arguments */
+    ck_assert_int_eq(vtc_butter_lowpass(x, n, 0.5, w), -1);
+    ck_assert_int_eq(vtc_butter_lowpass(x, n, 0.0, w), -1);
+    ck_assert_int_eq(vtc_butter_lowpass(x, 1, r, w), -1);
+    ck_assert_int_eq(vtc_butter_lowpass(NULL, n, r, w), -1);
+    free(x);
+    free(w);
+}
+END_TEST
+
 START_TEST(test_ens_errors)
 {
     const size_t n = 256;
@@ -585,6 +651,11 @@ static Suite *suite(void)
     tcase_add_test(fft, test_fft_any_length);
     suite_add_tcase(s, fft);
     tcase_add_test(marg, test_marginal_tone);
+    {
+        TCase *bt = tcase_create("butter");
+        tcase_add_test(bt, test_butter_gain);
+        suite_add_tcase(s, bt);
+    }
     tcase_add_test(marg, test_marginal_binning);
     suite_add_tcase(s, marg);
     tcase_add_test(err, test_ens_errors);
