@@ -1,0 +1,3 @@
+#!/bin/sh
+mkdir d
+vtplot d

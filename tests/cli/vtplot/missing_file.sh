@@ -1,0 +1,2 @@
+#!/bin/sh
+vtplot no-such-file.csv

@@ -1,0 +1,27 @@
+#!/bin/sh
+# every usage error: one message, the usage line, the hint; exit 64, no output
+printf 'x_m,a_m_s2\n0,1\n1,2\n' > in.csv
+vtplot --bogus in.csv; echo "exit $?"
+vtplot -q in.csv; echo "exit $?"
+vtplot a.csv b.csv; echo "exit $?"
+vtplot -c; echo "exit $?"
+vtplot -c '' in.csv; echo "exit $?"
+vtplot -c 'a_m_s2,,b' in.csv; echo "exit $?"
+vtplot -c 0 in.csv; echo "exit $?"
+vtplot -x 0 in.csv; echo "exit $?"
+vtplot --each '' in.csv; echo "exit $?"
+vtplot --spectrum '' in.csv; echo "exit $?"
+vtplot --columns 3 in.csv; echo "exit $?"
+vtplot --width 199 in.csv; echo "exit $?"
+vtplot --height 20001 in.csv; echo "exit $?"
+vtplot --width 8e2 in.csv; echo "exit $?"
+vtplot --xmin 2 --xmax 1 in.csv; echo "exit $?"
+vtplot --xmin nan in.csv; echo "exit $?"
+vtplot --fmax 0 in.csv; echo "exit $?"
+vtplot --bins 0 in.csv; echo "exit $?"
+vtplot --bins 2001 in.csv; echo "exit $?"
+vtplot --gap=1 in.csv; echo "exit $?"
+vtplot -o '' in.csv; echo "exit $?"
+vtplot --gap --gap in.csv; echo "exit $?"
+vtplot --height 100 -c 2 -c 2 -c 2 in.csv; echo "exit $?"
+ls -A

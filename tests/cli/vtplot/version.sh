@@ -1,0 +1,3 @@
+#!/bin/sh
+vtplot --version
+vtplot -V
