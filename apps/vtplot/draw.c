@@ -625,6 +625,12 @@ static int spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const s
 /* ---------------------------------------------------------------------- */
 /* the document */
 
+static char *fmt_num(char buf[32], double v)
+{
+    snprintf(buf, 32, "%.10g", v);
+    return buf;
+}
+
 int vtplot_draw(FILE *f, const struct plot *p)
 {
     unsigned ncolumns = p->columns;
@@ -650,10 +656,10 @@ int vtplot_draw(FILE *f, const struct plot *p)
         char a[32], b[32];
         if (p->have_xmin && p->have_xmax)
             vtc_diag("%s: no rows with '%s' in [%s, %s]", p->src, p->names[p->axis_idx],
-                     vtc_fmt_real(a, x0), vtc_fmt_real(b, x1));
+                     fmt_num(a, x0), fmt_num(b, x1));
         else
             vtc_diag("%s: no rows with '%s' %s %s", p->src, p->names[p->axis_idx],
-                     p->have_xmin ? ">=" : "<=", vtc_fmt_real(a, p->have_xmin ? x0 : x1));
+                     p->have_xmin ? ">=" : "<=", fmt_num(a, p->have_xmin ? x0 : x1));
         return EX_DATAERR;
     }
     if (!(x1 > x0)) {
