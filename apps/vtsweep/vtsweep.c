@@ -169,7 +169,9 @@ static struct {
     const char *out_name, *fout_name;
     vtc_csv csv;
     int have_csv;
-    double *fx, *fy; /* fit-only mode: the data */
+    double *fx, *fy; /* the data of the fit */
+    const char **fnames;
+    vts_fit *fits;
 
     /* threads */
     pthread_t *threads;
@@ -252,6 +254,10 @@ static void cleanup(void)
     G.fx = NULL;
     free(G.fy);
     G.fy = NULL;
+    free(G.fnames);
+    G.fnames = NULL;
+    free(G.fits);
+    G.fits = NULL;
 }
 
 static void *xmalloc(size_t n, size_t sz)
@@ -555,34 +561,53 @@ static void fit_header(FILE *f, const char *unit)
     PUT(f, vtc_csv_end_row(f));
 }
 
-/* Fit column name (data x, y, n) and write its row; exit 1 on failure. */
-static void fit_row(FILE *f, const char *name, const char *xname, const double *x,
-                    const double *y, size_t n)
+/* Fit column name (data x, y, n); exit 1 on failure (nothing written). */
+static void fit_one(const char *name, const char *xname, const double *x, const double *y,
+                    size_t n, vts_fit *r)
 {
-    vts_fit r;
-    char msg[256], nb[32];
-    int rc = vts_fit_power(x, y, n, &r, msg, sizeof msg);
+    char msg[256];
+    int rc = vts_fit_power(x, y, n, r, msg, sizeof msg);
     if (rc == VTS_FIT_ENOMEM)
         vtc_die_nomem();
     if (rc != VTS_FIT_OK) {
-        if (fflush(f) == EOF)
-            write_failed(f);
         progress_clear();
         vtc_diag("--fit power: %s against %s: %s", name, xname, msg);
         vtc_die(EX_FAIL);
     }
-    snprintf(nb, sizeof nb, "%zu", r.n);
+}
+
+static void fit_row(FILE *f, const char *name, const vts_fit *r)
+{
+    char nb[32];
+    snprintf(nb, sizeof nb, "%zu", r->n);
     PUT(f, vtc_csv_put_text(f, name, 1));
     PUT(f, vtc_csv_put_text(f, nb, 0));
-    PUT(f, vtc_csv_put_number(f, r.c, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.c_se, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.b, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.b_se, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.d, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.d_se, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.rms_resid, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r.r2, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->c, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->c_se, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->b, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->b_se, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->d, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->d_se, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->rms_resid, 17, 0));
+    PUT(f, vtc_csv_put_number(f, r->r2, 17, 0));
     PUT(f, vtc_csv_end_row(f));
+}
+
+/* Fit every column (ny columns of n values, one after the other in y),
+ * then write the table to f. */
+static void fit_table(FILE **f, const char *const *names, size_t ny, const char *xname,
+                      const double *x, const double *y, size_t n)
+{
+    vts_fit *r = xmalloc(ny, sizeof *r);
+    const char *unit = common_unit(names, ny);
+    size_t j;
+    G.fits = r; /* freed by cleanup */
+    for (j = 0; j < ny; j++)
+        fit_one(names[j], xname, x, y + j * n, n, &r[j]);
+    fit_header(*f, unit);
+    for (j = 0; j < ny; j++)
+        fit_row(*f, names[j], &r[j]);
+    finish_file(f);
 }
 
 /* Before a sweep: at least 4 distinct positive values. */
@@ -727,15 +752,9 @@ static void fit_only(void)
             Y[j * n + i] = G.fy[i * ny + j];
     free(G.fy);
     G.fy = Y;
-    {
-        const char *unit = common_unit(ynames, ny);
-        const char *path = G.fit_output != NULL ? G.fit_output : G.output;
-        G.fout = create_file(path, &G.fout_name);
-        fit_header(G.fout, unit);
-        for (j = 0; j < ny; j++)
-            fit_row(G.fout, ynames[j], G.csv.names[ix], G.fx, G.fy + j * n, n);
-        finish_file(&G.fout);
-    }
+    (void)common_unit(ynames, ny);
+    G.fout = create_file(G.fit_output != NULL ? G.fit_output : G.output, &G.fout_name);
+    fit_table(&G.fout, ynames, ny, G.csv.names[ix], G.fx, G.fy, n);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1086,7 +1105,8 @@ static void sweep(void)
     if (G.fit) {
         if (G.fit_output == NULL && G.output == NULL)
             vtc_die_usage("--fit: the case table and the fit table would both go to the "
-                          "standard output: give -o FILE or --fit-output FILE");
+                          "standard output: give -o FILE or --fit-output FILE (fit-only mode: -x, -c "
+                          "or FILE)");
         if (G.fit_output != NULL && strcmp(G.fit_output, "-") == 0 && G.output == NULL)
             vtc_die_usage("--fit-output -: the case table goes there too: give -o FILE");
         if (G.fit_output != NULL && G.output != NULL && strcmp(G.fit_output, G.output) == 0)
@@ -1139,18 +1159,19 @@ static void sweep(void)
     finish_file(&G.out);
 
     if (G.fit) {
-        double *x = xmalloc(G.ncases, sizeof *x), *y = xmalloc(G.ncases, sizeof *y);
-        fit_header(G.fout, common_unit(G.chan, G.nch));
-        for (k = 0; k < G.ncases; k++)
-            x[k] = G.cases[k].value;
+        double *x = xmalloc(G.ncases, sizeof *x), *y = xmalloc(G.ncases * G.nch, sizeof *y);
+        const char **names = xmalloc(G.nch, sizeof *names);
         G.fx = x;
         G.fy = y;
+        G.fnames = names;
+        for (k = 0; k < G.ncases; k++)
+            x[k] = G.cases[k].value;
         for (j = 0; j < G.nch; j++) {
+            names[j] = G.colnames[3 * j];
             for (k = 0; k < G.ncases; k++)
-                y[k] = G.cases[k].max[j];
-            fit_row(G.fout, G.colnames[3 * j], G.first_col, x, y, G.ncases);
+                y[j * G.ncases + k] = G.cases[k].max[j];
         }
-        finish_file(&G.fout);
+        fit_table(&G.fout, names, G.nch, G.first_col, x, y, G.ncases);
     }
 }
 

@@ -1,0 +1,3 @@
+#!/bin/sh
+vtsweep --version
+vtsweep -V
