@@ -179,6 +179,7 @@ static struct {
     pthread_mutex_t mu;
     pthread_cond_t cv;
     int have_sync;
+    int threaded; /* workers run the cases (set before they start) */
     size_t next;
     int abort;
 
@@ -930,7 +931,7 @@ static void select_channels(void)
 static int aborted(void)
 {
     int a;
-    if (G.nthreads == 0)
+    if (!G.threaded)
         return 0;
     pthread_mutex_lock(&G.mu);
     a = G.abort;
@@ -950,7 +951,7 @@ static void run_case(struct sweep_case *c)
     vtc_model *m = NULL;
     vtc_sim *s = NULL;
     double *row = NULL, *sum2 = NULL, kk, kmax;
-    size_t j, *count = NULL, n = 0;
+    size_t j, n = 0;
     char msg[512];
     int code, rc;
 
@@ -968,8 +969,7 @@ static void run_case(struct sweep_case *c)
     }
     row = malloc(G.nprobe * sizeof *row);
     sum2 = calloc(G.nch, sizeof *sum2);
-    count = calloc(1, sizeof *count);
-    if (row == NULL || sum2 == NULL || count == NULL) {
+    if (row == NULL || sum2 == NULL) {
         case_fail(c, EX_OSERR, "out of memory");
         goto done;
     }
@@ -1027,7 +1027,6 @@ static void run_case(struct sweep_case *c)
 done:
     free(row);
     free(sum2);
-    free(count);
     vtc_sim_free(s);
     vtc_model_free(m);
 }
@@ -1060,6 +1059,7 @@ static void start_workers(void)
         vtc_die(EX_OSERR);
     }
     G.have_sync = 1;
+    G.threaded = 1; /* before any worker reads it */
     G.threads = xmalloc(n, sizeof *G.threads);
     for (i = 0; i < n; i++) {
         int e = pthread_create(&G.threads[i], NULL, worker, NULL);
@@ -1073,7 +1073,7 @@ static void start_workers(void)
 
 static void wait_case(size_t k)
 {
-    if (G.nthreads == 0) {
+    if (!G.threaded) {
         run_case(&G.cases[k]);
         return;
     }
