@@ -317,12 +317,15 @@ struct rows {
 /* Polyline of one series, decimated per pixel column: the first, the
  * smallest, the largest and the last sample of each column, in order. */
 static void series(FILE *f, const struct box *bx, const double *x, const double *v,
-                   struct rows rw, const char *colour)
+                   struct rows rw, const char *colour, size_t clip)
 {
     size_t i, start = rw.lo;
     int col = -1;
     size_t keep[4];
-    fprintf(f, "<polyline class=\"series\" fill=\"none\" stroke=\"%s\" stroke-width=\"1\" "
+    fputs("<polyline class=\"series\"", f);
+    if (clip != 0)
+        fprintf(f, " clip-path=\"url(#clip-%zu)\"", clip);
+    fprintf(f, " fill=\"none\" stroke=\"%s\" stroke-width=\"1\" "
                "stroke-linejoin=\"round\" points=\"",
             colour);
     for (i = rw.lo; i <= rw.hi; i++) {
@@ -399,11 +402,19 @@ static void legend(FILE *f, const struct box *bx, const struct plot *p, const st
     fputs("</g>\n", f);
 }
 
+/* a frequency unit: the columns of iemd --hilbert's _freq_ */
+static int is_frequency(const char *name)
+{
+    size_t base;
+    const char *u = vtplot_unit(name, &base);
+    return strcmp(u, "1_m") == 0 || strcmp(u, "Hz") == 0;
+}
+
 static void lines_panel(FILE *f, struct box *bx, const struct plot *p, const struct panel *pn,
-                        struct rows rw, int xlabels, const char *axis_label)
+                        struct rows rw, int xlabels, const char *axis_label, size_t k)
 {
     double lo = HUGE_VAL, hi = -HUGE_VAL, ystep, xstep;
-    size_t i, j;
+    size_t i, j, clip = 0;
     char label[512];
     for (j = 0; j < pn->ncols; j++) {
         const double *v = p->data[pn->cols[j]];
@@ -414,13 +425,25 @@ static void lines_panel(FILE *f, struct box *bx, const struct plot *p, const str
                 hi = v[i];
         }
     }
-    nice_range(&lo, &hi, (bx->b - bx->t) / 32.0, &ystep);
+    if (p->have_fmax && is_frequency(p->names[pn->cols[0]])) {
+        /* --fmax: frequencies from 0 to fmax, the rest clipped */
+        lo = 0.0;
+        hi = p->fmax;
+        ystep = nice_step(hi, (bx->b - bx->t) / 32.0);
+        clip = k;
+        fprintf(f,
+                "<clipPath id=\"clip-%zu\"><rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
+                "height=\"%.2f\"/></clipPath>\n",
+                k, bx->l, bx->t, bx->r - bx->l, bx->b - bx->t);
+    } else {
+        nice_range(&lo, &hi, (bx->b - bx->t) / 32.0, &ystep);
+    }
     bx->y0 = lo;
     bx->y1 = hi;
     xstep = nice_step(bx->x1 - bx->x0, (bx->r - bx->l) / 70.0);
     axes(f, bx, xstep, ystep, 1);
     for (j = 0; j < pn->ncols; j++)
-        series(f, bx, p->axis, p->data[pn->cols[j]], rw, palette[j % 10]);
+        series(f, bx, p->axis, p->data[pn->cols[j]], rw, palette[j % 10], clip);
     frame(f, bx);
     if (pn->ncols == 1) {
         vtplot_label(label, sizeof label, p->names[pn->cols[0]]);
@@ -732,7 +755,7 @@ int vtplot_draw(FILE *f, const struct plot *p)
             if (rc != 0)
                 return rc;
         } else {
-            lines_panel(f, &bx, p, pn, rw, s == last[c], axis_label);
+            lines_panel(f, &bx, p, pn, rw, s == last[c], axis_label, npanel);
         }
         fputs("</g>\n", f);
     }
