@@ -3,7 +3,9 @@
 # ".so man3/libemd.3" page so that `man emd_init_f64` works.
 set(VTC_MAN_PAGES
   man1/iemd.1
+  man1/vtplot.1
   man1/vtsim.1
+  man1/vtsweep.1
   man3/libemd.3
   man3/libvtc.3
   man5/vtc-csv.5)

@@ -1,7 +1,8 @@
 # Manual pages (style.md B11): lint every page with groff (and mandoc when
 # installed), run the EXAMPLES of the pages as tests (mantest.sh), compile
 # and run the C and Python examples of libemd(3), and check that libemd(3)
-# covers the whole API and iemd(1) and vtsim(1) every option of their --help.
+# covers the whole API and iemd(1), vtsim(1), vtsweep(1) and vtplot(1) every
+# option of their --help.
 find_program(VTC_SH sh REQUIRED)
 find_program(VTC_GROFF groff)
 find_program(VTC_MANDOC mandoc)
@@ -42,10 +43,13 @@ add_test(NAME man/iemd1/options
          COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/options_sync.sh
                  $<TARGET_FILE:iemd> ${_man}/man1/iemd.1)
 
-# vtsim --help and vtsim(1) list the same long options.
-add_test(NAME man/vtsim1/options
-         COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/options_sync.sh
-                 $<TARGET_FILE:vtsim> ${_man}/man1/vtsim.1)
+# vtsim --help and vtsim(1) list the same long options; likewise vtsweep
+# and vtplot.
+foreach(app vtsim vtsweep vtplot)
+  add_test(NAME man/${app}1/options
+           COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/options_sync.sh
+                   $<TARGET_FILE:${app}> ${_man}/man1/${app}.1)
+endforeach()
 
 # The C example of libemd(3), extracted at build time, built like the
 # project's own code (same warnings, same sanitizers) and run.

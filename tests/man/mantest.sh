@@ -34,7 +34,7 @@ done
 
 check_csv() {
     awk -F, '
-    BEGIN { nu = split("s m m_s m_s2 rad rad_s N N_m Pa Hz 1_m kg 1", u, " ") }
+    BEGIN { nu = split("s m m_s m_s2 rad rad_s N N_m Pa Hz 1_m kg km_h 1", u, " ") }
     NR == 1 {
         nf = NF
         for (i = 1; i <= NF; i++) {
