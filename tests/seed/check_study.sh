@@ -8,7 +8,7 @@
 #     frequency within 2 %), whose shares agree within 5 percentage points
 #     with the energies of the responses to each harmonic alone;
 #  4. the seed's comparison under its naive end condition: IEMD keeps
-#     >= 99 % in one IMF, EMD's largest IMF holds < 50 %;
+#     >= 99 % in the IMF at 0.1 1/m, EMD's IMF there holds < 50 %;
 #  5. the power-law fit of the seed's own five peaks reproduces them within
 #     0.5 % and our fit's exponent b is within 0.1 of the seed's;
 #  6. every figure is well-formed XML with the expected number of panels.
@@ -41,7 +41,7 @@ awk -F, 'FNR == NR { if (FNR > 1) { e5[$1] = $2; e10[$1] = $3 }; next }
 
 # 4
 awk -F, '$1 == "single" && $3 == "endpoints" && ($2 == "IEMD" || $2 == "EMD") {
-             printf "single %s endpoints %s km/h: largest IMF %.3f %%\n", $2, $4, $7
+             printf "single %s endpoints %s km/h: IMF at 0.1 1/m holds %.3f %%\n", $2, $4, $7
              if ($2 == "IEMD" && $7 < 99) bad = 1
              if ($2 == "EMD" && $7 >= 50) bad = 1 }
          END { exit bad }' "$dir/components.csv" || bad "naive end condition: the seed's contrast does not appear"
