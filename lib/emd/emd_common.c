@@ -174,8 +174,27 @@ take(size_t *pos, size_t count, size_t elem, uint64_t *off)
     return 1;
 }
 
-size_t
-emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h)
+void
+emdi_hdr_round(emdi_hdr *h)
+{
+    h->f_residue_tol = (float)h->o.residue_tol;
+    h->f_rilling_t1 = (float)h->o.rilling_t1;
+    h->f_rilling_t2 = (float)h->o.rilling_t2;
+    h->f_rilling_alpha = (float)h->o.rilling_alpha;
+    h->f_sd_tol = (float)h->o.sd_tol;
+    h->f_rho = (float)h->o.rho;
+    h->f_gap_factor = (float)h->o.gap_factor;
+    h->f_fixed_period = (float)h->o.fixed_period;
+    h->f_rho_merge = (float)h->o.rho_merge;
+}
+
+/* The offsets of a layout (the emdi_hdr fields of the same names). */
+typedef struct lay {
+    uint64_t off_r, off_h, off_m, off_a, off_k[5], off_seg, cap_k, cap_seg;
+} lay;
+
+static size_t
+layout(size_t n, const emd_opts *o, size_t elem, lay *h)
 {
     if (o == NULL || n < EMD_MIN_SAMPLES)
         return 0;
@@ -183,9 +202,6 @@ emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h)
         return 0; /* positions must stay exact in float */
     if (n > SIZE_MAX / 64)
         return 0;
-    emdi_hdr tmp;
-    if (h == NULL)
-        h = &tmp;
     int need_ma = (o->stop == EMD_STOP_RILLING || o->method == EMD_METHOD_IEMD);
     int nk = (o->mean == EMD_MEAN_EFM) ? 5 : 4;
     size_t cap_k = n + 4u * (size_t)o->mirror_n + 16u;
@@ -210,6 +226,38 @@ emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h)
         return 0;
     h->cap_k = cap_k;
     return pos;
+}
+
+size_t
+emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h)
+{
+    lay l;
+    size_t bytes = layout(n, o, elem, &l);
+    if (bytes != 0 && h != NULL) {
+        h->off_r = l.off_r;
+        h->off_h = l.off_h;
+        h->off_m = l.off_m;
+        h->off_a = l.off_a;
+        for (int i = 0; i < 5; i++)
+            h->off_k[i] = l.off_k[i];
+        h->off_seg = l.off_seg;
+        h->cap_k = l.cap_k;
+        h->cap_seg = l.cap_seg;
+    }
+    return bytes;
+}
+
+size_t
+emdi_layout_check(const emdi_hdr *h)
+{
+    lay l;
+    size_t bytes = layout((size_t)h->n, &h->o, (size_t)h->elem, &l);
+    int same = bytes != 0 && bytes == (size_t)h->bytes && l.off_r == h->off_r &&
+               l.off_h == h->off_h && l.off_m == h->off_m && l.off_a == h->off_a &&
+               l.off_seg == h->off_seg && l.cap_k == h->cap_k && l.cap_seg == h->cap_seg;
+    for (int i = 0; same && i < 5; i++)
+        same = l.off_k[i] == h->off_k[i];
+    return same ? bytes : 0;
 }
 
 EMD_API size_t

@@ -20,6 +20,15 @@ void *memset(void *dst, int c, size_t n);
 #define EMD_ASSERT(c) ((void)0)
 #endif
 
+/* Keeps a large helper out of its caller so that the frames stay small on
+ * a microcontroller (the firmware check allows 256 bytes per frame); the
+ * arithmetic is the same either way. */
+#if defined(__GNUC__)
+#define EMDI_NOINLINE __attribute__((noinline))
+#else
+#define EMDI_NOINLINE
+#endif
+
 /* Memory-section hook for firmware (CMSIS ARM_DSP_ATTRIBUTE idea). */
 #ifndef EMD_ATTR
 #define EMD_ATTR
@@ -32,6 +41,9 @@ int emdi_load_sized(void *dst, size_t dst_size, const void *src);
 
 /* emd_hht_opts: validated copy honouring the caller's size (hht_common.c). */
 int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
+/* (float)o->dx, outside the f32 object: the f32 engine does no double
+ * arithmetic (hht_common.c). */
+float emdi_hht_dx_f32(const emd_hht_opts *o);
 
 #define EMDI_MAGIC_F32 0x454d4433u /* "EMD3" */
 #define EMDI_MAGIC_F64 0x454d4436u /* "EMD6" */
@@ -64,12 +76,24 @@ typedef struct emdi_hdr {
     /* array offsets in bytes from the header, and capacities in elements */
     uint64_t off_r, off_h, off_m, off_a, off_k[5], off_seg;
     uint64_t cap_k, cap_seg;
+    /* The double options rounded to float once, by emd_init (emdi_hdr_round
+     * in emd_common.c), and the run state of the f32 engine in float: the
+     * f32 engine does no double arithmetic (on a Cortex-M4F that would be
+     * soft-float).  The f64 engine uses o and the doubles above. */
+    float f_residue_tol, f_rilling_t1, f_rilling_t2, f_rilling_alpha, f_sd_tol;
+    float f_rho, f_gap_factor, f_fixed_period, f_rho_merge;
+    float f_xmax, f_pend_scale, f_prev_scale;
 } emdi_hdr;
 
 size_t emdi_align_up(size_t v);
 /* Layout computation shared by both real types: fills the offsets of *h
  * (may be NULL) and returns total bytes, 0 on invalid arguments/overflow. */
 size_t emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h);
+/* The layout of h's n, o and elem: its bytes if every offset and capacity of
+ * *h agrees with it (a workspace being re-attached), else 0. */
+size_t emdi_layout_check(const emdi_hdr *h);
+/* Fill the f_* option fields of *h from h->o (float rounding of each). */
+void emdi_hdr_round(emdi_hdr *h);
 /* Copy user options over the defaults honouring o->size; validate. */
 int emdi_opts_load(emd_opts *dst, const emd_opts *src);
 

@@ -102,9 +102,21 @@ median(R *v, size_t n)
 /* working context (pointers derived from the offsets for one call)         */
 /* ------------------------------------------------------------------------ */
 
+/* The real-typed options and run state: ROPT(c, name) is option `name` as R
+ * (f32: the float copy made by emd_init; f64: the double option itself),
+ * RRUN(h, name) a real of the run state in the header. */
+#if EMD_R_IS_F32
+#define ROPT(c, name) ((c)->hd->f_##name)
+#define RRUN(h, name) ((h)->f_##name)
+#else
+#define ROPT(c, name) ((c)->hd->o.name)
+#define RRUN(h, name) ((h)->name)
+#endif
+
 typedef struct ctx {
     size_t n;
     const emd_opts *o;
+    const emdi_hdr *hd;
     R *r, *h, *m, *a, *k[5];
     uint32_t *seg;
     uint32_t seg1[2]; /* the single segment when there is no segment array */
@@ -119,6 +131,7 @@ ctx_load(ctx *c, ST *st)
     emdi_hdr *h = &st->h;
     c->n = (size_t)h->n;
     c->o = &h->o;
+    c->hd = h;
     c->r = PTR(st, h->off_r);
     c->h = PTR(st, h->off_h);
     c->m = h->off_m ? PTR(st, h->off_m) : NULL;
@@ -130,12 +143,12 @@ ctx_load(ctx *c, ST *st)
     c->cap_seg = (size_t)h->cap_seg;
     c->half = c->cap_k / 2;
     c->nseg = 1;
-    R tol = (R)h->o.residue_tol;
+    R tol = ROPT(c, residue_tol);
 #if EMD_R_IS_F32
     if (tol < (R)1e-5)
         tol = (R)1e-5;
 #endif
-    c->tiny = tol * (R)h->xmax;
+    c->tiny = tol * RRUN(h, xmax);
     /* knots closer than this are merged (iemd.md 3.4) */
 #if EMD_R_IS_F32
     c->knot_tol = (R)1e-4 + (R)c->n * (R)4 * FLT_EPSILON;
@@ -602,7 +615,7 @@ sel_min_mirror(const sel *q, R ds, const side *s, int isA)
  * envelopes as (mirrored distance D, value), nearest to the end first. */
 static void
 mirror_side(const side *s, const R *x, size_t L, uint32_t nb, R *DA, R *zA, size_t *cA, R *DB,
-            R *zB, size_t *cB)
+            R *zB, size_t *cB, ptrdiff_t st)
 {
     R xend = s->left ? x[0] : x[L - 1];
     sel qa, qb;
@@ -667,26 +680,30 @@ mirror_side(const side *s, const R *x, size_t L, uint32_t nb, R *DA, R *zA, size
         }
         ds = (R)0;
     }
-    size_t c = 0;
+    ptrdiff_t c = 0; /* output index times st */
     if (qa.add_end) {
         DA[c] = (R)2 * ds;
-        zA[c++] = xend;
+        zA[c] = xend;
+        c += st;
     }
     for (size_t j = qa.from; j < qa.from + qa.count; j++) {
         DA[c] = (R)2 * ds - sd_dA(s, j);
-        zA[c++] = sd_vA(s, j);
+        zA[c] = sd_vA(s, j);
+        c += st;
     }
-    *cA = c;
+    *cA = (size_t)(c / st);
     c = 0;
     if (qb.add_end) {
         DB[c] = (R)2 * ds;
-        zB[c++] = xend;
+        zB[c] = xend;
+        c += st;
     }
     for (size_t j = qb.from; j < qb.from + qb.count; j++) {
         DB[c] = (R)2 * ds - sd_dB(s, j);
-        zB[c++] = sd_vB(s, j);
+        zB[c] = sd_vB(s, j);
+        c += st;
     }
-    *cB = c;
+    *cB = (size_t)(c / st);
 }
 
 /* Virtual knots of one envelope side for the non-mirror conditions. */
@@ -723,48 +740,47 @@ typedef struct sums {
     R mm, hh; /* sum of m^2 and of h^2 (before subtraction) */
 } sums;
 
-/* Put c virtual knots (mirrored distance D, value V; nearest to the end
- * first) before *lo (left end) or from *hi on (right end). */
+/* The c virtual knots of one side were written in place, nearest to the end
+ * first: before *lo (left end, as mirrored distances = positions) or from
+ * *hi on (right end, as mirrored distances D: position L - 1 - D). */
 static void
-place_side(R *t, R *z, size_t *lo, size_t *hi, const R *D, const R *V, size_t c, int left,
-           size_t L)
+place_side(R *t, size_t *lo, size_t *hi, size_t c, int left, size_t L)
 {
-    for (size_t j = 0; j < c; j++) {
-        if (left) {
-            --*lo;
-            t[*lo] = D[j];
-            z[*lo] = V[j];
-        } else {
-            t[*hi] = (R)(L - 1) - D[j];
-            z[*hi] = V[j];
-            ++*hi;
-        }
+    if (left) {
+        *lo -= c;
+        return;
     }
+    for (size_t j = 0; j < c; j++)
+        t[*hi + j] = (R)(L - 1) - t[*hi + j];
+    *hi += c;
 }
 
 /* Build the knots of one envelope: left virtual + real + right virtual, in
  * place in (t, z) around the real extrema at offset pad.  Returns start and
  * count. */
-static void
+static EMDI_NOINLINE void
 env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t nA, R *tB,
           R *zB, size_t nB, size_t pad, size_t *sA, size_t *kA, size_t *sB, size_t *kB)
 {
-    R DA[EMDI_MAX_MIRROR + 2], VA[EMDI_MAX_MIRROR + 2], DB[EMDI_MAX_MIRROR + 2],
-        VB[EMDI_MAX_MIRROR + 2];
+    /* the virtual knots go straight into the pad regions of (t, z): at most
+     * mirror_n + 1 < pad per side, nearest to the end first */
     size_t cA, cB;
     const R *pA = tA + pad, *vA = zA + pad, *pB = tB + pad, *vB = zB + pad;
     size_t lo_A = pad, lo_B = pad, hi_A = pad + nA, hi_B = pad + nB;
     for (int left = 1; left >= 0; left--) {
         side s = {pA, vA, pB, vB, nA, nB, left, left ? (R)0 : (R)(L - 1)};
         int e = left ? endL : endR;
+        size_t iA = left ? lo_A - 1 : hi_A, iB = left ? lo_B - 1 : hi_B;
+        ptrdiff_t st = left ? -1 : 1;
         if (e == EMD_ENDS_MIRROR) {
-            mirror_side(&s, x, L, c->o->mirror_n, DA, VA, &cA, DB, VB, &cB);
+            mirror_side(&s, x, L, c->o->mirror_n, tA + iA, zA + iA, &cA, tB + iB, zB + iB, &cB,
+                        st);
         } else {
-            cA = simple_side(e, &s, x, L, 1, DA, VA);
-            cB = simple_side(e, &s, x, L, 0, DB, VB);
+            cA = simple_side(e, &s, x, L, 1, tA + iA, zA + iA);
+            cB = simple_side(e, &s, x, L, 0, tB + iB, zB + iB);
         }
-        place_side(tA, zA, &lo_A, &hi_A, DA, VA, cA, left, L);
-        place_side(tB, zB, &lo_B, &hi_B, DB, VB, cB, left, L);
+        place_side(tA, &lo_A, &hi_A, cA, left, L);
+        place_side(tB, &lo_B, &hi_B, cB, left, L);
     }
     R mid = (R)0.5 * (R)(L - 1);
     *sA = lo_A;
@@ -774,7 +790,7 @@ env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t
 }
 
 /* Envelope mean (ENV) on h[0..L-1]; extrema are in the U/L regions of k0/k1. */
-static void
+static EMDI_NOINLINE void
 mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
          sums *sm)
 {
@@ -863,7 +879,7 @@ efm_sym_is_extremum(const R *v, size_t K, int end_first_is_max, R xend, int left
 }
 
 /* Extremum-field mean (EFM) on h[0..L-1]. */
-static int
+static EMDI_NOINLINE int
 mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
          sums *sm)
 {
@@ -1039,7 +1055,7 @@ nb_median(const R *d, size_t nd, size_t i0, size_t j0, R T, int use_before, int 
 }
 
 /* Segments of the finest mode of r; one segment [0, n-1] when no gap. */
-static void
+static EMDI_NOINLINE void
 segment(ctx *c, int first)
 {
     const emd_opts *o = c->o;
@@ -1063,10 +1079,10 @@ segment(ctx *c, int first)
     for (size_t i = 0; i < nd; i++)
         d[i] = p[i + 1] - p[i];
     R *scr = c->m;
-    R rho = (R)o->rho, gf = (R)o->gap_factor, T, s0 = (R)0;
-    int fixed = first && o->fixed_period > 0.0;
+    R rho = ROPT(c, rho), gf = ROPT(c, gap_factor), T, s0 = (R)0;
+    int fixed = first && ROPT(c, fixed_period) > (R)0;
     if (fixed) {
-        T = (R)o->fixed_period;
+        T = ROPT(c, fixed_period);
     } else {
         for (size_t i = 0; i < nd; i++)
             scr[i] = d[i];
@@ -1159,7 +1175,7 @@ segment(ctx *c, int first)
             for (size_t k = i; k <= j; k++)
                 if (d[k] <= T)
                     scr[q++] = d[k];
-            R sseg = median(scr, q), rm = (R)o->rho_merge;
+            R sseg = median(scr, q), rm = ROPT(c, rho_merge);
             consistent = q > 0 && sseg * rm >= s0 && sseg <= rm * s0;
         }
         if (j - i + 1 >= mseg && consistent && ns < c->cap_seg) {
@@ -1205,7 +1221,7 @@ is_full_segment(const ctx *c)
 static int
 rilling_ok(const R *m, const R *a, size_t n, const emd_opts *o, R athr, const ctx *c, int seg)
 {
-    R t1 = (R)o->rilling_t1, t2 = (R)o->rilling_t2;
+    R t1 = ROPT(c, rilling_t1), t2 = ROPT(c, rilling_t2);
     size_t cnt = 0, tot = 0, big = 0;
     size_t si = 0;
     for (size_t i = 0; i < n; i++) {
@@ -1228,7 +1244,7 @@ rilling_ok(const R *m, const R *a, size_t n, const emd_opts *o, R athr, const ct
     /* sigma <= theta2 everywhere (EMD_F_CLASSIC), else at all but 1 sample in
      * 1000: the maximum of a long record grows with its length */
     size_t allowed = (o->flags & EMD_F_CLASSIC) ? 0u : tot / 1000u;
-    return big <= allowed && (R)cnt <= (R)o->rilling_alpha * (R)tot;
+    return big <= allowed && (R)cnt <= ROPT(c, rilling_alpha) * (R)tot;
 }
 
 static size_t
@@ -1292,7 +1308,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
                 prevE = E;
                 prevZ = Z;
             }
-            if (o->stop == EMD_STOP_SD && it > 0 && sd_last < (R)o->sd_tol && cnt_ok)
+            if (o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok)
                 break;
             if (o->stop == EMD_STOP_RILLING) {
                 if (!local_mean(c, h, n, &sr, o->ends, o->ends, MODE_STORE, c->m, c->a, NULL)) {
@@ -1351,7 +1367,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
                 prevE = E;
                 prevZ = Z;
             } else if (o->stop == EMD_STOP_SD) {
-                stop = it > 0 && sd_last < (R)o->sd_tol && cnt_ok;
+                stop = it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok;
             } else if (o->stop == EMD_STOP_RILLING && it > 0 && cnt_ok) {
                 /* evaluate where amp >= 0.1 median(amp) over the support */
                 R *scr = c->k[0];
@@ -1381,7 +1397,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
 }
 
 /* median half-wave length of h on the current support (<= 0: undefined) */
-static R
+static EMDI_NOINLINE R
 imf_scale(ctx *c)
 {
     size_t n = c->n;
@@ -1446,22 +1462,24 @@ FN(emd_init)(ST **out, void *mem, size_t bytes, size_t n, const emd_opts *o)
         return EMD_ESHORT;
     if (((uintptr_t)mem & (uintptr_t)(EMD_ALIGN - 1)) != 0)
         return EMD_EALIGN;
-    emdi_hdr h;
-    memset(&h, 0, sizeof(h));
-    size_t need = emdi_layout(n, &c, sizeof(R), &h);
+    /* the header is built in place once every check has passed (nothing
+     * is written otherwise), not in a local copy: small frames on an MCU */
+    size_t need = emdi_layout(n, &c, sizeof(R), NULL);
     if (need == 0)
         return EMD_EINVAL;
     if (bytes < need)
         return EMD_ESPACE;
-    h.magic = MAGIC;
-    h.abi = EMDI_ABI;
-    h.elem = (uint32_t)sizeof(R);
-    h.state = EMDI_READY;
-    h.n = (uint64_t)n;
-    h.bytes = (uint64_t)need;
-    h.o = c;
     ST *st = (ST *)mem;
-    memcpy(&st->h, &h, sizeof(h));
+    memset(&st->h, 0, sizeof(st->h));
+    (void)emdi_layout(n, &c, sizeof(R), &st->h);
+    st->h.magic = MAGIC;
+    st->h.abi = EMDI_ABI;
+    st->h.elem = (uint32_t)sizeof(R);
+    st->h.state = EMDI_READY;
+    st->h.n = (uint64_t)n;
+    st->h.bytes = (uint64_t)need;
+    st->h.o = c;
+    emdi_hdr_round(&st->h);
     *out = st;
     return EMD_OK;
 }
@@ -1479,14 +1497,10 @@ FN(emd_attach)(ST **out, void *mem, size_t bytes)
     int rc = check_handle(st);
     if (rc != EMD_OK)
         return rc;
-    emdi_hdr chk;
-    memset(&chk, 0, sizeof(chk));
-    emd_opts c;
-    if (emdi_opts_load(&c, &st->h.o) != EMD_OK)
+    if (st->h.o.size != sizeof(emd_opts) || emd_opts_check(&st->h.o) != EMD_OK)
         return EMD_ESTATE;
-    size_t need = emdi_layout((size_t)st->h.n, &c, sizeof(R), &chk);
-    if (need == 0 || need != (size_t)st->h.bytes || chk.off_r != st->h.off_r ||
-        chk.off_seg != st->h.off_seg || chk.off_k[0] != st->h.off_k[0])
+    size_t need = emdi_layout_check(&st->h);
+    if (need == 0)
         return EMD_ESTATE;
     if (bytes < need)
         return EMD_ESPACE;
@@ -1517,13 +1531,13 @@ FN(emd_begin)(ST *st, const R *x)
             mx = rabs(x[i]);
     }
     memcpy(PTR(st, st->h.off_r), x, n * sizeof(R));
-    st->h.xmax = (double)mx;
+    RRUN(&st->h, xmax) = mx;
     st->h.n_imfs = 0;
     st->h.n_extract = 0;
     st->h.pending = 0;
     st->h.truncated = 0;
     st->h.exhausted = 0;
-    st->h.prev_scale = 0.0;
+    RRUN(&st->h, prev_scale) = (R)0;
     st->h.state = EMDI_RUNNING;
     return EMD_OK;
 }
@@ -1640,7 +1654,7 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
         sifts = st->h.pend_sifts;
         nseg = st->h.pend_segments;
         maxhit = st->h.pend_maxhit;
-        scale = (R)st->h.pend_scale;
+        scale = RRUN(&st->h, pend_scale);
         st->h.pending = 0;
     }
     if (maxhit && (o->flags & EMD_F_STRICT)) {
@@ -1666,7 +1680,7 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
                 st->h.state = EMDI_FINISHED;
                 return EMD_EMAXSIFT;
             }
-            if (cur_scale > (R)0 && sc2 > (R)0 && sc2 < (R)o->rho_merge * cur_scale) {
+            if (cur_scale > (R)0 && sc2 > (R)0 && sc2 < ROPT(&c, rho_merge) * cur_scale) {
                 for (size_t i = 0; i < n; i++) {
                     imf[i] += c.h[i];
                     c.r[i] -= c.h[i];
@@ -1683,11 +1697,11 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
             st->h.pend_sifts = s2;
             st->h.pend_segments = g2;
             st->h.pend_maxhit = mh2;
-            st->h.pend_scale = (double)sc2;
+            RRUN(&st->h, pend_scale) = sc2;
             break;
         }
     }
-    st->h.prev_scale = (double)cur_scale;
+    RRUN(&st->h, prev_scale) = cur_scale;
     st->h.n_imfs++;
     fill_info(info, isz, sifts, nseg, merged, maxhit, (double)cur_scale);
     return EMD_OK;
@@ -1755,5 +1769,7 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
     return status;
 }
 
+#undef ROPT
+#undef RRUN
 #undef PTR
 #undef CPTR

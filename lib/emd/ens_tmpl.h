@@ -341,36 +341,38 @@ FN(emd_ens_init)(EST **out, void *mem, size_t bytes, size_t n, const emd_opts *o
     io.max_imfs = (uint32_t)(M - 1u);
     if (((uintptr_t)mem & (uintptr_t)(EMD_ALIGN - 1)) != 0)
         return EMD_EALIGN;
-    EST h;
-    memset(&h, 0, sizeof h);
-    size_t need = ens_layout(n, &io, &h);
+    /* the header is built in place after the inner workspace (behind it)
+     * was set up, not in a local copy: small frames on an MCU */
+    size_t need = ens_layout(n, &io, NULL);
     if (need == 0)
         return EMD_EINVAL;
     if (bytes < need)
         return EMD_ESPACE;
-    h.magic = ENS_MAGIC;
-    h.abi = EMDI_ABI;
-    h.elem = (uint32_t)sizeof(R);
-    h.state = EMDI_READY;
-    h.n = (uint64_t)n;
-    h.bytes = (uint64_t)need;
-    h.rows = (uint64_t)M;
-    h.o = io;
-    h.e = eo;
-    /* the only double -> R conversions of the ensembles */
-    h.noise = ens_opt_r(eo.noise);
-    h.tol = ens_opt_r(io.residue_tol);
-#if EMD_R_IS_F32
-    if (h.tol < (R)1e-5)
-        h.tol = (R)1e-5;
-#endif
+    size_t off = emdi_align_up(sizeof(EST));
     ST *inner = NULL;
-    int rc = FN(emd_init)(&inner, (unsigned char *)mem + (size_t)h.off_emd, (size_t)h.emd_bytes,
-                          n, &io);
+    int rc = FN(emd_init)(&inner, (unsigned char *)mem + off, FN(emd_workspace_size)(n, &io), n,
+                          &io);
     if (rc != EMD_OK)
         return rc;
     EST *st = (EST *)mem;
-    memcpy(st, &h, sizeof h);
+    memset(st, 0, sizeof *st);
+    (void)ens_layout(n, &io, st);
+    st->magic = ENS_MAGIC;
+    st->abi = EMDI_ABI;
+    st->elem = (uint32_t)sizeof(R);
+    st->state = EMDI_READY;
+    st->n = (uint64_t)n;
+    st->bytes = (uint64_t)need;
+    st->rows = (uint64_t)M;
+    st->o = io;
+    st->e = eo;
+    /* the only double -> R conversions of the ensembles */
+    st->noise = ens_opt_r(eo.noise);
+    st->tol = ens_opt_r(io.residue_tol);
+#if EMD_R_IS_F32
+    if (st->tol < (R)1e-5)
+        st->tol = (R)1e-5;
+#endif
     *out = st;
     return EMD_OK;
 }

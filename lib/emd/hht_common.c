@@ -38,6 +38,12 @@ emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src)
     return EMD_OK;
 }
 
+float
+emdi_hht_dx_f32(const emd_hht_opts *o)
+{
+    return (float)o->dx;
+}
+
 EMD_API int
 emd_hht_opts_check(const emd_hht_opts *h)
 {

@@ -56,7 +56,7 @@ FN(emd_hht_workspace_size)(size_t n)
 typedef struct FN(hhti) {
     R *F, *E, *A, *B, *P, *V;
     size_t n, half;
-    emd_opts so; /* extrema detection: centred plateaus, parabolic refinement */
+    const emd_opts *so; /* extrema detection: centred plateaus, parabolic refinement */
     R knot_tol;
 } FN(hhti);
 
@@ -119,7 +119,7 @@ FN(hhti_extrema)(FN(hhti) *w, int want_v, R **t, R **z, int *first_max)
     size_t pad = (size_t)FN(hhti_pad), n = w->n;
     const R *F = w->F;
     R *A = w->A, *B = w->B, *P = w->P + pad, *V = w->V + pad;
-    scan(F, n, &w->so, 0, A, B, A + w->half, B + w->half, w->P, w->V, &sr);
+    scan(F, n, w->so, 0, A, B, A + w->half, B + w->half, w->P, w->V, &sr);
     size_t K = merge_lists(A, B, sr.nM, A + w->half, B + w->half, sr.nm, P, V, first_max);
     if (want_v) {
         for (size_t j = 0; j < K; j++) {
@@ -186,7 +186,7 @@ FN(hhti_wrap)(R x)
  * outermost extremum (raised to |F| at the end sample when that is larger);
  * F /= e, E *= e.  Returns 0 (nothing done) when F has < 2 extrema, else 1
  * with max |e - 1| in *dev. */
-static int
+static EMDI_NOINLINE int
 FN(hhti_pass)(FN(hhti) *w, R *dev)
 {
     size_t n = w->n;
@@ -263,7 +263,11 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
         return EMD_EINVAL;
     if (emdi_hht_opts_load(&o, h) != EMD_OK)
         return EMD_EINVAL;
-    R dx = (R)o.dx; /* the one conversion of an option */
+#if EMD_R_IS_F32
+    R dx = emdi_hht_dx_f32(&o); /* the one conversion of an option */
+#else
+    R dx = o.dx;
+#endif
     if (!(dx > (R)0) || !rfinite(dx))
         return EMD_EINVAL;
     R fscale = (R)1 / (twopi * dx); /* rad per sample -> cycles per axis unit */
@@ -298,9 +302,11 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
     w.B = w.A + cap;
     w.P = w.B + cap;
     w.V = w.P + cap;
-    emd_opts_init(&w.so);
-    w.so.plateau = EMD_PLATEAU_CENTER;
-    w.so.refine = 1;
+    /* scan() reads only plateau and refine; a constant, not a copy on the
+     * stack (small frames on an MCU) */
+    static const emd_opts so = {.size = sizeof(emd_opts), .plateau = EMD_PLATEAU_CENTER,
+                                .refine = 1};
+    w.so = &so;
 #if EMD_R_IS_F32
     w.knot_tol = (R)1e-4 + (R)n * (R)4 * FLT_EPSILON; /* as the sifting (emd_tmpl.h) */
 #else

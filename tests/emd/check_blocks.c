@@ -321,7 +321,7 @@ START_TEST(test_mirror_rule_branches)
     side s = {pA, vA, pB, vB, 3, 2, 1, 0.0};
     /* first extremum a maximum, x0 above the first minimum: centre 3 */
     x[0] = 0.2;
-    mirror_side(&s, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    mirror_side(&s, x, 30, 2, DA, zA, &cA, DB, zB, &cB, 1);
     ck_assert_uint_eq(cA, 2);
     ck_assert_double_eq(DA[0], 6 - 13.0);
     ck_assert_double_eq(DA[1], 6 - 23.0);
@@ -330,7 +330,7 @@ START_TEST(test_mirror_rule_branches)
     ck_assert_double_eq(DB[1], 6 - 18.0);
     /* x0 below the first minimum: centre 0, the end sample is a minimum */
     x[0] = -1.5;
-    mirror_side(&s, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    mirror_side(&s, x, 30, 2, DA, zA, &cA, DB, zB, &cB, 1);
     ck_assert_uint_eq(cA, 2);
     ck_assert_double_eq(DA[0], -3.0);
     ck_assert_double_eq(DA[1], -13.0);
@@ -341,14 +341,14 @@ START_TEST(test_mirror_rule_branches)
     /* first extremum a minimum (swap roles), x0 below the first maximum */
     side s2 = {pB, vA, pA, vB3, 2, 3, 1, 0.0};
     x[0] = 0.5;
-    mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB, 1);
     /* maxima (A) at 8, 18 mirrored about the first minimum at 3 */
     ck_assert_uint_eq(cA, 2);
     ck_assert_double_eq(DA[0], 6 - 8.0);
     ck_assert_double_eq(DB[0], 6 - 13.0);
     /* x0 above the first maximum: the end sample is a maximum */
     x[0] = 1.5;
-    mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    mirror_side(&s2, x, 30, 2, DA, zA, &cA, DB, zB, &cB, 1);
     ck_assert_double_eq(DA[0], 0.0);
     ck_assert_double_eq(zA[0], 1.5);
     ck_assert_uint_eq(cA, 2);
@@ -358,7 +358,7 @@ START_TEST(test_mirror_rule_branches)
     /* right end of the first configuration: last extremum a maximum at 23 */
     side sr = {pA, vA, pB, vB, 3, 2, 0, 29.0};
     x[29] = 0.0; /* above the last minimum: centre 23 (distance 6) */
-    mirror_side(&sr, x, 30, 2, DA, zA, &cA, DB, zB, &cB);
+    mirror_side(&sr, x, 30, 2, DA, zA, &cA, DB, zB, &cB, 1);
     ck_assert_uint_eq(cA, 2);
     ck_assert_double_eq(29.0 - DA[0], 2 * 23.0 - 13);
     ck_assert_double_eq(29.0 - DB[0], 2 * 23.0 - 18);
