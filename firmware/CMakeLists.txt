@@ -1,0 +1,138 @@
+# Firmware side of vtc (issue 7): libemd for a Cortex-M4F and its checks.
+#
+#   cmake -S firmware -B build-fw -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi-m4f.cmake
+#   cmake --build build-fw -j2 && ctest --test-dir build-fw
+#
+# Builds ONLY libemd (the lib/emd sources of the host build) plus the test
+# firmware: libemd.a (f32 + f64), libemd_f32.a (EMD_WITH_F64=OFF, what a
+# float-only logger links), a footprint image and test_vectors.elf, which runs
+# the libemd test vectors under qemu-system-arm -M mps2-an386.
+cmake_minimum_required(VERSION 3.25)
+project(vtc_firmware C)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE MinSizeRel CACHE STRING "Build type" FORCE)
+endif()
+if(NOT CMAKE_CROSSCOMPILING)
+  message(FATAL_ERROR "firmware/: configure with -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi-m4f.cmake")
+endif()
+
+get_filename_component(VTC_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+set(EMD_DIR ${VTC_ROOT}/lib/emd)
+enable_testing()
+
+# libemd version from the top-level CMakeLists.txt (one place)
+file(STRINGS ${VTC_ROOT}/CMakeLists.txt _ver REGEX "^set\\(EMD_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(l IN LISTS _ver)
+  string(REGEX MATCH "EMD_VERSION_([A-Z]+) ([0-9]+)" _m "${l}")
+  set(EMD_VERSION_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+set(EMD_VERSION "${EMD_VERSION_MAJOR}.${EMD_VERSION_MINOR}.${EMD_VERSION_PATCH}")
+configure_file(${EMD_DIR}/emd_version.h.in ${PROJECT_BINARY_DIR}/include/emd/emd_version.h @ONLY)
+
+include(${VTC_ROOT}/cmake/warnings.cmake)
+set(EMD_INCLUDE ${VTC_ROOT}/include ${PROJECT_BINARY_DIR}/include)
+# -fstack-usage / -fcallgraph-info=su: per-function frames and the call graph
+# (.su and .ci files next to the objects) for check_lib.sh
+# -ffp-contract=off: no fused multiply-adds (the FPv4 has them), as in the
+# host build (ISO C mode): the results then equal the host's bit for bit; with
+# contraction the f32 axlebox EMD ends 12 % of max|x| away (firmware section
+# of docs/libemd.md)
+set(EMD_FW_FLAGS ${VTC_WARNINGS} ${EMD_EXTRA_WARNINGS} -ffreestanding -fno-math-errno
+    -ffp-contract=off -fstack-usage -fcallgraph-info=su)
+
+function(emd_fw_objects name)
+  add_library(${name} OBJECT ${ARGN})
+  target_include_directories(${name} PUBLIC ${EMD_INCLUDE})
+  target_compile_definitions(${name} PRIVATE EMD_BUILDING EMD_HAVE_F32 EMD_HAVE_F64)
+  target_compile_options(${name} PRIVATE ${EMD_FW_FLAGS})
+endfunction()
+emd_fw_objects(emd_fw_common ${EMD_DIR}/emd_common.c ${EMD_DIR}/ens_common.c
+               ${EMD_DIR}/hht_common.c)
+emd_fw_objects(emd_fw_f32 ${EMD_DIR}/emd_f32.c)
+emd_fw_objects(emd_fw_f64 ${EMD_DIR}/emd_f64.c)
+
+add_library(emd STATIC $<TARGET_OBJECTS:emd_fw_common> $<TARGET_OBJECTS:emd_fw_f32>
+            $<TARGET_OBJECTS:emd_fw_f64>)
+target_include_directories(emd PUBLIC ${EMD_INCLUDE})
+add_library(emd_f32 STATIC $<TARGET_OBJECTS:emd_fw_common> $<TARGET_OBJECTS:emd_fw_f32>)
+target_include_directories(emd_f32 PUBLIC ${EMD_INCLUDE})
+
+# bare-metal images: own start-up (startup_m4f.c), the mps2-an386 memory map,
+# newlib + rdimon semihosting (printf, exit status)
+set(FW_LINK --specs=rdimon.specs -nostartfiles -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+
+# footprint: an image that calls every EMD/IEMD entry point of the f32 API and
+# nothing else; check_lib.sh counts the libemd code the linker kept
+add_executable(footprint_f32 footprint.c startup_m4f.c)
+set_target_properties(footprint_f32 PROPERTIES SUFFIX .elf
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+target_link_libraries(footprint_f32 PRIVATE emd_f32)
+target_link_options(footprint_f32 PRIVATE ${FW_LINK} -Wl,-Map=$<TARGET_FILE:footprint_f32>.map)
+
+# the test vectors, generated on the host with the host libemd (same sources,
+# the host C compiler) at build time
+find_program(VTC_HOST_CC NAMES cc gcc clang DOC "host C compiler for gen_vectors")
+if(NOT VTC_HOST_CC)
+  message(FATAL_ERROR "firmware/: no host C compiler (cc) for gen_vectors")
+endif()
+set(GEN ${PROJECT_BINARY_DIR}/gen_vectors)
+file(GLOB EMD_LIB_SOURCES CONFIGURE_DEPENDS ${EMD_DIR}/*.c ${EMD_DIR}/*.h)
+add_custom_command(OUTPUT ${GEN}
+  COMMAND ${VTC_HOST_CC} -std=c99 -O2 -fno-math-errno -DEMD_BUILDING -DEMD_HAVE_F32
+          -DEMD_HAVE_F64 -I${VTC_ROOT}/include -I${PROJECT_BINARY_DIR}/include
+          ${CMAKE_CURRENT_SOURCE_DIR}/gen_vectors.c ${EMD_DIR}/emd_common.c
+          ${EMD_DIR}/ens_common.c ${EMD_DIR}/hht_common.c ${EMD_DIR}/emd_f32.c
+          ${EMD_DIR}/emd_f64.c -lm -o ${GEN}
+  DEPENDS gen_vectors.c ${EMD_LIB_SOURCES} ${PROJECT_BINARY_DIR}/include/emd/emd_version.h
+  COMMENT "host libemd: building gen_vectors" VERBATIM)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/gen/emd_vectors.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/gen
+  COMMAND ${GEN} ${VTC_ROOT}/data/signals/axlebox_x_m.csv > ${PROJECT_BINARY_DIR}/gen/emd_vectors.h
+  DEPENDS ${GEN} ${VTC_ROOT}/data/signals/axlebox_x_m.csv
+  COMMENT "host libemd: generating the expected decompositions" VERBATIM)
+
+add_executable(test_vectors test_vectors.c startup_m4f.c ${PROJECT_BINARY_DIR}/gen/emd_vectors.h)
+set_target_properties(test_vectors PROPERTIES SUFFIX .elf
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+target_include_directories(test_vectors PRIVATE ${PROJECT_BINARY_DIR}/gen)
+target_compile_options(test_vectors PRIVATE -Wall -Wextra -Wno-double-promotion)
+target_link_libraries(test_vectors PRIVATE emd)
+target_link_options(test_vectors PRIVATE ${FW_LINK})
+
+# ---------------------------------------------------------------- tests
+# frame budgets: 256 B for the float API (what a float logger links: the f32
+# object and the shared code), 384 B for everything (the f64 engine on the
+# M4F is soft-float: doubles in core registers spill; three f64 functions
+# are above 256 B, docs/libemd.md "Firmware (Cortex-M4F)")
+set(STACK_BUDGET_F32 256 CACHE STRING "largest stack frame of the float API of libemd, bytes")
+set(STACK_BUDGET_ALL 384 CACHE STRING "largest stack frame of any libemd function, bytes")
+set(TEXT_BUDGET 12288 CACHE STRING "largest .text of the f32 EMD + IEMD object code, bytes")
+set(CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_lib.sh)
+separate_arguments(_mcu UNIX_COMMAND "${CMAKE_C_FLAGS}")
+execute_process(COMMAND ${CMAKE_C_COMPILER} ${_mcu} -print-libgcc-file-name
+                OUTPUT_VARIABLE VTC_LIBGCC OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(CHECK_ENV VTC_NM=${VTC_ARM_NM} VTC_SIZE=${VTC_ARM_SIZE} VTC_OBJDUMP=${VTC_ARM_OBJDUMP}
+    VTC_LIBGCC=${VTC_LIBGCC})
+function(fw_check name what sbudget)
+  add_test(NAME fw/${name}
+    COMMAND ${CMAKE_COMMAND} -E env ${CHECK_ENV} ${ARGN} sh ${CHECK} ${what}
+            $<TARGET_FILE:emd> $<TARGET_FILE:emd_f32> ${PROJECT_BINARY_DIR}
+            $<TARGET_FILE:footprint_f32>.map ${sbudget} ${TEXT_BUDGET})
+  set_tests_properties(fw/${name} PROPERTIES LABELS firmware TIMEOUT 60)
+endfunction()
+fw_check(undefined undefined 0)
+fw_check(double double 0)
+fw_check(stack_f32 stack ${STACK_BUDGET_F32} "VTC_STACK_OBJS=emd_fw_(f32|common)")
+fw_check(stack stack ${STACK_BUDGET_ALL})
+fw_check(text text 0)
+
+# QEMU: skip (77) when it is missing; the exit status comes through semihosting
+find_program(VTC_QEMU_ARM qemu-system-arm)
+add_test(NAME fw/qemu_test_vectors
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.sh "${VTC_QEMU_ARM}" $<TARGET_FILE:test_vectors>)
+set_tests_properties(fw/qemu_test_vectors PROPERTIES LABELS "firmware;qemu" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
