@@ -8,6 +8,9 @@
 
 #include "csv.h"
 
+#include <errno.h>
+#include <unistd.h>
+
 static const char *g_prog = "vtc";
 static const char *g_usage = "";
 static void (*g_cleanup)(void);
@@ -122,4 +125,33 @@ char *vtc_fmt_real(char *buf, double v)
     }
     snprintf(buf, 32, "%.17g", v);
     return buf;
+}
+
+void vtc_die_csv(const struct vtc_csv *c, int rc)
+{
+    switch (rc) {
+    case VTC_CSV_ENOMEM:
+        vtc_die_nomem();
+    case VTC_CSV_EIO:
+        vtc_diag_at(c->name, c->line + 1, "read error: %s", strerror(c->sys_errno));
+        vtc_die(EX_IOERR);
+    default:
+        vtc_diag_at(c->name, c->err_line, "%s", c->msg);
+        vtc_die(EX_DATAERR);
+    }
+}
+
+void vtc_die_getopt(int ch, char *const argv[])
+{
+    const char *arg = argv[optind - 1];
+    if (ch == ':') {
+        if (strncmp(arg, "--", 2) == 0)
+            vtc_die_usage("option '%s' needs an argument", arg);
+        vtc_die_usage("option '-%c' needs an argument", optopt);
+    }
+    if (optopt != 0 && strncmp(arg, "--", 2) == 0 && strchr(arg, '=') != NULL)
+        vtc_die_usage("option '%.*s' takes no argument", (int)(strchr(arg, '=') - arg), arg);
+    if (optopt != 0 && optopt < 256)
+        vtc_die_usage("unknown option '-%c'", optopt);
+    vtc_die_usage("unknown option '%s'", arg);
 }

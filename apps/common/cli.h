@@ -44,6 +44,15 @@ VTC_NORETURN void vtc_die_nomem(void);
 /** A usage error (vtc_usage_vmsg()), then vtc_die(EX_USAGE). */
 VTC_NORETURN void vtc_die_usage(const char *fmt, ...) VTC_PRINTF(1, 2);
 
+struct vtc_csv;
+/** A CSV reader error (csv.h status rc) as every program reports it: out of
+ *  memory (exit 71); "prog: FILE:LINE: read error: ..." (74); the reader's
+ *  message at its line (65). */
+VTC_NORETURN void vtc_die_csv(const struct vtc_csv *c, int rc);
+/** getopt_long() returned ':' (missing argument) or '?' (unknown option, or
+ *  an argument given to an option that takes none): the usage error. */
+VTC_NORETURN void vtc_die_getopt(int ch, char *const argv[]);
+
 /** Strict unsigned integer: decimal digits only, whole string, lo..hi.
  *  0 on success, -1 otherwise. */
 int vtc_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out);

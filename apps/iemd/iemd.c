@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "outfile.h"
 #include "colname.h"
 #include "csv.h"
 #include "butter.h"
@@ -285,30 +286,16 @@ static struct {
     size_t ncol;
     size_t axis_idx;
     size_t n, cap;
-    char *out_target; /* -o through a symbolic link: the file it names */
     double dx;        /* Hilbert: sample spacing (1 for an axis that is not _m or _s) */
     const char *funit; /* unit of frequencies: "1_m", "Hz" or "1" (cycles per sample) */
 } G;
 
-static char g_tmp[4096];
-static volatile sig_atomic_t g_tmp_live;
-
-static void remove_temp(void)
-{
-    if (g_tmp_live) {
-        g_tmp_live = 0;
-        unlink(g_tmp);
-    }
-}
 
 static void cleanup(void)
 {
     size_t i, k;
-    if (G.out != NULL && G.out != stdout) {
-        fclose(G.out);
-        G.out = NULL;
-    }
-    remove_temp();
+    vtc_out_cleanup();
+    G.out = NULL;
     if (G.have_csv)
         vtc_csv_free(&G.csv);
     G.have_csv = 0;
@@ -334,18 +321,9 @@ static void cleanup(void)
     G.axis = NULL;
     free(G.cfg.cols);
     G.cfg.cols = NULL;
-    free(G.out_target);
-    G.out_target = NULL;
 }
 
 
-static void on_signal(int sig)
-{
-    if (g_tmp_live)
-        unlink(g_tmp);
-    signal(sig, SIG_DFL);
-    raise(sig);
-}
 
 /* ---------------------------------------------------------------------- */
 /* option parsing */
@@ -612,18 +590,8 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             cfg->lowpass_arg = optarg;
             break;
         case ':':
-            if (strncmp(argv[optind - 1], "--", 2) == 0)
-                vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
-            vtc_die_usage("option '-%c' needs an argument", optopt);
         default:
-            if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
-                strchr(argv[optind - 1], '=') != NULL)
-                vtc_die_usage("option '%.*s' takes no argument",
-                          (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
-                          argv[optind - 1]);
-            if (optopt != 0 && optopt < 256)
-                vtc_die_usage("unknown option '-%c'", optopt);
-            vtc_die_usage("unknown option '%s'", argv[optind - 1]);
+            vtc_die_getopt(ch, argv);
         }
     }
     if (argc - optind > 1)
@@ -780,16 +748,7 @@ static void show_ens(const emd_ens_opts *e)
 
 static VTC_NORETURN void die_csv(int rc)
 {
-    switch (rc) {
-    case VTC_CSV_ENOMEM:
-        vtc_die_nomem();
-    case VTC_CSV_EIO:
-        vtc_diag_at(G.src, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
-        vtc_die(EX_IOERR);
-    default:
-        vtc_diag_at(G.src, G.csv.err_line, "%s", G.csv.msg);
-        vtc_die(EX_DATAERR);
-    }
+    vtc_die_csv(&G.csv, rc);
 }
 
 static void open_input(void)
@@ -1333,16 +1292,7 @@ static void hilbert(struct column *col)
 
 static VTC_NORETURN void write_failed(void)
 {
-    int err = errno;
-    if (G.out == stdout && err == EPIPE)
-        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
-    vtc_diag("%s: write error: %s", G.cfg.output != NULL ? G.cfg.output : "<stdout>",
-             strerror(err));
-    if (G.out != NULL && G.out != stdout) {
-        fclose(G.out);
-        G.out = NULL;
-    }
-    vtc_die(EX_IOERR);
+    vtc_out_write_failed();
 }
 
 #define PUT(expr)                                                                            \
@@ -1351,147 +1301,17 @@ static VTC_NORETURN void write_failed(void)
             write_failed();                                                                  \
     } while (0)
 
-static void install_handlers(void)
-{
-    static const int sigs[] = {SIGHUP, SIGINT, SIGTERM};
-    size_t i;
-    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
-        struct sigaction sa, old;
-        memset(&sa, 0, sizeof sa);
-        sa.sa_handler = on_signal;
-        sigemptyset(&sa.sa_mask);
-        if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
-            sigaction(sigs[i], &sa, NULL);
-    }
-}
-
-static VTC_NORETURN void die_create(const char *path, int err)
-{
-    vtc_diag("%s: cannot create: %s", path, strerror(err));
-    vtc_die(EX_CANTCREAT);
-}
-
-/* Follow symbolic links from path to the file they name (malloc'd), or
- * NULL with errno set. */
-static char *resolve_links(const char *path)
-{
-    char *cur = malloc(strlen(path) + 1);
-    int depth;
-    if (cur == NULL)
-        return NULL;
-    strcpy(cur, path);
-    for (depth = 0; depth < 40; depth++) {
-        struct stat lsb;
-        char target[4096];
-        ssize_t len;
-        char *next, *slash;
-        size_t dirlen;
-        if (lstat(cur, &lsb) != 0 || !S_ISLNK(lsb.st_mode))
-            return cur;
-        len = readlink(cur, target, sizeof target - 1);
-        if (len < 0) {
-            free(cur);
-            return NULL;
-        }
-        target[len] = '\0';
-        slash = strrchr(cur, '/');
-        dirlen = (target[0] != '/' && slash != NULL) ? (size_t)(slash - cur) + 1 : 0;
-        next = malloc(dirlen + (size_t)len + 1);
-        if (next == NULL) {
-            free(cur);
-            return NULL;
-        }
-        memcpy(next, cur, dirlen);
-        memcpy(next + dirlen, target, (size_t)len + 1);
-        free(cur);
-        cur = next;
-    }
-    free(cur);
-    errno = ELOOP;
-    return NULL;
-}
-
+/* -o FILE through a temporary file renamed into place (apps/common/outfile) */
 static void create_output(void)
 {
-    const char *path = G.cfg.output;
-    const char *slash;
-    struct stat sb;
-    size_t dirlen;
-    mode_t mask;
-    int fd;
-
-    if (path == NULL) {
-        G.out = stdout;
-        return;
-    }
-    if (stat(path, &sb) == 0) {
-        struct stat lsb;
-        if (S_ISDIR(sb.st_mode))
-            die_create(path, EISDIR);
-        if (!S_ISREG(sb.st_mode)) {
-            /* a device or a FIFO: write to it directly */
-            G.out = fopen(path, "w");
-            if (G.out == NULL)
-                die_create(path, errno);
-            return;
-        }
-        if (lstat(path, &lsb) == 0 && S_ISLNK(lsb.st_mode)) {
-            /* replace the file the link names, not the link */
-            G.out_target = resolve_links(path);
-            if (G.out_target == NULL)
-                die_create(path, errno);
-            path = G.out_target;
-        }
-    }
-    slash = strrchr(path, '/');
-    dirlen = slash != NULL ? (size_t)(slash - path) + 1 : 0;
-    if (strlen(path) + 16 >= sizeof g_tmp)
-        die_create(path, ENAMETOOLONG);
-    memcpy(g_tmp, path, dirlen);
-    snprintf(g_tmp + dirlen, sizeof g_tmp - dirlen, ".%s.XXXXXX", path + dirlen);
-    install_handlers();
-    fd = mkstemp(g_tmp);
-    if (fd < 0)
-        die_create(path, errno);
-    g_tmp_live = 1;
-    mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, (mode_t)0666 & ~mask) != 0) {
-        int err = errno;
-        close(fd);
-        die_create(path, err);
-    }
-    G.out = fdopen(fd, "w");
-    if (G.out == NULL) {
-        close(fd);
-        vtc_die_nomem();
-    }
+    vtc_out_open(G.cfg.output);
+    G.out = vtc_out();
 }
 
 static void finish_output(void)
 {
-    if (G.out == stdout) {
-        if (fflush(stdout) == EOF || ferror(stdout))
-            write_failed();
-        G.out = NULL;
-        if (fclose(stdout) == EOF) {
-            G.out = stdout;
-            write_failed();
-        }
-        return;
-    }
-    if (fflush(G.out) == EOF || ferror(G.out))
-        write_failed();
-    if (fclose(G.out) == EOF) {
-        G.out = NULL;
-        write_failed();
-    }
+    vtc_out_finish();
     G.out = NULL;
-    if (g_tmp_live) {
-        if (rename(g_tmp, G.out_target != NULL ? G.out_target : G.cfg.output) != 0)
-            die_create(G.cfg.output, errno);
-        g_tmp_live = 0;
-    }
 }
 
 static void write_samples(void)
@@ -1802,7 +1622,8 @@ int main(int argc, char **argv)
     if (G.cfg.ens != ENS_NONE)
         build_ens(&G.cfg, &e);
     if (G.cfg.show_opts) {
-        G.out = stdout;
+        vtc_out_open(NULL);
+        G.out = vtc_out();
         show_opts(&o);
         if (G.cfg.ens != ENS_NONE)
             show_ens(&e);

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "outfile.h"
 #include "csv.h"
 #include "vtplot.h"
 
@@ -127,7 +128,6 @@ static struct {
     FILE *in;
     const char *src;
     FILE *out;
-    char *out_target;
     size_t axis_idx;
     double *axis;
     double **data; /* per header column, NULL when not needed */
@@ -139,25 +139,12 @@ static struct {
     size_t svglen;
 } G;
 
-static char g_tmp[4096];
-static volatile sig_atomic_t g_tmp_live;
-
-static void remove_temp(void)
-{
-    if (g_tmp_live) {
-        g_tmp_live = 0;
-        unlink(g_tmp);
-    }
-}
 
 static void cleanup(void)
 {
     size_t i;
-    if (G.out != NULL && G.out != stdout) {
-        fclose(G.out);
-        G.out = NULL;
-    }
-    remove_temp();
+    vtc_out_cleanup();
+    G.out = NULL;
     if (G.have_csv) {
         if (G.data != NULL)
             for (i = 0; i < G.nfields; i++)
@@ -184,17 +171,8 @@ static void cleanup(void)
     G.svg = NULL;
     free(C.req);
     C.req = NULL;
-    free(G.out_target);
-    G.out_target = NULL;
 }
 
-static void on_signal(int sig)
-{
-    if (g_tmp_live)
-        unlink(g_tmp);
-    signal(sig, SIG_DFL);
-    raise(sig);
-}
 
 /* ---------------------------------------------------------------------- */
 /* options */
@@ -332,18 +310,8 @@ static void parse_args(int argc, char **argv)
             break;
         }
         case ':':
-            if (strncmp(argv[optind - 1], "--", 2) == 0)
-                vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
-            vtc_die_usage("option '-%c' needs an argument", optopt);
         default:
-            if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
-                strchr(argv[optind - 1], '=') != NULL)
-                vtc_die_usage("option '%.*s' takes no argument",
-                              (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
-                              argv[optind - 1]);
-            if (optopt != 0 && optopt < 256)
-                vtc_die_usage("unknown option '-%c'", optopt);
-            vtc_die_usage("unknown option '%s'", argv[optind - 1]);
+            vtc_die_getopt(ch, argv);
         }
     }
     if (argc - optind > 1)
@@ -359,16 +327,7 @@ static void parse_args(int argc, char **argv)
 
 static VTC_NORETURN void die_csv(int rc)
 {
-    switch (rc) {
-    case VTC_CSV_ENOMEM:
-        vtc_die_nomem();
-    case VTC_CSV_EIO:
-        vtc_diag_at(G.src, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
-        vtc_die(EX_IOERR);
-    default:
-        vtc_diag_at(G.src, G.csv.err_line, "%s", G.csv.msg);
-        vtc_die(EX_DATAERR);
-    }
+    vtc_die_csv(&G.csv, rc);
 }
 
 static VTC_NORETURN void die_header(const char *fmt, const char *a, const char *b)
@@ -651,160 +610,24 @@ static void read_rows(void)
 }
 
 /* ---------------------------------------------------------------------- */
-/* output: a temporary file renamed into place, as in iemd */
+/* output */
 
 static VTC_NORETURN void write_failed(void)
 {
-    int err = errno;
-    if (G.out == stdout && err == EPIPE)
-        vtc_die(EX_OK);
-    vtc_diag("%s: write error: %s", C.output != NULL ? C.output : "<stdout>", strerror(err));
-    if (G.out != NULL && G.out != stdout) {
-        fclose(G.out);
-        G.out = NULL;
-    }
-    vtc_die(EX_IOERR);
+    vtc_out_write_failed();
 }
 
-static void install_handlers(void)
-{
-    static const int sigs[] = {SIGHUP, SIGINT, SIGTERM};
-    size_t i;
-    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
-        struct sigaction sa, old;
-        memset(&sa, 0, sizeof sa);
-        sa.sa_handler = on_signal;
-        sigemptyset(&sa.sa_mask);
-        if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
-            sigaction(sigs[i], &sa, NULL);
-    }
-}
-
-static VTC_NORETURN void die_create(const char *path, int err)
-{
-    vtc_diag("%s: cannot create: %s", path, strerror(err));
-    vtc_die(EX_CANTCREAT);
-}
-
-/* Follow symbolic links from path to the file they name (malloc'd), or
- * NULL with errno set. */
-static char *resolve_links(const char *path)
-{
-    char *cur = malloc(strlen(path) + 1);
-    int depth;
-    if (cur == NULL)
-        return NULL;
-    strcpy(cur, path);
-    for (depth = 0; depth < 40; depth++) {
-        struct stat lsb;
-        char target[4096];
-        ssize_t len;
-        char *next, *slash;
-        size_t dirlen;
-        if (lstat(cur, &lsb) != 0 || !S_ISLNK(lsb.st_mode))
-            return cur;
-        len = readlink(cur, target, sizeof target - 1);
-        if (len < 0) {
-            free(cur);
-            return NULL;
-        }
-        target[len] = '\0';
-        slash = strrchr(cur, '/');
-        dirlen = (target[0] != '/' && slash != NULL) ? (size_t)(slash - cur) + 1 : 0;
-        next = malloc(dirlen + (size_t)len + 1);
-        if (next == NULL) {
-            free(cur);
-            return NULL;
-        }
-        memcpy(next, cur, dirlen);
-        memcpy(next + dirlen, target, (size_t)len + 1);
-        free(cur);
-        cur = next;
-    }
-    free(cur);
-    errno = ELOOP;
-    return NULL;
-}
-
+/* -o FILE through a temporary file renamed into place (apps/common/outfile) */
 static void create_output(void)
 {
-    const char *path = C.output;
-    const char *slash;
-    struct stat sb;
-    size_t dirlen;
-    mode_t mask;
-    int fd;
-
-    if (path == NULL) {
-        G.out = stdout;
-        return;
-    }
-    if (stat(path, &sb) == 0) {
-        struct stat lsb;
-        if (S_ISDIR(sb.st_mode))
-            die_create(path, EISDIR);
-        if (!S_ISREG(sb.st_mode)) {
-            G.out = fopen(path, "w");
-            if (G.out == NULL)
-                die_create(path, errno);
-            return;
-        }
-        if (lstat(path, &lsb) == 0 && S_ISLNK(lsb.st_mode)) {
-            G.out_target = resolve_links(path);
-            if (G.out_target == NULL)
-                die_create(path, errno);
-            path = G.out_target;
-        }
-    }
-    slash = strrchr(path, '/');
-    dirlen = slash != NULL ? (size_t)(slash - path) + 1 : 0;
-    if (strlen(path) + 16 >= sizeof g_tmp)
-        die_create(path, ENAMETOOLONG);
-    memcpy(g_tmp, path, dirlen);
-    snprintf(g_tmp + dirlen, sizeof g_tmp - dirlen, ".%s.XXXXXX", path + dirlen);
-    install_handlers();
-    fd = mkstemp(g_tmp);
-    if (fd < 0)
-        die_create(path, errno);
-    g_tmp_live = 1;
-    mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, (mode_t)0666 & ~mask) != 0) {
-        int err = errno;
-        close(fd);
-        die_create(path, err);
-    }
-    G.out = fdopen(fd, "w");
-    if (G.out == NULL) {
-        close(fd);
-        vtc_die_nomem();
-    }
+    vtc_out_open(C.output);
+    G.out = vtc_out();
 }
 
 static void finish_output(void)
 {
-    if (G.out == stdout) {
-        if (fflush(stdout) == EOF || ferror(stdout))
-            write_failed();
-        G.out = NULL;
-        if (fclose(stdout) == EOF) {
-            G.out = stdout;
-            write_failed();
-        }
-        return;
-    }
-    if (fflush(G.out) == EOF || ferror(G.out))
-        write_failed();
-    if (fclose(G.out) == EOF) {
-        G.out = NULL;
-        write_failed();
-    }
+    vtc_out_finish();
     G.out = NULL;
-    if (g_tmp_live) {
-        if (rename(g_tmp, G.out_target != NULL ? G.out_target : C.output) != 0)
-            die_create(C.output, errno);
-        g_tmp_live = 0;
-    }
 }
 
 int main(int argc, char **argv)

@@ -264,18 +264,8 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             cfg->list_channels = 1;
             break;
         case ':':
-            if (strncmp(argv[optind - 1], "--", 2) == 0)
-                vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
-            vtc_die_usage("option '-%c' needs an argument", optopt);
         default:
-            if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
-                strchr(argv[optind - 1], '=') != NULL)
-                vtc_die_usage("option '%.*s' takes no argument",
-                          (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
-                          argv[optind - 1]);
-            if (optopt != 0 && optopt < 256)
-                vtc_die_usage("unknown option '-%c'", optopt);
-            vtc_die_usage("unknown option '%s'", argv[optind - 1]);
+            vtc_die_getopt(ch, argv);
         }
     }
     if (optind < argc)

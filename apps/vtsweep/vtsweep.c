@@ -494,18 +494,8 @@ static void parse_args(int argc, char **argv)
             G.jobs = v;
             break;
         case ':':
-            if (strncmp(argv[optind - 1], "--", 2) == 0)
-                vtc_die_usage("option '%s' needs an argument", argv[optind - 1]);
-            vtc_die_usage("option '-%c' needs an argument", optopt);
         default:
-            if (optopt != 0 && strncmp(argv[optind - 1], "--", 2) == 0 &&
-                strchr(argv[optind - 1], '=') != NULL)
-                vtc_die_usage("option '%.*s' takes no argument",
-                              (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
-                              argv[optind - 1]);
-            if (optopt != 0 && optopt < 256)
-                vtc_die_usage("unknown option '-%c'", optopt);
-            vtc_die_usage("unknown option '%s'", argv[optind - 1]);
+            vtc_die_getopt(ch, argv);
         }
         if (ch == OPT_SPEEDS || ch == OPT_PARAM || ch == OPT_CHANNELS || ch == OPT_FROM ||
             ch == OPT_TO || ch == OPT_JOBS) {
@@ -639,16 +629,7 @@ static void fit_precheck(void)
 
 static VTC_NORETURN void die_csv(int rc)
 {
-    switch (rc) {
-    case VTC_CSV_ENOMEM:
-        vtc_die_nomem();
-    case VTC_CSV_EIO:
-        vtc_diag_at(G.csv.name, G.csv.line + 1, "read error: %s", strerror(G.csv.sys_errno));
-        vtc_die(EX_IOERR);
-    default:
-        vtc_diag_at(G.csv.name, G.csv.err_line, "%s", G.csv.msg);
-        vtc_die(EX_DATAERR);
-    }
+    vtc_die_csv(&G.csv, rc);
 }
 
 static void fit_only(void)
