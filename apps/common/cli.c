@@ -155,3 +155,17 @@ void vtc_die_getopt(int ch, char *const argv[])
         vtc_die_usage("unknown option '-%c'", optopt);
     vtc_die_usage("unknown option '%s'", arg);
 }
+
+int vtc_csv_axis(struct vtc_csv *c, size_t idx, size_t n, double prev, double *t)
+{
+    int rc = vtc_csv_number(c, idx, t);
+    if (rc != VTC_CSV_OK)
+        return rc;
+    if (n > 0 && !(*t > prev)) {
+        char a[32], b[32];
+        vtc_csv_fail(c, 0, "axis '%s' is not strictly increasing: %s after %s", c->names[idx],
+                     vtc_fmt_real(a, *t), vtc_fmt_real(b, prev));
+        return VTC_CSV_EDATA;
+    }
+    return VTC_CSV_OK;
+}

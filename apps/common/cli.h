@@ -49,6 +49,11 @@ struct vtc_csv;
  *  memory (exit 71); "prog: FILE:LINE: read error: ..." (74); the reader's
  *  message at its line (65). */
 VTC_NORETURN void vtc_die_csv(const struct vtc_csv *c, int rc);
+/** Field idx of the current row of c as the value t of an axis that must
+ *  increase strictly: n values read so far, the last one prev.  VTC_CSV_OK,
+ *  or a csv.h error status with the reader's message set ("axis 'NAME' is
+ *  not strictly increasing: T after PREV"), for vtc_die_csv(). */
+int vtc_csv_axis(struct vtc_csv *c, size_t idx, size_t n, double prev, double *t);
 /** getopt_long() returned ':' (missing argument) or '?' (unknown option, or
  *  an argument given to an option that takes none): the usage error. */
 VTC_NORETURN void vtc_die_getopt(int ch, char *const argv[]);

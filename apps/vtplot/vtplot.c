@@ -566,15 +566,9 @@ static void read_rows(void)
             break;
         if (rc != VTC_CSV_OK)
             die_csv(rc);
-        if ((rc = vtc_csv_number(c, G.axis_idx, &t)) != VTC_CSV_OK)
+        rc = vtc_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
+        if (rc != VTC_CSV_OK)
             die_csv(rc);
-        if (G.n > 0 && !(t > G.axis[G.n - 1])) {
-            char a[32], b[32];
-            vtc_csv_fail(c, 0, "axis '%s' is not strictly increasing: %s after %s",
-                         c->names[G.axis_idx], vtc_fmt_real(a, t),
-                         vtc_fmt_real(b, G.axis[G.n - 1]));
-            die_csv(VTC_CSV_EDATA);
-        }
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
             double *grown;
