@@ -54,6 +54,143 @@ emdi_load_sized(void *dst, size_t dst_size, const void *src)
     return EMD_OK;
 }
 
+/* ------------------------------------------------------------------------ */
+/* binary64 / binary32 on the bit patterns (emd_internal.h)                 */
+/* ------------------------------------------------------------------------ */
+
+#define EMDI_D_SIGN ((uint64_t)1 << 63)
+#define EMDI_D_EXP ((uint64_t)0x7FF << 52)
+#define EMDI_D_MAN (((uint64_t)1 << 52) - 1u)
+
+static uint64_t
+dbits(double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof u);
+    return u;
+}
+
+static double
+dfrom(uint64_t u)
+{
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+static int
+dnan(uint64_t u)
+{
+    return (u & ~EMDI_D_SIGN) > EMDI_D_EXP;
+}
+
+/* a key that orders the non-NaN doubles as the reals: -0 and +0 equal */
+static int64_t
+dkey(uint64_t u)
+{
+    int64_t m = (int64_t)(u & ~EMDI_D_SIGN);
+    return (u & EMDI_D_SIGN) ? -m : m;
+}
+
+int
+emdi_dlt(double a, double b)
+{
+    uint64_t u = dbits(a), v = dbits(b);
+    return !dnan(u) && !dnan(v) && dkey(u) < dkey(v);
+}
+
+int
+emdi_dle(double a, double b)
+{
+    uint64_t u = dbits(a), v = dbits(b);
+    return !dnan(u) && !dnan(v) && dkey(u) <= dkey(v);
+}
+
+int
+emdi_disfinite(double d)
+{
+    return (dbits(d) & EMDI_D_EXP) != EMDI_D_EXP;
+}
+
+float
+emdi_d2f(double d)
+{
+    uint64_t u = dbits(d);
+    uint32_t sign = (uint32_t)(u >> 32) & 0x80000000u, b;
+    int ex = (int)((u >> 52) & 0x7FFu);
+    uint64_t man = u & EMDI_D_MAN;
+    if (ex == 0x7FF) {
+        /* infinity, or a NaN: quiet, the top 22 payload bits kept */
+        b = man == 0 ? 0x7F800000u : 0x7FC00000u | (uint32_t)(man >> 29);
+    } else if (ex == 0) {
+        b = 0; /* zero or a double subnormal: below half the least float */
+    } else {
+        int e = ex - 1023;        /* d = m 2^(e - 52) */
+        uint64_t m = man | ((uint64_t)1 << 52);
+        int sh = e >= -126 ? 29 : -97 - e; /* bits dropped: 24-bit or subnormal result */
+        if (e > 127) {
+            b = 0x7F800000u;
+        } else if (sh > 53) {
+            b = 0; /* below half the least subnormal (2^-150) */
+        } else {
+            uint64_t rest = m & (((uint64_t)1 << sh) - 1u), half = (uint64_t)1 << (sh - 1);
+            uint32_t q = (uint32_t)(m >> sh);
+            if (rest > half || (rest == half && (q & 1u)))
+                q++; /* a carry into the exponent (or to infinity) is right */
+            /* normal: q holds the implicit bit, which adds 1 to e + 126 */
+            b = e >= -126 ? ((uint32_t)(e + 126) << 23) + q : q;
+        }
+    }
+    b |= sign;
+    float f;
+    memcpy(&f, &b, sizeof f);
+    return f;
+}
+
+/* (double)f for finite f: the biased exponent and the 52-bit fraction */
+static uint64_t
+f2d_bits(uint32_t b, int scale)
+{
+    uint64_t sign = (uint64_t)(b >> 31) << 63;
+    int ex = (int)((b >> 23) & 0xFFu);
+    uint32_t man = b & 0x7FFFFFu;
+    if (ex == 0) {
+        if (man == 0)
+            return sign;
+        ex = 1; /* subnormal: man 2^-149; normalise */
+        while (!(man & 0x800000u)) {
+            man <<= 1;
+            ex--;
+        }
+        man &= 0x7FFFFFu;
+    }
+    return sign | ((uint64_t)(ex - 127 + 1023 + scale) << 52) | ((uint64_t)man << 29);
+}
+
+double
+emdi_f2d(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    if ((b & 0x7F800000u) == 0x7F800000u) {
+        uint64_t u = ((uint64_t)(b >> 31) << 63) | EMDI_D_EXP | ((uint64_t)(b & 0x7FFFFFu) << 29);
+        if (b & 0x7FFFFFu)
+            u |= (uint64_t)1 << 51; /* NaN: quiet */
+        return dfrom(u);
+    }
+    return dfrom(f2d_bits(b, 0));
+}
+
+double
+emdi_f2d_scaled(float f, int e)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    if ((b & 0x7FFFFFFFu) == 0)
+        return dfrom((uint64_t)(b >> 31) << 63);
+    return dfrom(f2d_bits(b, e));
+}
+
 EMD_API int
 emd_opts_preset(emd_opts *o, int32_t preset)
 {
@@ -93,10 +230,19 @@ emd_opts_preset(emd_opts *o, int32_t preset)
     }
 }
 
+/* 0 < v <= DBL_MAX; the option checks compare on the bit patterns
+ * (emdi_dlt / emdi_dle): no soft-float double on the Cortex-M4F */
 static int
 finite_pos(double v)
 {
-    return v > 0.0 && v <= DBL_MAX;
+    return emdi_dlt(0.0, v) && emdi_dle(v, DBL_MAX);
+}
+
+/* lo <= v <= hi (lo < v <= hi when open_lo); false for a NaN */
+static int
+in_range(double v, double lo, double hi, int open_lo)
+{
+    return (open_lo ? emdi_dlt(lo, v) : emdi_dle(lo, v)) && emdi_dle(v, hi);
 }
 
 EMD_API int
@@ -140,15 +286,14 @@ emdi_opts_load(emd_opts *dst, const emd_opts *src)
     if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL | EMD_F_CLASSIC)) != 0)
         return EMD_EINVAL;
     if (!finite_pos(o->rilling_t1) || !finite_pos(o->rilling_t2) ||
-        !(o->rilling_alpha >= 0.0 && o->rilling_alpha <= 1.0) || o->rilling_t2 < o->rilling_t1)
+        !in_range(o->rilling_alpha, 0.0, 1.0, 0) || emdi_dlt(o->rilling_t2, o->rilling_t1))
         return EMD_EINVAL;
-    if (!finite_pos(o->sd_tol) || !(o->rho > 1.0 && o->rho <= 1e6) ||
-        !(o->gap_factor >= 1.0 && o->gap_factor <= 1e6) ||
-        !(o->rho_merge >= 1.0 && o->rho_merge <= 1e6))
+    if (!finite_pos(o->sd_tol) || !in_range(o->rho, 1.0, 1e6, 1) ||
+        !in_range(o->gap_factor, 1.0, 1e6, 0) || !in_range(o->rho_merge, 1.0, 1e6, 0))
         return EMD_EINVAL;
-    if (!(o->fixed_period >= 0.0 && o->fixed_period <= DBL_MAX))
+    if (!in_range(o->fixed_period, 0.0, DBL_MAX, 0))
         return EMD_EINVAL;
-    if (!(o->residue_tol >= 0.0 && o->residue_tol < 1.0))
+    if (!(emdi_dle(0.0, o->residue_tol) && emdi_dlt(o->residue_tol, 1.0)))
         return EMD_EINVAL;
     return EMD_OK;
 }
@@ -177,15 +322,16 @@ take(size_t *pos, size_t count, size_t elem, uint64_t *off)
 void
 emdi_hdr_round(emdi_hdr *h)
 {
-    h->f_residue_tol = (float)h->o.residue_tol;
-    h->f_rilling_t1 = (float)h->o.rilling_t1;
-    h->f_rilling_t2 = (float)h->o.rilling_t2;
-    h->f_rilling_alpha = (float)h->o.rilling_alpha;
-    h->f_sd_tol = (float)h->o.sd_tol;
-    h->f_rho = (float)h->o.rho;
-    h->f_gap_factor = (float)h->o.gap_factor;
-    h->f_fixed_period = (float)h->o.fixed_period;
-    h->f_rho_merge = (float)h->o.rho_merge;
+    /* emdi_d2f = the cast, in integer operations */
+    h->f_residue_tol = emdi_d2f(h->o.residue_tol);
+    h->f_rilling_t1 = emdi_d2f(h->o.rilling_t1);
+    h->f_rilling_t2 = emdi_d2f(h->o.rilling_t2);
+    h->f_rilling_alpha = emdi_d2f(h->o.rilling_alpha);
+    h->f_sd_tol = emdi_d2f(h->o.sd_tol);
+    h->f_rho = emdi_d2f(h->o.rho);
+    h->f_gap_factor = emdi_d2f(h->o.gap_factor);
+    h->f_fixed_period = emdi_d2f(h->o.fixed_period);
+    h->f_rho_merge = emdi_d2f(h->o.rho_merge);
 }
 
 /* The offsets of a layout (the emdi_hdr fields of the same names). */

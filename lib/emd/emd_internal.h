@@ -39,10 +39,30 @@ void *memset(void *dst, int c, size_t n);
  * size field = dst_size.  EMD_OK, or EMD_EINVAL (NULL, size < 4). */
 int emdi_load_sized(void *dst, size_t dst_size, const void *src);
 
+/* IEEE 754 binary64 / binary32 on the bit patterns, integer operations only
+ * (emd_common.c): on a Cortex-M4F, whose FPU is single precision, a double
+ * cast or comparison is a libgcc soft-float call, and the float API must
+ * not need one.  Each gives exactly what the C operation gives on an IEEE
+ * host (tests/emd/check_blocks.c compares them on random bit patterns).
+ *   emdi_d2f(d)        (float)d: round to nearest even; subnormal results,
+ *                      overflow to +-inf, signed zeros; a NaN stays a NaN
+ *                      (quiet, the top payload bits kept, as x86-64/AArch64)
+ *   emdi_f2d(f)        (double)f, exact (a signalling NaN is quietened)
+ *   emdi_f2d_scaled(f, e)  (double)f * 2^e, exact: f finite, |e| <= 800
+ *   emdi_dlt(a, b)     a < b    (false when either is a NaN; -0 == +0)
+ *   emdi_dle(a, b)     a <= b   (idem)
+ *   emdi_disfinite(d)  d is neither infinite nor a NaN */
+float emdi_d2f(double d);
+double emdi_f2d(float f);
+double emdi_f2d_scaled(float f, int e);
+int emdi_dlt(double a, double b);
+int emdi_dle(double a, double b);
+int emdi_disfinite(double d);
+
 /* emd_hht_opts: validated copy honouring the caller's size (hht_common.c). */
 int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
-/* (float)o->dx, outside the f32 object: the f32 engine does no double
- * arithmetic (hht_common.c). */
+/* (float)o->dx by emdi_d2f, outside the f32 object: the f32 engine does no
+ * double arithmetic (hht_common.c). */
 float emdi_hht_dx_f32(const emd_hht_opts *o);
 
 #define EMDI_MAGIC_F32 0x454d4433u /* "EMD3" */

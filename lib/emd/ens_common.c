@@ -36,7 +36,9 @@ emdi_ens_opts_load(emd_ens_opts *dst, const emd_ens_opts *src)
         return EMD_EINVAL;
     if (dst->rows == 1)
         return EMD_EINVAL;
-    if (!(dst->noise >= 0.0 && dst->noise <= DBL_MAX)) /* NaN fails too */
+    /* 0 <= noise <= DBL_MAX on the bit patterns (NaN fails too): no
+     * soft-float double on the Cortex-M4F */
+    if (!(emdi_dle(0.0, dst->noise) && emdi_dle(dst->noise, DBL_MAX)))
         return EMD_EINVAL;
     return EMD_OK;
 }

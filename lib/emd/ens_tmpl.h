@@ -247,33 +247,19 @@ FN(emd_noise)(uint64_t seed, uint32_t member, R *w, size_t n)
 /* workspace                                                                */
 /* ------------------------------------------------------------------------ */
 
-/* An option (double, finite, >= 0 or its negation) in R.  f32: from the
- * IEEE binary64 bits, rounded to nearest even, with integer operations only,
- * so that the f32 object needs no soft-double routine (__aeabi_d*); results
- * below FLT_MIN flush to 0, above FLT_MAX give FLT_MAX. */
+/* An option (double, finite, >= 0 or its negation) in R.  f32: (float)d
+ * by emdi_d2f (round to nearest even in integer operations, so that the f32
+ * object needs no soft-double routine), then results below FLT_MIN flush to
+ * 0 and an overflow gives FLT_MAX: the noise amplitude stays finite. */
 static R
 ens_opt_r(double d)
 {
 #if EMD_R_IS_F32
-    uint64_t u;
-    memcpy(&u, &d, sizeof u);
-    uint32_t sign = (uint32_t)(u >> 63) << 31, b;
-    int e = (int)((u >> 52) & 0x7FFu) - 1023;
-    if (e < -126) {
-        b = 0;
-    } else if (e > 127) {
-        b = 0x7F7FFFFFu;
-    } else {
-        uint32_t mf = (uint32_t)((u >> 29) & 0x7FFFFFu), rest = (uint32_t)(u & 0x1FFFFFFFu);
-        b = ((uint32_t)(e + 127) << 23) | mf;
-        if (rest > 0x10000000u || (rest == 0x10000000u && (mf & 1u)))
-            b++; /* a carry into the exponent is the correct rounding */
-        if (b >= 0x7F800000u)
-            b = 0x7F7FFFFFu;
-    }
-    b |= sign;
-    R f;
-    memcpy(&f, &b, sizeof f);
+    R f = emdi_d2f(d), a = rabs(f);
+    if (a < FLT_MIN)
+        return (R)0;
+    if (a > FLT_MAX)
+        return f < (R)0 ? -FLT_MAX : FLT_MAX;
     return f;
 #else
     return d;

@@ -33,7 +33,7 @@ emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src)
         return EMD_EINVAL;
     if (dst->reserved != 0u) /* kept for a later option */
         return EMD_EINVAL;
-    if (!(dst->dx > 0.0 && dst->dx <= DBL_MAX))
+    if (!(emdi_dlt(0.0, dst->dx) && emdi_dle(dst->dx, DBL_MAX))) /* bit patterns */
         return EMD_EINVAL;
     return EMD_OK;
 }
@@ -41,7 +41,7 @@ emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src)
 float
 emdi_hht_dx_f32(const emd_hht_opts *o)
 {
-    return (float)o->dx;
+    return emdi_d2f(o->dx); /* = (float)o->dx, integer operations */
 }
 
 EMD_API int

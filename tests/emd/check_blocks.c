@@ -520,6 +520,219 @@ START_TEST(test_median_and_select)
 }
 END_TEST
 
+/* ------------------------------------------------ IEEE 754 bit helpers */
+/* emdi_d2f, emdi_f2d, emdi_f2d_scaled, emdi_dlt, emdi_dle, emdi_disfinite
+ * (emd_common.c: the float API's conversions and option checks without
+ * soft-float double on a Cortex-M4F) against the C casts and comparisons
+ * on this IEEE host: every special class, many random bit patterns and the
+ * halfway cases of the rounding. */
+
+static uint64_t
+bits_d(double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof u);
+    return u;
+}
+
+static double
+d_of(uint64_t u)
+{
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+static uint32_t
+bits_f(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+static float
+f_of(uint32_t u)
+{
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+/* NaN payloads: the hardware's conversion keeps the top payload bits and
+ * sets the quiet bit on x86-64 and AArch64 (default-NaN modes aside) */
+#if defined(__x86_64__) || defined(__aarch64__)
+#define TS_NAN_BITS 1
+#else
+#define TS_NAN_BITS 0
+#endif
+
+static size_t
+check_d2f(double d)
+{
+    volatile double vd = d;
+    float want = (float)vd, got = emdi_d2f(d);
+    if (isnan(want)) {
+        if (!isnan(got) || (TS_NAN_BITS && bits_f(got) != bits_f(want))) {
+            fprintf(stderr, "d2f %016llx: got %08x want %08x\n", (unsigned long long)bits_d(d),
+                    (unsigned)bits_f(got), (unsigned)bits_f(want));
+            return 1;
+        }
+        return 0;
+    }
+    if (bits_f(got) != bits_f(want)) {
+        fprintf(stderr, "d2f %016llx (%a): got %08x want %08x\n", (unsigned long long)bits_d(d),
+                d, (unsigned)bits_f(got), (unsigned)bits_f(want));
+        return 1;
+    }
+    return 0;
+}
+
+START_TEST(test_ieee_d2f)
+{
+    const uint64_t special[] = {
+        0, (uint64_t)1 << 63, 0x7FF0000000000000u, 0xFFF0000000000000u, /* zeros, infinities */
+        0x7FF8000000000000u, 0xFFF8000000000000u, 0x7FF0000000000001u, /* NaNs */
+        0x7FF4000000000000u, 0xFFF7FFFFFFFFFFFFu, 0x7FFFFFFFFFFFFFFFu, 0x7FF0000020000000u,
+        1, 0x000FFFFFFFFFFFFFu, 0x0010000000000000u, 0x800FFFFFFFFFFFFFu, /* double subnormals */
+        0x7FEFFFFFFFFFFFFFu, 0xFFEFFFFFFFFFFFFFu,                          /* +-DBL_MAX */
+    };
+    size_t bad = 0, cnt = 0;
+    for (size_t i = 0; i < sizeof special / sizeof special[0]; i++, cnt++)
+        bad += check_d2f(d_of(special[i]));
+    /* around the float boundaries: FLT_MAX and the overflow tie, FLT_MIN,
+     * the least subnormal and the tie at half of it (2^-150) */
+    const double edge[] = {FLT_MAX, 0x1.fffffefffffffp127, 0x1.ffffffp127, 0x1.ffffff0000001p127,
+                           0x1p128, FLT_MIN, 0x1.fffffep-127, 0x1.fffffe8p-127, 0x1.fffffcp-127,
+                           0x1p-149, 0x1p-150, 0x1.0000000000001p-150, 0x1.fffffffffffffp-151,
+                           0x1.8p-149, 0x1.4p-148, 0x1.8p-148, 0x1p-1000, 1.0, 0.05, 1e6, 1e-10,
+                           0.2, 2.5, 1.5, DBL_MAX};
+    for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++, cnt += 2) {
+        bad += check_d2f(edge[i]);
+        bad += check_d2f(-edge[i]);
+    }
+    ts_rng r = ts_seed(2024);
+    for (int i = 0; i < 1000000; i++, cnt += 4) {
+        uint64_t u = ts_next(&r);
+        bad += check_d2f(d_of(u)); /* any pattern (mostly 0 or inf as a float) */
+        /* exponent in the float range and a little beyond */
+        uint64_t e = (uint64_t)(1023 - 160) + ts_next(&r) % 300u;
+        uint64_t v = (u & 0x800FFFFFFFFFFFFFu) | (e << 52);
+        bad += check_d2f(d_of(v));
+        /* a float (normal or subnormal) plus exactly half its ulp, and the
+         * doubles either side of that tie */
+        uint32_t fb = (uint32_t)ts_next(&r);
+        if ((fb & 0x7F800000u) == 0x7F800000u)
+            fb &= ~0x40000000u; /* finite */
+        float f = f_of(fb);
+        float up = nextafterf(f, f < 0 ? -INFINITY : INFINITY);
+        double tie = ((double)f + (double)up) / 2; /* exact */
+        if (isinf(up))
+            tie = (double)f + ((double)f - (double)nextafterf(f, 0.0f)) / 2;
+        bad += check_d2f(tie);
+        bad += check_d2f(nextafter(tie, 0.0)) + check_d2f(nextafter(tie, 2 * tie));
+        cnt += 2;
+    }
+    fprintf(stderr, "emdi_d2f: %zu values, %zu differ from the cast\n", cnt, bad);
+    ck_assert_uint_eq(bad, 0);
+}
+END_TEST
+
+static size_t
+check_f2d(float f)
+{
+    volatile float vf = f;
+    double want = (double)vf, got = emdi_f2d(f);
+    int same = bits_d(got) == bits_d(want);
+    if (isnan(want))
+        same = isnan(got) && (!TS_NAN_BITS || bits_d(got) == bits_d(want));
+    if (!same) {
+        fprintf(stderr, "f2d %08x: got %016llx want %016llx\n", (unsigned)bits_f(f),
+                (unsigned long long)bits_d(got), (unsigned long long)bits_d(want));
+        return 1;
+    }
+    if (isfinite(f)) {
+        int e = (int)(bits_f(f) % 1601u) - 800;
+        double ws = (double)f * ldexp(1.0, e), gs = emdi_f2d_scaled(f, e);
+        if (bits_d(gs) != bits_d(ws)) {
+            fprintf(stderr, "f2d_scaled %08x %d: got %a want %a\n", (unsigned)bits_f(f), e, gs,
+                    ws);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+START_TEST(test_ieee_f2d)
+{
+    size_t bad = 0, cnt = 0;
+    const uint32_t special[] = {0, 0x80000000u, 0x7F800000u, 0xFF800000u, 0x7FC00000u,
+                                0xFFC00000u, 0x7F800001u, 0x7FA00000u, 0xFFBFFFFFu, 0x7FFFFFFFu,
+                                1, 0x007FFFFFu, 0x00800000u, 0x80000001u, 0x00400000u,
+                                0x7F7FFFFFu, 0xFF7FFFFFu, 0x3F800000u};
+    for (size_t i = 0; i < sizeof special / sizeof special[0]; i++, cnt++)
+        bad += check_f2d(f_of(special[i]));
+    /* every subnormal and a stride through all other patterns */
+    for (uint32_t m = 0; m < 0x800000u; m++, cnt++)
+        bad += check_f2d(f_of(m | (m & 1u) << 31));
+    for (uint64_t b = 0; b <= 0xFFFFFFFFu; b += 997u, cnt++)
+        bad += check_f2d(f_of((uint32_t)b));
+    fprintf(stderr, "emdi_f2d, emdi_f2d_scaled: %zu values, %zu differ\n", cnt, bad);
+    ck_assert_uint_eq(bad, 0);
+}
+END_TEST
+
+START_TEST(test_ieee_compare)
+{
+    /* a pool of special classes and their neighbours, then random bits */
+    double pool[64];
+    size_t np = 0;
+    const double base[] = {0.0, 1.0, 1e6, DBL_MAX, DBL_MIN, 0x1p-1074, 0.05, 2.5};
+    for (size_t i = 0; i < sizeof base / sizeof base[0]; i++) {
+        pool[np++] = base[i];
+        pool[np++] = -base[i];
+        pool[np++] = nextafter(base[i], INFINITY);
+        pool[np++] = nextafter(base[i], -INFINITY);
+    }
+    pool[np++] = INFINITY;
+    pool[np++] = -INFINITY;
+    pool[np++] = d_of(0x7FF8000000000000u);
+    pool[np++] = d_of(0xFFF8000000000001u);
+    pool[np++] = d_of(0x7FF0000000000001u);
+    pool[np++] = d_of(0x7FFFFFFFFFFFFFFFu);
+    ts_rng r = ts_seed(77);
+    size_t bad = 0, cnt = 0;
+    for (long i = 0; i < 2000000; i++, cnt++) {
+        double a, b;
+        switch (i % 3) {
+        case 0: /* pool x pool */
+            a = pool[ts_next(&r) % np];
+            b = pool[ts_next(&r) % np];
+            break;
+        case 1: /* random bits, and neighbours */
+            a = d_of(ts_next(&r));
+            b = (ts_next(&r) & 1) ? d_of(ts_next(&r)) : nextafter(a, (i & 4) ? INFINITY : -INFINITY);
+            break;
+        default: /* same exponent range, opposite or equal signs */
+            a = d_of(ts_next(&r) & 0xBFFFFFFFFFFFFFFFu);
+            b = d_of(bits_d(a) ^ ((ts_next(&r) & 1) ? (uint64_t)1 << 63 : ts_next(&r) & 0xFFu));
+            break;
+        }
+        volatile double va = a, vb = b;
+        int lt = va < vb, le = va <= vb;
+        if (emdi_dlt(a, b) != lt || emdi_dle(a, b) != le ||
+            emdi_disfinite(a) != (isfinite(va) != 0)) {
+            if (bad < 10)
+                fprintf(stderr, "compare %a %a: lt %d/%d le %d/%d finite %d\n", a, b,
+                        emdi_dlt(a, b), lt, emdi_dle(a, b), le, emdi_disfinite(a));
+            bad++;
+        }
+    }
+    fprintf(stderr, "emdi_dlt, emdi_dle, emdi_disfinite: %zu pairs, %zu differ\n", cnt, bad);
+    ck_assert_uint_eq(bad, 0);
+}
+END_TEST
+
 static Suite *
 suite(void)
 {
@@ -535,6 +748,9 @@ suite(void)
     tcase_add_test(c, test_efm_on_sinusoids);
     tcase_add_test(c, test_segmentation);
     tcase_add_test(c, test_median_and_select);
+    tcase_add_test(c, test_ieee_d2f);
+    tcase_add_test(c, test_ieee_f2d);
+    tcase_add_test(c, test_ieee_compare);
     suite_add_tcase(s, c);
     return s;
 }
