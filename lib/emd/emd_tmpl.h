@@ -1703,7 +1703,11 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
     }
     RRUN(&st->h, prev_scale) = cur_scale;
     st->h.n_imfs++;
-    fill_info(info, isz, sifts, nseg, merged, maxhit, (double)cur_scale);
+#if EMD_R_IS_F32
+    fill_info(info, isz, sifts, nseg, merged, maxhit, emdi_f2d(cur_scale)); /* exact */
+#else
+    fill_info(info, isz, sifts, nseg, merged, maxhit, cur_scale);
+#endif
     return EMD_OK;
 }
 

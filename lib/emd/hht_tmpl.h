@@ -5,8 +5,8 @@
  *
  * emd_hht_*: normalised Hilbert transform + direct quadrature (Huang et al.
  * 2009, "On instantaneous frequency"), float-only in the f32 instantiation
- * (no double arithmetic: Cortex-M4F).  The metrics accumulate in double
- * (their outputs are double; they are not inner loops of the firmware). */
+ * (no double arithmetic: Cortex-M4F).  The metrics: double accumulation in
+ * f64, float-only compensated sums in f32 (see "IMF metrics" below). */
 #ifndef FN
 #error "hht_tmpl.h is included by emd_f32.c / emd_f64.c only"
 #endif
@@ -443,24 +443,31 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
 }
 
 /* ------------------------------------------------------------------------ */
-/* IMF metrics (double accumulation)                                        */
+/* IMF metrics                                                              */
+/*   f64: double accumulation, the rows scaled by 1 / max|sample|.          */
+/*   f32: float arithmetic only (no soft-float double on a Cortex-M4F): the */
+/*   rows scaled by a power of two (exact) to a maximum in [1, 2), sums of  */
+/*   exact products (Dekker) in a compensated float pair (Dot2, Ogita-      */
+/*   Rump-Oishi), so each sum is about as accurate as in twice the float    */
+/*   precision; the results are float-rounded (quotients with the full      */
+/*   double exponent range) and widened exactly (emdi_f2d, _scaled).        */
 /* ------------------------------------------------------------------------ */
 
 /* rows[n_rows][ld]: arguments valid, every sample finite; *s = max |sample| */
 static int
-FN(hhti_rows_scan)(const R *rows, size_t n_rows, size_t n, size_t ld, double *s)
+FN(hhti_rows_scan)(const R *rows, size_t n_rows, size_t n, size_t ld, R *s)
 {
     if (rows == NULL || n_rows == 0 || n == 0 || ld < n)
         return EMD_EINVAL;
     if (n_rows > 1 && ld > SIZE_MAX / sizeof(R) / n_rows)
         return EMD_EINVAL;
-    double m = 0.0;
+    R m = (R)0;
     for (size_t k = 0; k < n_rows; k++) {
         const R *r = rows + k * ld;
         for (size_t t = 0; t < n; t++) {
             if (!rfinite(r[t]))
                 return EMD_ENONFINITE;
-            double a = (double)rabs(r[t]);
+            R a = rabs(r[t]);
             if (a > m)
                 m = a;
         }
@@ -469,20 +476,137 @@ FN(hhti_rows_scan)(const R *rows, size_t n_rows, size_t n, size_t ld, double *s)
     return EMD_OK;
 }
 
+#if EMD_R_IS_F32
+
+/* 2^k, -126 <= k <= 127 */
+static float
+hhtf_pow2(int k)
+{
+    uint32_t b = (uint32_t)(k + 127) << 23;
+    float f;
+    memcpy(&f, &b, sizeof f);
+    return f;
+}
+
+/* a = m 2^e with m in [1, 2) returned; a > 0 finite (subnormals too) */
+static float
+hhtf_frexp(float a, int *e)
+{
+    uint32_t b;
+    int adj = 0;
+    memcpy(&b, &a, sizeof b);
+    if ((b & 0x7F800000u) == 0) {
+        a *= hhtf_pow2(64); /* exact */
+        memcpy(&b, &a, sizeof b);
+        adj = 64;
+    }
+    *e = (int)((b >> 23) & 0xFFu) - 127 - adj;
+    b = (b & 0x007FFFFFu) | (127u << 23);
+    memcpy(&a, &b, sizeof a);
+    return a;
+}
+
+/* The factors f[0] f[1] (powers of two, applied one after the other: exact
+ * up to underflow) that bring the maximum s > 0 into [1, 2). */
+static void
+hhtf_scale(float s, float f[2])
+{
+    int e;
+    (void)hhtf_frexp(s, &e);
+    int k = -e, k1 = k / 2; /* k in [-127, 149]: both halves in range */
+    f[0] = hhtf_pow2(k1);
+    f[1] = hhtf_pow2(k - k1);
+}
+
+/* a / b, the float-rounded quotient, as a double with the full double
+ * exponent range (no overflow or underflow): a >= 0, b > 0, finite */
+static double
+hhtf_ratio(float a, float b)
+{
+    if (a == 0.0f)
+        return 0.0;
+    int ea, eb;
+    float ma = hhtf_frexp(a, &ea), mb = hhtf_frexp(b, &eb);
+    return emdi_f2d_scaled(ma / mb, ea - eb);
+}
+
+/* a compensated sum: the value is s + c */
+typedef struct hhtf_acc {
+    float s, c;
+} hhtf_acc;
+
+/* q += x: s + x exactly as the rounded sum and its error (TwoSum) */
+static void
+hhtf_add(hhtf_acc *q, float x)
+{
+    float s = q->s + x, bv = s - q->s;
+    q->c += (q->s - (s - bv)) + (x - bv);
+    q->s = s;
+}
+
+/* q += a b: the product split exactly into p + e (Dekker, Veltkamp's
+ * splitting; exact without fused multiply-adds, -ffp-contract=off) */
+static void
+hhtf_madd(hhtf_acc *q, float a, float b)
+{
+    const float sp = 4097.0f; /* 2^12 + 1 */
+    float p = a * b;
+    float t = sp * a, ah = t - (t - a), al = a - ah;
+    t = sp * b;
+    float bh = t - (t - b), bl = b - bh;
+    float e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    hhtf_add(q, p);
+    q->c += e;
+}
+
+static float
+hhtf_val(const hhtf_acc *q)
+{
+    return q->s + q->c;
+}
+
+static float
+hhtf_scaled(float v, const float f[2])
+{
+    return (v * f[0]) * f[1];
+}
+
+#endif
+
 EMD_API int
 FN(emd_energy)(const R *rows, size_t n_rows, size_t n, size_t ld, double *pct)
 {
-    double s;
+    R s;
     if (pct == NULL)
         return EMD_EINVAL;
     int rc = FN(hhti_rows_scan)(rows, n_rows, n, ld, &s);
     if (rc != EMD_OK)
         return rc;
-    if (s == 0.0) { /* no energy: no shares */
+    if (s == (R)0) { /* no energy: no shares */
         for (size_t k = 0; k < n_rows; k++)
             pct[k] = 0.0;
         return EMD_DONE;
     }
+#if EMD_R_IS_F32
+    /* scaled by a power of two: no overflow for any finite input */
+    float f[2];
+    hhtf_scale(s, f);
+    hhtf_acc tot = {0.0f, 0.0f};
+    for (size_t k = 0; k < n_rows; k++) {
+        const R *r = rows + k * ld;
+        hhtf_acc e = {0.0f, 0.0f};
+        for (size_t t = 0; t < n; t++) {
+            float v = hhtf_scaled(r[t], f);
+            hhtf_madd(&e, v, v);
+        }
+        float ek = hhtf_val(&e);
+        pct[k] = emdi_f2d(ek); /* exact; read back by emdi_d2f, exact too */
+        hhtf_add(&tot, ek);
+    }
+    float tf = hhtf_val(&tot);
+    for (size_t k = 0; k < n_rows; k++)
+        pct[k] = emdi_f2d(100.0f * (emdi_d2f(pct[k]) / tf));
+#else
     /* scaled by the largest sample: no overflow for any finite input */
     double inv = 1.0 / s, tot = 0.0;
     for (size_t k = 0; k < n_rows; k++) {
@@ -497,21 +621,49 @@ FN(emd_energy)(const R *rows, size_t n_rows, size_t n, size_t ld, double *pct)
     }
     for (size_t k = 0; k < n_rows; k++)
         pct[k] = 100.0 * (pct[k] / tot);
+#endif
     return EMD_OK;
 }
 
 EMD_API int
 FN(emd_orthogonality)(const R *rows, size_t n_rows, size_t n, size_t ld, double *io)
 {
-    double s;
+    R s;
     if (io == NULL)
         return EMD_EINVAL;
     int rc = FN(hhti_rows_scan)(rows, n_rows, n, ld, &s);
     if (rc != EMD_OK)
         return rc;
     *io = 0.0;
-    if (s == 0.0)
+    if (s == (R)0)
         return EMD_DONE;
+#if EMD_R_IS_F32
+    float f[2];
+    hhtf_scale(s, f);
+    hhtf_acc xx = {0.0f, 0.0f}, cross = {0.0f, 0.0f};
+    for (size_t t = 0; t < n; t++) { /* <x, x>, x = the sum of the rows */
+        hhtf_acc x = {0.0f, 0.0f};
+        for (size_t k = 0; k < n_rows; k++)
+            hhtf_add(&x, hhtf_scaled(rows[k * ld + t], f));
+        float xv = hhtf_val(&x);
+        hhtf_madd(&xx, xv, xv);
+    }
+    /* 0.5 sum_{i != j} |<c_i, c_j>| = sum_{i < j} |<c_i, c_j>| */
+    for (size_t i = 0; i + 1 < n_rows; i++) {
+        const R *a = rows + i * ld;
+        for (size_t k = i + 1; k < n_rows; k++) {
+            const R *b = rows + k * ld;
+            hhtf_acc d = {0.0f, 0.0f};
+            for (size_t t = 0; t < n; t++)
+                hhtf_madd(&d, hhtf_scaled(a[t], f), hhtf_scaled(b[t], f));
+            hhtf_add(&cross, rabs(hhtf_val(&d)));
+        }
+    }
+    float xf = hhtf_val(&xx), cf = hhtf_val(&cross);
+    if (!(xf > 0.0f)) /* the rows cancel: undefined */
+        return EMD_DONE;
+    *io = hhtf_ratio(cf, xf);
+#else
     double inv = 1.0 / s, xx = 0.0, cross = 0.0;
     for (size_t t = 0; t < n; t++) { /* <x, x>, x = the sum of the rows */
         double x = 0.0;
@@ -533,6 +685,7 @@ FN(emd_orthogonality)(const R *rows, size_t n_rows, size_t n, size_t ld, double 
     if (!(xx > 0.0)) /* the rows cancel: undefined */
         return EMD_DONE;
     *io = cross / xx;
+#endif
     return EMD_OK;
 }
 
@@ -598,7 +751,11 @@ FN(emd_end_effect)(const R *c, size_t n, double ratio[2])
             rc = EMD_DONE;
             continue;
         }
+#if EMD_R_IS_F32
+        ratio[e] = hhtf_ratio(rabs(v[0]), rabs(v[1])); /* float-rounded, any range */
+#else
         ratio[e] = (double)rabs(v[0]) / (double)rabs(v[1]);
+#endif
     }
     return rc;
 }
