@@ -41,3 +41,10 @@ endif()
 # Hilbert spectral analysis (NHT + direct quadrature) and the IMF metrics
 emd_check(check_hht)
 target_link_libraries(check_hht PRIVATE emd)
+
+# the compile-time sizes of include/emd/emd_static.h against the run-time
+# functions (exact), static buffers of those sizes in use; lib/emd for
+# emd_static_check.h (the header numbers, checked at compile time)
+emd_check(check_static_sizes)
+target_link_libraries(check_static_sizes PRIVATE emd)
+target_include_directories(check_static_sizes PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd)
