@@ -1,7 +1,8 @@
 # Install rules and package files for libemd (style.md B9 "Packaging").
 # Included from the top-level CMakeLists.txt right after lib/emd.
 #
-#   include/emd/emd.h, include/emd/emd_version.h (generated)
+#   include/emd/emd.h, include/emd/emd_static.h (compile-time workspace sizes),
+#   include/emd/emd_version.h (generated)
 #   lib/libemd.so.0 (SONAME), lib/libemd.so.0.1.0, lib/libemd.so, lib/libemd.a
 #   lib/cmake/emd/emd{Config,ConfigVersion,Targets*}.cmake -> emd::emd, emd::emd_static
 #   lib/pkgconfig/libemd.pc

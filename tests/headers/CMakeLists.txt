@@ -2,7 +2,8 @@
 # as C99 with -pedantic and as C++11, twice in a row (include guard).  The
 # compiler runs at test time, so a broken header fails its test rather than
 # the build.  A C++ program is also linked against libemd.so and run: that
-# fails if the extern "C" block is missing.
+# fails if the extern "C" block is missing; it also uses the sizes of
+# emd_static.h as C++ constant expressions and compares them with libemd.
 #
 # Tests: headers/c99/<dir>/<file>, headers/cxx11/<dir>/<file>, headers/cxx11_link
 

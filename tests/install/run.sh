@@ -42,7 +42,8 @@ pc=$(find "$prefix" -name libemd.pc -path '*/pkgconfig/*' | head -n 1)
 libdir=$(dirname "$(dirname "$pc")")
 
 step "installed files"
-for f in include/emd/emd.h include/emd/emd_version.h share/emd/emd_cdef.h; do
+for f in include/emd/emd.h include/emd/emd_static.h include/emd/emd_version.h \
+         share/emd/emd_cdef.h; do
     [ -f "$prefix/$f" ] || fail "$f not installed"
 done
 for f in libemd.a libemd.so libemd.so.0 "libemd.so.$version" cmake/emd/emdConfig.cmake \
