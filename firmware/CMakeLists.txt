@@ -5,8 +5,10 @@
 #
 # Builds ONLY libemd (the lib/emd sources of the host build) plus the test
 # firmware: libemd.a (f32 + f64), libemd_f32.a (EMD_WITH_F64=OFF, what a
-# float-only logger links), a footprint image and test_vectors.elf, which runs
-# the libemd test vectors under qemu-system-arm -M mps2-an386.
+# float-only logger links), a footprint image, test_vectors.elf, which runs
+# the libemd test vectors under qemu-system-arm -M mps2-an386, and example.elf
+# (example_main.c: one block decomposed in static buffers sized with
+# emd/emd_static.h, what a logger copies).
 cmake_minimum_required(VERSION 3.25)
 project(vtc_firmware C)
 
@@ -103,6 +105,27 @@ target_compile_options(test_vectors PRIVATE -Wall -Wextra -Wno-double-promotion)
 target_link_libraries(test_vectors PRIVATE emd)
 target_link_options(test_vectors PRIVATE ${FW_LINK})
 
+# the example firmware: static workspace and rows sized at compile time with
+# emd/emd_static.h, float API only (libemd_f32.a), checks its own results
+add_executable(example example_main.c startup_m4f.c)
+set_target_properties(example PROPERTIES SUFFIX .elf
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+target_compile_options(example PRIVATE ${VTC_WARNINGS} ${EMD_EXTRA_WARNINGS}
+                       -Wno-missing-prototypes)
+target_link_libraries(example PRIVATE emd_f32)
+target_link_options(example PRIVATE ${FW_LINK})
+
+# emd_static.h's header sizes against the library's structs, compiled for
+# the target (lib/emd/emd_static_check.h: a negative array size when they
+# drift, so the build fails); compiled, never linked; no -fstack-usage (the
+# frame checks look at the emd_fw_* objects)
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/gen/static_check.c
+     CONTENT "#include \"emd_static_check.h\"\ntypedef int vtc_fw_static_check;\n")
+add_library(fw_static_check OBJECT ${PROJECT_BINARY_DIR}/gen/static_check.c)
+target_include_directories(fw_static_check PRIVATE ${EMD_DIR} ${EMD_INCLUDE})
+target_compile_options(fw_static_check PRIVATE ${VTC_WARNINGS} ${EMD_EXTRA_WARNINGS}
+                       -ffreestanding)
+
 # ---------------------------------------------------------------- tests
 # frame budgets: 256 B for the float API (what a float logger links: the f32
 # object and the shared code), 384 B for everything (the f64 engine on the
@@ -135,4 +158,8 @@ find_program(VTC_QEMU_ARM qemu-system-arm)
 add_test(NAME fw/qemu_test_vectors
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.sh "${VTC_QEMU_ARM}" $<TARGET_FILE:test_vectors>)
 set_tests_properties(fw/qemu_test_vectors PROPERTIES LABELS "firmware;qemu" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
+add_test(NAME fw/qemu_example
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.sh "${VTC_QEMU_ARM}" $<TARGET_FILE:example>)
+set_tests_properties(fw/qemu_example PROPERTIES LABELS "firmware;qemu" TIMEOUT 300
   SKIP_RETURN_CODE 77)
