@@ -5,25 +5,25 @@
 # registers one CTest test per WHAT).  Tools from VTC_NM, VTC_SIZE,
 # VTC_OBJDUMP (default arm-none-eabi-*).  Exit 0 = pass, 1 = fail.
 #
-#  undefined  libemd_f32.a (float API) and libemd.a (f32 + f64) need nothing
-#             but memcpy, memmove, memset, memcmp and libgcc's run-time ABI
-#             helpers (checked against VTC_LIBGCC; the M4F's FPU is single
-#             precision, so the f64 API, the double options' validation and
-#             the metrics' double sums are libgcc soft-float)
-#  double     no function of the f32 object calls a soft-float double routine
-#             (__aeabi_d*): the float API does its arithmetic in float.  The
-#             exceptions are the IMF metrics, whose results are double and
-#             which accumulate in double for both real types by design
-#             (docs/libemd.md section 9): emd_energy_f32, emd_orthogonality_f32,
-#             emd_end_effect_f32 and their row scan hhti_rows_scan_f32; they
-#             are separate sections that a firmware not calling them drops
+#  undefined  libemd_f32.a (float API) needs nothing but memcpy, memmove,
+#             memset, memcmp; libemd.a (f32 + f64) needs those and the
+#             libgcc soft-float double routines of SOFT_DOUBLE below and
+#             nothing else (no libm, no other libc, no other libgcc helper):
+#             the M4F's FPU is single precision, so the f64 API is
+#             soft-float; each of them must be defined in VTC_LIBGCC
+#  double     no object of libemd_f32.a (the f32 object and the shared
+#             code) references a soft-float double routine (__aeabi_d*,
+#             __aeabi_*2d, __*df*): the float API, option checks and IMF
+#             metrics included, does its arithmetic in float; the double
+#             options are converted and compared on their bit patterns
+#             (emdi_d2f, emdi_dlt, ... in emd_common.c)
 #  stack      every frame (-fstack-usage) <= STACK_BUDGET bytes and static
 #             (objects chosen by VTC_STACK_OBJS);
 #             prints the worst frames and the deepest call chain computed
 #             from -fcallgraph-info=su (no recursion allowed)
 #  text       .text the linker keeps from the f32 object for an image that
 #             calls every EMD/IEMD entry point (footprint_f32.elf) <= TEXT_BUDGET
-#             (the shared emd_common.c.obj and libgcc are reported beside it)
+#             (the shared emd_common.c.obj and any libgcc are reported beside it)
 set -eu
 what=$1 lib=$2 lib32=$3 dir=$4 map=$5 sbudget=$6 tbudget=$7
 nm=${VTC_NM:-arm-none-eabi-nm}
@@ -42,44 +42,68 @@ needs() {
 tmp=$(mktemp)
 trap 'rm -f "$tmp" "$tmp".*' EXIT
 
+# the C library functions GCC may call in freestanding code
+MEM='memcpy|memmove|memset|memcmp'
+# the libgcc routines the f64 API may call (RTABI soft-float double:
+# arithmetic, comparisons, conversions); nothing else of libgcc
+SOFT_DOUBLE='__aeabi_dadd __aeabi_dsub __aeabi_drsub __aeabi_dmul __aeabi_ddiv
+ __aeabi_dcmpeq __aeabi_dcmplt __aeabi_dcmple __aeabi_dcmpge __aeabi_dcmpgt __aeabi_dcmpun
+ __aeabi_d2f __aeabi_f2d __aeabi_i2d __aeabi_ui2d __aeabi_l2d __aeabi_ul2d
+ __aeabi_d2iz __aeabi_d2uiz __aeabi_d2lz __aeabi_d2ulz'
+# a soft-float double routine by name (RTABI or the generic libgcc names)
+DOUBLE_RE='^__aeabi_d|^__aeabi_[a-z0-9]+2d$|df[0-9]?$|dfsf|sfdf|^__(un)?orddf'
+
 case $what in
 undefined)
-    # libgcc of this multilib (VTC_LIBGCC): the helpers it defines may stay
-    # undefined in libemd (the compiler always links libgcc)
     [ -f "${VTC_LIBGCC:-}" ] || { echo "FAIL: VTC_LIBGCC not set to libgcc.a"; exit 1; }
     "$nm" --defined-only "$VTC_LIBGCC" 2> /dev/null | awk 'NF == 3 { print $3 }' |
         sort -u > "$tmp.gcc"
+    echo "$SOFT_DOUBLE" | tr ' ' '\n' | grep . | sort -u > "$tmp.allow"
     rc=0
     for a in "$lib32" "$lib"; do
         needs "$a" > "$tmp.n"
         b=$(basename "$a")
-        echo "$b needs from libc: $(grep -xE 'memcpy|memmove|memset|memcmp' "$tmp.n" | tr '\n' ' ')"
-        echo "$b needs from libgcc: $(comm -12 "$tmp.n" "$tmp.gcc" | tr '\n' ' ')"
-        bad=$(grep -vxE 'memcpy|memmove|memset|memcmp' "$tmp.n" | comm -23 - "$tmp.gcc")
+        echo "$b needs from libc: $(grep -xE "$MEM" "$tmp.n" | tr '\n' ' ')"
+        echo "$b needs from libgcc: $(grep -vxE "$MEM" "$tmp.n" | tr '\n' ' ')"
+        if [ "$a" = "$lib32" ]; then
+            bad=$(grep -vxE "$MEM" "$tmp.n" || true)
+            what="memcpy/memmove/memset/memcmp"
+        else
+            bad=$(grep -vxE "$MEM" "$tmp.n" | comm -23 - "$tmp.allow")
+            what="memcpy/memmove/memset/memcmp and the soft-double routines"
+        fi
         if [ -n "$bad" ]; then
-            echo "FAIL: $b needs more than memcpy/memmove/memset/memcmp and libgcc: $(echo $bad)"
+            echo "FAIL: $b needs more than $what: $(echo $bad)"
+            rc=1
+        fi
+        miss=$(grep -vxE "$MEM" "$tmp.n" | comm -12 - "$tmp.allow" | comm -23 - "$tmp.gcc")
+        if [ -n "$miss" ]; then
+            echo "FAIL: not defined in $VTC_LIBGCC: $(echo $miss)"
             rc=1
         fi
     done
-    [ $rc -eq 0 ] && echo "ok: no libc beyond mem*, no libm, no malloc, no I/O"
+    [ $rc -eq 0 ] && echo "ok: float API: mem* only; f64: + soft-double (allowed: $(echo $SOFT_DOUBLE)); no libm, no malloc, no I/O"
     exit $rc
     ;;
 double)
+    # per object of libemd_f32.a: the soft-float double routines it
+    # references, and the functions that call them (relocations)
+    "$nm" -A -u "$lib32" | awk -v re="$DOUBLE_RE" '$NF ~ re { o = $1; sub(/:$/, "", o); print o, $NF }' \
+        > "$tmp.ref"
     "$objdump" -dr "$lib32" | awk '
         /^In archive/ { next }
         /file format/ { obj = $1; sub(/:$/, "", obj) }
         /^[0-9a-f]+ <.*>:$/ { fn = $2; gsub(/[<>:]/, "", fn) }
-        /R_ARM_THM_(CALL|JUMP24)/ && obj ~ /emd_f32/ { print fn, $NF }' |
-        sort | uniq -c > "$tmp.calls"
-    echo "soft-float calls of emd_f32.c.obj (count function routine):"
-    sed 's/^/  /' "$tmp.calls" | grep '__aeabi' || echo "  (none)"
-    metrics='emd_energy_f32|emd_orthogonality_f32|emd_end_effect_f32|hhti_rows_scan_f32'
-    if awk '$3 ~ /^__aeabi_d/' "$tmp.calls" | grep -qvE " ($metrics) "; then
-        awk '$3 ~ /^__aeabi_d/' "$tmp.calls" | grep -vE " ($metrics) " | sed 's/^/  not allowed: /' 
-        echo "FAIL: the f32 object calls soft-float double routines (__aeabi_d*)"
+        /R_ARM_(THM_CALL|THM_JUMP24|CALL|JUMP24|ABS32)/ { print obj, fn, $NF }' |
+        awk -v re="$DOUBLE_RE" '$3 ~ re' | sort | uniq -c > "$tmp.calls"
+    echo "soft-float double calls in libemd_f32.a (count object function routine):"
+    sed 's/^/  /' "$tmp.calls" | grep . || echo "  (none)"
+    if [ -s "$tmp.ref" ] || [ -s "$tmp.calls" ]; then
+        sed 's/^/  referenced: /' "$tmp.ref"
+        echo "FAIL: the float library references soft-float double routines"
         exit 1
     fi
-    echo "ok: no __aeabi_d* in the f32 object outside the metrics ($metrics)"
+    echo "ok: no object of libemd_f32.a references a soft-float double routine"
     ;;
 stack)
     # VTC_STACK_OBJS: a regular expression of the object directories looked
@@ -171,8 +195,8 @@ text)
         }' "$map" 2> "$tmp.t" | sort
     t=$(cat "$tmp.t")
     echo "budget: the f32 EMD + IEMD object code (emd_f32.c.obj) kept in footprint_f32.elf;"
-    echo "emd_common.c.obj (options, presets, layout, strerror: shared by f32 and f64) and"
-    echo "libgcc (soft-float double for the double options) are shown, not budgeted"
+    echo "emd_common.c.obj (options, presets, layout, strerror, IEEE bit helpers: shared"
+    echo "by f32 and f64) and libgcc (none expected) are shown, not budgeted"
     echo "whole objects (every function, ensembles, Hilbert and metrics included):"
     "$size" "$lib" | sed 's/^/  /'
     [ "$t" -gt 0 ] || { echo "FAIL: nothing of libemd_f32.a in $map"; exit 1; }
