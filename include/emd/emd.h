@@ -341,6 +341,56 @@ EMD_API int emd_hht_f32(const emd_hht_opts *h, void *mem, size_t bytes, const fl
 EMD_API int emd_hht_f64(const emd_hht_opts *h, void *mem, size_t bytes, const double *c, size_t n,
                         double *amp, double *freq, double *phase);
 
+/* ==================================================================== */
+/* Block processing of an endless stream (loggers): successive blocks of  */
+/* `block` samples overlapping by `overlap` samples, each decomposed with  */
+/* the same workspace; the rows of consecutive blocks are cross-faded over */
+/* the overlap with w(t) = (1 + cos(pi (t + 1/2) / overlap)) / 2 for the   */
+/* earlier block.  Memory is fixed by the block length.  Rows: rows - 1    */
+/* IMFs (zero where a block has fewer) and the residue last; they sum to   */
+/* the stream.  A stream of at most `block` samples gives exactly          */
+/* emd_decompose_*() of the whole stream.                                  */
+/* ==================================================================== */
+
+typedef struct emd_block_f32 emd_block_f32; /* opaque, at the start of the caller's memory */
+typedef struct emd_block_f64 emd_block_f64;
+
+/** State bytes for blocks of `block` samples (>= EMD_MIN_SAMPLES), overlap
+ *  0 <= overlap <= block / 2, `rows` >= 2 output rows (IMFs + residue; o's
+ *  max_imfs is replaced by rows - 1).  0 = invalid. */
+EMD_API size_t emd_block_size_f32(size_t block, size_t overlap, size_t rows, const emd_opts *o);
+EMD_API size_t emd_block_size_f64(size_t block, size_t overlap, size_t rows, const emd_opts *o);
+/** Set up the state in mem[bytes] (EMD_ALIGN-aligned) for a new stream.
+ *  EMD_OK, EMD_EINVAL, EMD_ESHORT, EMD_ESPACE, EMD_EALIGN. */
+EMD_API int emd_block_init_f32(emd_block_f32 **st, void *mem, size_t bytes, size_t block,
+                               size_t overlap, size_t rows, const emd_opts *o);
+EMD_API int emd_block_init_f64(emd_block_f64 **st, void *mem, size_t bytes, size_t block,
+                               size_t overlap, size_t rows, const emd_opts *o);
+/** Re-attach a state that was copied or moved (offsets only inside).
+ *  EMD_OK, EMD_EINVAL, EMD_EALIGN, EMD_ESTATE, EMD_ESPACE. */
+EMD_API int emd_block_attach_f32(emd_block_f32 **st, void *mem, size_t bytes);
+EMD_API int emd_block_attach_f64(emd_block_f64 **st, void *mem, size_t bytes);
+/** Append up to n samples of the stream; *used = samples taken (it stops
+ *  when the block is full).  When the block is full it is decomposed into
+ *  out[rows][ld] (ld >= block) and *n_out = block - overlap: columns
+ *  0 .. *n_out - 1 of every row are final (the stream's next samples); the
+ *  rest of out is scratch.  Otherwise *n_out = 0.  EMD_OK, EMD_TRUNCATED
+ *  (information: the block's residue still oscillated after rows - 1 IMFs),
+ *  EMD_ENONFINITE (x[*used] is not finite; the samples before it are
+ *  kept), EMD_EINVAL, EMD_ESTATE, or an error of the decomposition. */
+EMD_API int emd_block_push_f32(emd_block_f32 *st, const float *x, size_t n, size_t *used,
+                               float *out, size_t ld, size_t *n_out);
+EMD_API int emd_block_push_f64(emd_block_f64 *st, const double *x, size_t n, size_t *used,
+                               double *out, size_t ld, size_t *n_out);
+/** End of the stream: decompose what is buffered and write the remaining
+ *  samples to out[rows][ld] (ld >= block), *n_out of them (<= block).  The
+ *  state is then ready for a new stream.  Codes as emd_block_push_*. */
+EMD_API int emd_block_flush_f32(emd_block_f32 *st, float *out, size_t ld, size_t *n_out);
+EMD_API int emd_block_flush_f64(emd_block_f64 *st, double *out, size_t ld, size_t *n_out);
+/** Blocks decomposed since the stream started (0 on a bad handle). */
+EMD_API size_t emd_block_count_f32(const emd_block_f32 *st);
+EMD_API size_t emd_block_count_f64(const emd_block_f64 *st);
+
 /* ---- IMF metrics (rows as returned by the decompositions: IMFs, residue last) ---- */
 /** Energy percentage of each row: 100 E_k / sum_j E_j, E_k = sum_t rows[k][t]^2
  *  (the residue counted as the last component).  pct[n_rows].  EMD_OK, or

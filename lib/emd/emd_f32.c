@@ -9,9 +9,12 @@
 #define R_MIN FLT_MIN
 #define R_MAX FLT_MAX
 #define EST emd_ens_f32
+#define BST emd_block_f32
+#define BMAGIC 0x454d4233u /* "EMB3" */
 #define EMD_R_IS_F32 1
 
 #include "emd_tmpl.h"
 #include "emd_math_tmpl.h"
 #include "ens_tmpl.h"
 #include "hht_tmpl.h"
+#include "block_tmpl.h"

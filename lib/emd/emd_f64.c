@@ -8,9 +8,12 @@
 #define R_MIN DBL_MIN
 #define R_MAX DBL_MAX
 #define EST emd_ens_f64
+#define BST emd_block_f64
+#define BMAGIC 0x454d4236u /* "EMB6" */
 #define EMD_R_IS_F32 0
 
 #include "emd_tmpl.h"
 #include "emd_math_tmpl.h"
 #include "ens_tmpl.h"
 #include "hht_tmpl.h"
+#include "block_tmpl.h"

@@ -195,9 +195,9 @@ def ctype_of(decl):
         return c_char_p
     if d == "void *":
         return c_void_p
-    if re.fullmatch(r"emd_(ens_)?f(32|64) \* \*", d):
+    if re.fullmatch(r"emd_(ens_|block_)?f(32|64) \* \*", d):
         return POINTER(c_void_p)
-    if re.fullmatch(r"emd_(ens_)?f(32|64) \*", d):
+    if re.fullmatch(r"emd_(ens_|block_)?f(32|64) \*", d):
         return c_void_p       # opaque handle
     if d == "emd_ens_opts *":
         return P_ENS
