@@ -36,8 +36,8 @@
 
 static const char usage_line[] =
     "usage: iemd [-hV] [-c column]... [-m method] [-n max_imfs] [-o file] [-x axis] "
-    "[--classic] [--ends rule] [--ensemble n] [--float] [--hilbert] [--hilbert-method method] [--lowpass f] "
-    "[--marginal bins] [--max-sifts n] [--no-refine] [--noise r] [--plateau rule] [--seed s] "
+    "[--block n] [--classic] [--ends rule] [--ensemble n] [--float] [--hilbert] [--hilbert-method method] [--lowpass f] "
+    "[--marginal bins] [--max-sifts n] [--no-refine] [--noise r] [--overlap m] [--plateau rule] [--seed s] "
     "[--show-opts] [--spline type] [--stats] [--stop rule] [--strict] [--threads n] "
     "[file | -]";
 
@@ -79,6 +79,12 @@ static const char help_text[] =
     "      --classic         emd.m's exact stop conditions (|N_ext - N_zc| <= 1,\n"
     "                        Rilling's sigma <= T2 at every sample)\n"
     "      --strict          fail (exit 1) when an IMF reaches the sift cap\n"
+    "      --block N         decompose as a logger would: successive blocks of N\n"
+    "                        samples (libemd emd_block_*), rows stitched by a\n"
+    "                        cross-fade over the overlap; -n N IMFs per block\n"
+    "                        (default floor(log2 N) - 1)\n"
+    "      --overlap M       samples shared by consecutive blocks, 0 <= M <= N/2\n"
+    "                        (default N/4)\n"
     "      --show-opts       print the resolved libemd options and exit\n"
     "\n"
     "Ensembles (-m eemd, -m ceemdan):\n"
@@ -118,7 +124,9 @@ enum {
     OPT_HILBERT,
     OPT_HILBERT_METHOD,
     OPT_MARGINAL,
-    OPT_LOWPASS
+    OPT_LOWPASS,
+    OPT_BLOCK,
+    OPT_OVERLAP
 };
 
 static const struct option long_opts[] = {
@@ -148,6 +156,8 @@ static const struct option long_opts[] = {
     {"hilbert-method", required_argument, NULL, OPT_HILBERT_METHOD},
     {"marginal", required_argument, NULL, OPT_MARGINAL},
     {"lowpass", required_argument, NULL, OPT_LOWPASS},
+    {"block", required_argument, NULL, OPT_BLOCK},
+    {"overlap", required_argument, NULL, OPT_OVERLAP},
     {NULL, 0, NULL, 0}};
 
 struct name_val {
@@ -259,6 +269,9 @@ struct config {
     double lowpass;
     const char *lowpass_arg;
     uint32_t bins;
+    /* --block N --overlap M: emd_block_* */
+    int have_block, have_overlap;
+    uint32_t block, overlap;
 };
 
 /* ---------------------------------------------------------------------- */
@@ -589,6 +602,18 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             cfg->have_lowpass = 1;
             cfg->lowpass_arg = optarg;
             break;
+        case OPT_BLOCK:
+            if (vtc_parse_u32(optarg, EMD_MIN_SAMPLES, UINT32_MAX, &cfg->block) != 0)
+                vtc_die_usage("--block: bad block length '%s' (want an integer >= %d samples)",
+                              optarg, (int)EMD_MIN_SAMPLES);
+            cfg->have_block = 1;
+            break;
+        case OPT_OVERLAP:
+            if (vtc_parse_u32(optarg, 0, UINT32_MAX, &cfg->overlap) != 0)
+                vtc_die_usage("--overlap: bad overlap '%s' (want an integer >= 0 samples)",
+                              optarg);
+            cfg->have_overlap = 1;
+            break;
         case ':':
         default:
             vtc_die_getopt(ch, argv);
@@ -600,6 +625,17 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         cfg->input = argv[optind];
     if (cfg->ens == ENS_NONE && cfg->ens_opt != NULL)
         vtc_die_usage("%s: only with an ensemble method (-m eemd, -m ceemdan)", cfg->ens_opt);
+    if (cfg->have_overlap && !cfg->have_block)
+        vtc_die_usage("--overlap: only with --block");
+    if (cfg->have_block) {
+        if (!cfg->have_overlap)
+            cfg->overlap = cfg->block / 4;
+        if (cfg->overlap > cfg->block / 2)
+            vtc_die_usage("--overlap: %u samples is more than half the block (%u)",
+                          (unsigned)cfg->overlap, (unsigned)cfg->block);
+        if (cfg->ens != ENS_NONE)
+            vtc_die_usage("--block: not with an ensemble method (-m eemd, -m ceemdan)");
+    }
     if (cfg->stats && cfg->have_marginal)
         vtc_die_usage("--stats and --marginal exclude each other (both replace the samples)");
 }
@@ -1041,6 +1077,127 @@ static void decompose_f32(struct column *col, const emd_opts *o)
     free(buf);
     if (rc != EMD_OK)
         die_lib(col, fn, rc);
+}
+
+/* --block: the rows of emd_block_* (IMFs + residue) for the stream col->x,
+ * fed in chunks of block - overlap samples as a logger's DMA would. */
+static size_t block_rows(const struct config *cfg)
+{
+    size_t l = 0;
+    if (cfg->have_max_imfs && cfg->max_imfs > 0 && cfg->max_imfs < UINT32_MAX)
+        return (size_t)cfg->max_imfs + 1;
+    while (((size_t)2 << l) <= (size_t)cfg->block)
+        l++;
+    return l < 2 ? 2 : l;
+}
+
+static void decompose_block(struct column *col, const emd_opts *o)
+{
+    const struct config *cfg = &G.cfg;
+    size_t N = cfg->block, M = cfg->overlap, rows = block_rows(cfg), n = G.n;
+    int f32 = cfg->use_float;
+    size_t bytes = f32 ? emd_block_size_f32(N, M, rows, o) : emd_block_size_f64(N, M, rows, o);
+    size_t elem = f32 ? sizeof(float) : sizeof(double), pos = 0, done = 0, k, i;
+    const char *fn = f32 ? "emd_block_push_f32" : "emd_block_push_f64";
+    void *mem, *out, *xf = NULL;
+    emd_block_f32 *s32 = NULL;
+    emd_block_f64 *s64 = NULL;
+    int rc;
+
+    if (bytes == 0) {
+        vtc_diag("%s: column '%s': libemd cannot process blocks of %zu samples with overlap "
+                 "%zu and %zu rows (emd_block_size returned 0)",
+                 G.src, col->name, N, M, rows);
+        vtc_die(EX_FAIL);
+    }
+    mem = alloc_workspace(bytes);
+    out = malloc(rows * N * elem);
+    if (f32)
+        xf = malloc(n * sizeof(float));
+    if (mem == NULL || out == NULL || (f32 && xf == NULL)) {
+        free(mem);
+        free(out);
+        free(xf);
+        vtc_die_nomem();
+    }
+    for (k = 0; k < rows; k++) {
+        double *c = new_component(col);
+        memset(c, 0, n * sizeof *c);
+        memset(&col->info[col->n_imf], 0, sizeof col->info[0]);
+        col->info[col->n_imf].size = (uint32_t)sizeof col->info[0];
+        if (k + 1 < rows)
+            col->n_imf++;
+    }
+    if (f32) {
+        for (i = 0; i < n; i++)
+            ((float *)xf)[i] = (float)col->x[i];
+        rc = emd_block_init_f32(&s32, mem, bytes, N, M, rows, o);
+    } else {
+        rc = emd_block_init_f64(&s64, mem, bytes, N, M, rows, o);
+    }
+    if (rc != EMD_OK) {
+        free(mem);
+        free(out);
+        free(xf);
+        die_lib(col, f32 ? "emd_block_init_f32" : "emd_block_init_f64", rc);
+    }
+    for (;;) {
+        size_t want = N - M, used = 0, nout = 0;
+        int last = pos >= n;
+        if (want > n - pos)
+            want = n - pos;
+        if (last) {
+            fn = f32 ? "emd_block_flush_f32" : "emd_block_flush_f64";
+            rc = f32 ? emd_block_flush_f32(s32, out, N, &nout)
+                     : emd_block_flush_f64(s64, out, N, &nout);
+        } else if (f32) {
+            rc = emd_block_push_f32(s32, (float *)xf + pos, want, &used, out, N, &nout);
+        } else {
+            rc = emd_block_push_f64(s64, col->x + pos, want, &used, out, N, &nout);
+        }
+        if (rc < 0 || done + nout > n) {
+            free(mem);
+            free(out);
+            free(xf);
+            if (rc >= 0)
+                rc = EMD_ESTATE;
+            die_lib(col, fn, rc);
+        }
+        pos += used;
+        for (k = 0; k < rows; k++) {
+            double *c = col->comp[k];
+            if (f32) {
+                const float *r = (const float *)out + k * N;
+                for (i = 0; i < nout; i++)
+                    c[done + i] = (double)r[i];
+            } else {
+                memcpy(c + done, (const double *)out + k * N, nout * sizeof *c);
+            }
+        }
+        done += nout;
+        if (last)
+            break;
+    }
+    free(mem);
+    free(out);
+    free(xf);
+    if (done != n) {
+        vtc_diag("%s: column '%s': block processing wrote %zu of %zu samples", G.src, col->name,
+                 done, n);
+        vtc_die(EX_SOFTWARE);
+    }
+    /* IMF rows that no block reached (zero everywhere) are dropped from the end */
+    while (col->n_imf > 0) {
+        const double *c = col->comp[col->n_imf - 1];
+        for (i = 0; i < n && c[i] == 0.0; i++)
+            ;
+        if (i < n)
+            break;
+        free(col->comp[col->n_imf - 1]);
+        col->comp[col->n_imf - 1] = col->comp[col->n_imf];
+        col->comp[col->n_imf] = NULL;
+        col->n_imf--;
+    }
 }
 
 static void check_finite(const struct column *col)
@@ -1621,6 +1778,11 @@ int main(int argc, char **argv)
         show_opts(&o);
         if (G.cfg.ens != ENS_NONE)
             show_ens(&e);
+        if (G.cfg.have_block) {
+            show_u("block", G.cfg.block);
+            show_u("overlap", G.cfg.overlap);
+            show_u("block_rows", (uint32_t)block_rows(&G.cfg));
+        }
         if (ferror(stdout))
             write_failed();
         finish_output();
@@ -1645,6 +1807,8 @@ int main(int argc, char **argv)
     for (j = 0; j < G.ncol; j++) {
         if (G.cfg.ens != ENS_NONE)
             decompose_ens(&G.col[j], &o, &e);
+        else if (G.cfg.have_block)
+            decompose_block(&G.col[j], &o);
         else if (G.cfg.use_float)
             decompose_f32(&G.col[j], &o);
         else
