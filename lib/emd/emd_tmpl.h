@@ -789,28 +789,22 @@ env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t
     *kB = dedupe(tB + lo_B, zB + lo_B, NULL, hi_B - lo_B, c->knot_tol, mid);
 }
 
-/* Envelope mean (ENV) on h[0..L-1]; extrema are in the U/L regions of k0/k1. */
+/* One spline of an envelope: knots (t, z), second derivatives M, reciprocal
+ * interval lengths ih (spline_solve's w), k knots. */
+typedef struct spl {
+    const R *t, *z, *M, *ih;
+    size_t k;
+} spl;
+
+/* The envelope mean (u + l) / 2 of the splines u and l on x[0..L-1]: MODE_SUBSUM
+ * (subtract it, sums of m^2 and h^2) or MODE_STORE (mean and amplitude to ms,
+ * as).  Out of line with its two cursors: small frames on an MCU. */
 static EMDI_NOINLINE void
-mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
-         sums *sm)
+env_eval(const spl *u, const spl *l, R *x, size_t L, int mode, R *ms, R *as, sums *sm)
 {
-    size_t pad = (size_t)c->o->mirror_n + 2u;
-    R *tA = c->k[0], *zA = c->k[1], *tB = c->k[0] + c->half, *zB = c->k[1] + c->half;
-    R *MA = c->k[2], *MB = c->k[2] + c->half, *wA = c->k[3], *wB = c->k[3] + c->half;
-    size_t sA, kA, sB, kB;
-    env_knots(c, x, L, endL, endR, tA, zA, sr->nM, tB, zB, sr->nm, pad, &sA, &kA, &sB, &kB);
-    int nat = c->o->spline == EMD_SPLINE_NATURAL;
-    int snat = (c->o->flags & EMD_F_SMALL_NATURAL) != 0;
-    spline_solve(tA + sA, zA + sA, MA + sA, wA, kA, nat, snat);
-    spline_solve(tB + sB, zB + sB, MB + sB, wB, kB, nat, snat);
-    if (mode == MODE_SUB) { /* h - u/2 - l/2: two single-cursor passes */
-        spline_sub_half(tA + sA, zA + sA, MA + sA, wA, kA, x, L);
-        spline_sub_half(tB + sB, zB + sB, MB + sB, wB, kB, x, L);
-        return;
-    }
     cur cu, cl;
-    cur_init(&cu, tA + sA, zA + sA, MA + sA, wA, kA, 0);
-    cur_init(&cl, tB + sB, zB + sB, MB + sB, wB, kB, 0);
+    cur_init(&cu, u->t, u->z, u->M, u->ih, u->k, 0);
+    cur_init(&cl, l->t, l->z, l->M, l->ih, l->k, 0);
     R smm = (R)0, shh = (R)0;
     size_t i = 0;
     while (i < L) {
@@ -837,9 +831,9 @@ mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
             }
         } else {
             for (; i < e; i++) {
-                R u = cur_val(&cu, i), l = cur_val(&cl, i);
-                ms[i] = (R)0.5 * (u + l);
-                as[i] = (R)0.5 * rabs(u - l);
+                R uv = cur_val(&cu, i), lv = cur_val(&cl, i);
+                ms[i] = (R)0.5 * (uv + lv);
+                as[i] = (R)0.5 * rabs(uv - lv);
             }
         }
     }
@@ -847,6 +841,29 @@ mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
         sm->mm += smm;
         sm->hh += shh;
     }
+}
+
+/* Envelope mean (ENV) on h[0..L-1]; extrema are in the U/L regions of k0/k1. */
+static EMDI_NOINLINE void
+mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
+         sums *sm)
+{
+    size_t pad = (size_t)c->o->mirror_n + 2u;
+    R *tA = c->k[0], *zA = c->k[1], *tB = c->k[0] + c->half, *zB = c->k[1] + c->half;
+    R *MA = c->k[2], *MB = c->k[2] + c->half, *wA = c->k[3], *wB = c->k[3] + c->half;
+    size_t sA, kA, sB, kB;
+    env_knots(c, x, L, endL, endR, tA, zA, sr->nM, tB, zB, sr->nm, pad, &sA, &kA, &sB, &kB);
+    int nat = c->o->spline == EMD_SPLINE_NATURAL;
+    int snat = (c->o->flags & EMD_F_SMALL_NATURAL) != 0;
+    spline_solve(tA + sA, zA + sA, MA + sA, wA, kA, nat, snat);
+    spline_solve(tB + sB, zB + sB, MB + sB, wB, kB, nat, snat);
+    if (mode == MODE_SUB) { /* h - u/2 - l/2: two single-cursor passes */
+        spline_sub_half(tA + sA, zA + sA, MA + sA, wA, kA, x, L);
+        spline_sub_half(tB + sB, zB + sB, MB + sB, wB, kB, x, L);
+        return;
+    }
+    spl su = {tA + sA, zA + sA, MA + sA, wA, kA}, sl = {tB + sB, zB + sB, MB + sB, wB, kB};
+    env_eval(&su, &sl, x, L, mode, ms, as, sm);
 }
 
 /* integral of the linear interpolant of x between real positions pa < pb */
@@ -878,10 +895,12 @@ efm_sym_is_extremum(const R *v, size_t K, int end_first_is_max, R xend, int left
     return end_first_is_max ? (xend > vnext) : (xend < vnext);
 }
 
-/* Extremum-field mean (EFM) on h[0..L-1]. */
-static EMDI_NOINLINE int
-mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
-         sums *sm)
+/* The knots of the extremum-field mean on h[0..L-1]: the fields of the
+ * half-waves and their virtual knots at both ends, positions in k2, field
+ * means in k4, amplitudes in k3, from index *lo on.  Returns the count
+ * before the deduplication, 0 when there is no mean. */
+static EMDI_NOINLINE size_t
+efm_knots(ctx *c, const R *x, size_t L, const scanres *sr, int endL, int endR, size_t *lo_out)
 {
     size_t nb = c->o->mirror_n;
     size_t pad = nb + 2u;
@@ -966,12 +985,18 @@ mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
         P[hi] = (R)(L - 1);
         hi++;
     }
-    R *t = P + lo, *mu = MU + lo, *al = V + lo;
-    size_t k = dedupe(t, mu, al, hi - lo, c->knot_tol, (R)0.5 * (R)(L - 1));
-    /* spline of the field means: M in k0, scratch in k1 (extrema consumed) */
-    R *M = c->k[0], *w = c->k[1];
-    spline_solve(t, mu, M, w, k, c->o->spline == EMD_SPLINE_NATURAL,
-                 (c->o->flags & EMD_F_SMALL_NATURAL) != 0);
+    *lo_out = lo;
+    return hi - lo;
+}
+
+/* The field-mean spline (t, mu, knots k; M and w from spline_solve) on
+ * h[0..L-1]: subtracted (with the sums for MODE_SUBSUM), or the mean to ms
+ * and the linear amplitude through (t, al) to as (MODE_STORE). */
+static EMDI_NOINLINE void
+efm_eval(const spl *f, const R *al, R *x, size_t L, int mode, R *ms, R *as, sums *sm)
+{
+    const R *t = f->t, *mu = f->z, *M = f->M, *w = f->ih;
+    size_t k = f->k;
     cur cu;
     cur_init(&cu, t, mu, M, w, k, 0);
     R smm = (R)0, shh = (R)0;
@@ -1006,6 +1031,25 @@ mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
             as[i] = lin_val(&la, i);
         }
     }
+}
+
+/* Extremum-field mean (EFM) on h[0..L-1]. */
+static EMDI_NOINLINE int
+mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
+         sums *sm)
+{
+    size_t lo;
+    size_t nk = efm_knots(c, x, L, sr, endL, endR, &lo);
+    if (nk == 0)
+        return 0;
+    R *t = c->k[2] + lo, *mu = c->k[4] + lo, *al = c->k[3] + lo;
+    size_t k = dedupe(t, mu, al, nk, c->knot_tol, (R)0.5 * (R)(L - 1));
+    /* spline of the field means: M in k0, scratch in k1 (extrema consumed) */
+    R *M = c->k[0], *w = c->k[1];
+    spline_solve(t, mu, M, w, k, c->o->spline == EMD_SPLINE_NATURAL,
+                 (c->o->flags & EMD_F_SMALL_NATURAL) != 0);
+    spl f = {t, mu, M, w, k};
+    efm_eval(&f, al, x, L, mode, ms, as, sm);
     return 1;
 }
 
@@ -1035,8 +1079,9 @@ scan_into(ctx *c, const R *x, size_t L, int want_zc, scanres *sr)
 /* generalized-IMF segmentation (iemd.md 3.6)                               */
 /* ------------------------------------------------------------------------ */
 
-/* in-mode neighbours' median (up to 3 each side of half-waves [i0, j0]) */
-static R
+/* in-mode neighbours' median (up to 3 each side of half-waves [i0, j0]);
+ * out of line, as edge_gap: small frames on an MCU */
+static EMDI_NOINLINE R
 nb_median(const R *d, size_t nd, size_t i0, size_t j0, R T, int use_before, int use_after,
           size_t *cnt)
 {
@@ -1052,6 +1097,21 @@ nb_median(const R *d, size_t nd, size_t i0, size_t j0, R T, int use_before, int 
                 v[q++] = d[i];
     *cnt = q;
     return median(v, q);
+}
+
+/* A lead (trail) of len samples before the first (after the last) extremum
+ * is a gap when it exceeds rho and gf rho times the median of the in-mode
+ * half-waves among d[from..to) (the first or last three). */
+static EMDI_NOINLINE int
+edge_gap(const R *d, size_t from, size_t to, R T, R rho, R gf, R len)
+{
+    R v[3];
+    size_t q = 0;
+    for (size_t i = from; i < to; i++)
+        if (d[i] <= T)
+            v[q++] = d[i];
+    R m = median(v, q);
+    return q > 0 && len > rho * m && len >= gf * rho * m;
 }
 
 /* Segments of the finest mode of r; one segment [0, n-1] when no gap. */
@@ -1135,24 +1195,10 @@ segment(ctx *c, int first)
     R lead = p[0], trail = (R)(n - 1) - p[K - 1];
     int lead_gap = lead >= gf * T, trail_gap = trail >= gf * T;
     if (!fixed) {
-        if (lead_gap) {
-            R v[3]; /* the first three half-waves */
-            size_t q = 0;
-            for (size_t i = 0; i < 3 && i < nd; i++)
-                if (d[i] <= T)
-                    v[q++] = d[i];
-            R m = median(v, q);
-            lead_gap = q > 0 && lead > rho * m && lead >= gf * rho * m;
-        }
-        if (trail_gap) {
-            R v[3];
-            size_t q = 0;
-            for (size_t i = (nd >= 3 ? nd - 3 : 0); i < nd; i++)
-                if (d[i] <= T)
-                    v[q++] = d[i];
-            R m = median(v, q);
-            trail_gap = q > 0 && trail > rho * m && trail >= gf * rho * m;
-        }
+        if (lead_gap) /* the first three half-waves */
+            lead_gap = edge_gap(d, 0, nd < 3 ? nd : 3, T, rho, gf, lead);
+        if (trail_gap) /* the last three */
+            trail_gap = edge_gap(d, nd >= 3 ? nd - 3 : 0, nd, T, rho, gf, trail);
     }
     if (!any_gap && !lead_gap && !trail_gap)
         return;

@@ -181,6 +181,31 @@ FN(hhti_wrap)(R x)
     return x;
 }
 
+/* F /= e, E *= e with e the spline sp at the samples, raised to |F|/2 and
+ * to floor; returns max |e - 1|.  Out of line with its cursor: small
+ * frames on an MCU. */
+static EMDI_NOINLINE R
+FN(hhti_apply)(const spl *sp, R *F, R *E, size_t n, R floor)
+{
+    cur cu;
+    cur_init(&cu, sp->t, sp->z, sp->M, sp->ih, sp->k, 0);
+    R dm = (R)0;
+    for (size_t i = 0; i < n; i++) {
+        while (cu.next <= i)
+            cur_set(&cu, cu.j + 1);
+        R e = cur_val(&cu, i), af = rabs(F[i]);
+        if (e < (R)0.5 * af)
+            e = (R)0.5 * af;
+        if (e < floor)
+            e = floor;
+        F[i] /= e;
+        E[i] *= e;
+        if (rabs(e - (R)1) > dm)
+            dm = rabs(e - (R)1);
+    }
+    return dm;
+}
+
 /* One normalisation pass: e = cubic spline (not-a-knot) through |F| at the
  * extrema of F, with one knot at each end sample holding the value of the
  * outermost extremum (raised to |F| at the end sample when that is larger);
@@ -228,23 +253,8 @@ FN(hhti_pass)(FN(hhti) *w, R *dev)
     R floor = (R)1e-6 * zmax;
     if (!(floor >= R_MIN))
         floor = R_MIN;
-    cur cu;
-    cur_init(&cu, t, z, M, ih, k, 0);
-    R dm = (R)0;
-    for (size_t i = 0; i < n; i++) {
-        while (cu.next <= i)
-            cur_set(&cu, cu.j + 1);
-        R e = cur_val(&cu, i), af = rabs(F[i]);
-        if (e < (R)0.5 * af)
-            e = (R)0.5 * af;
-        if (e < floor)
-            e = floor;
-        F[i] /= e;
-        E[i] *= e;
-        if (rabs(e - (R)1) > dm)
-            dm = rabs(e - (R)1);
-    }
-    *dev = dm;
+    spl sp = {t, z, M, ih, k};
+    *dev = FN(hhti_apply)(&sp, F, E, n, floor);
     return 1;
 }
 
