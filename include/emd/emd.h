@@ -115,10 +115,14 @@ enum emd_flags {
     EMD_F_STRICT = 1,       /* an IMF that hits max_sifts fails with EMD_EMAXSIFT */
     EMD_F_SMALL_NATURAL = 2, /* splines through exactly 3 knots are natural (PyEMD), not
                                 the parabola of not-a-knot */
-    EMD_F_CLASSIC = 4        /* emd.m's exact stop conditions: |N_ext - N_zc| <= 1 and
+    EMD_F_CLASSIC = 4,       /* emd.m's exact stop conditions: |N_ext - N_zc| <= 1 and
                                 (Rilling) sigma <= theta2 at every sample.  Default: both
                                 may fail at 1 in 1000 extrema / samples, which keeps the
                                 sifts per IMF independent of the record length */
+    EMD_F_LEAN = 8           /* lean workspace (classic EMD, envelope mean only): about
+                                2 reals per sample, decomposed by emd_decompose_lean_*()
+                                only (identical rows); the step API and emd_decompose
+                                return EMD_ESTATE on it, the ensembles EMD_EINVAL */
 };
 
 /**
@@ -230,6 +234,18 @@ EMD_API int emd_decompose_f32(emd_f32 *st, const float *x, float *rows, size_t l
                               size_t *n_rows, emd_imf_info *info);
 EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t ld,
                               size_t *n_rows, emd_imf_info *info);
+
+/** emd_decompose_*() for a workspace initialised with EMD_F_LEAN (the
+ *  others: EMD_ESTATE): the same rows, statuses and infos, bit for bit, with
+ *  the workspace at about 2 reals per sample (f32: <= 8 n + 456 bytes for
+ *  mirror_n 2) because the IMF is sifted in its own row and the next row
+ *  (free until it takes the residue) holds the upper envelope.  x must not
+ *  overlap the rows (EMD_EINVAL); the code is separate from emd_decompose_*,
+ *  so an image that calls only one of them links only its engine. */
+EMD_API int emd_decompose_lean_f32(emd_f32 *st, const float *x, float *rows, size_t ld,
+                                   size_t *n_rows, emd_imf_info *info);
+EMD_API int emd_decompose_lean_f64(emd_f64 *st, const double *x, double *rows, size_t ld,
+                                   size_t *n_rows, emd_imf_info *info);
 
 /* ==================================================================== */
 /* Ensembles: EEMD (Wu & Huang 2009) and CEEMDAN (improved, Colominas,    */

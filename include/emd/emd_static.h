@@ -135,6 +135,26 @@
 #define EMD_WORKSPACE_F64_PYEMD(n) EMD_WORKSPACE_PYEMD(n, 8u)
 #define EMD_WORKSPACE_F64_EEMD(n) EMD_WORKSPACE_EEMD(n, 8u)
 
+/**
+ * EMD_WORKSPACE_LEAN(n, elem, mirror_n) == emd_workspace_size_f32 / _f64
+ *   for options with EMD_F_LEAN (classic EMD, envelope mean; any stop rule):
+ *     header                        EMD_STATIC_HDR_BYTES
+ *     knots of one envelope + ends  align8((4 cap + 6 K) elem),
+ *                                   cap = n/2 + 1 + 2 K, K = mirror_n + 2
+ *   about 2 reals per sample: f32, mirror_n 2: 8 n + 456 bytes at most.
+ */
+#define EMD_WORKSPACE_LEAN(n, elem, mirror_n)                                              \
+    (EMD_STATIC_N_OK(n, elem)                                                              \
+         ? EMD_STATIC_HDR_BYTES +                                                          \
+               EMD_STATIC_ALIGN8((4u * (EMD_STATIC_SZ(n) / 2u + 1u +                       \
+                                        2u * (EMD_STATIC_SZ(mirror_n) + 2u)) +             \
+                                  6u * (EMD_STATIC_SZ(mirror_n) + 2u)) *                   \
+                                 (elem))                                                   \
+         : EMD_STATIC_SZ(0))
+/** The lean EMD, PYEMD and EEMD presets (mirror_n 2) with EMD_F_LEAN set. */
+#define EMD_WORKSPACE_F32_LEAN(n) EMD_WORKSPACE_LEAN(n, 4u, 2u)
+#define EMD_WORKSPACE_F64_LEAN(n) EMD_WORKSPACE_LEAN(n, 8u, 2u)
+
 /** >= emd_workspace_size_f32 / _f64(n, o) for EVERY valid o (and equal to
  *  it for IEMD, EFM mean, mirror_n 16, min_seg_halfwaves 2, the largest
  *  layout): a buffer of this size takes any options. */

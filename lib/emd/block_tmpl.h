@@ -201,7 +201,8 @@ FN(blk_decompose)(BST *st, size_t L, R *out, size_t ld)
     if (rc != EMD_OK)
         return rc;
     size_t got = rows;
-    rc = FN(emd_decompose)(ws, x, out, ld, &got, NULL);
+    rc = (b->o.flags & EMD_F_LEAN) ? FN(emd_decompose_lean)(ws, x, out, ld, &got, NULL)
+                                   : FN(emd_decompose)(ws, x, out, ld, &got, NULL);
     if (rc < 0)
         return rc;
     if (got < rows) { /* residue to the last row */

@@ -1,5 +1,6 @@
 /* libemd: options, sizes, status texts, version (real-type independent). */
 #include "emd_internal.h"
+#include "emd_static_check.h"
 
 #include "emd/emd_version.h"
 
@@ -283,7 +284,11 @@ emdi_opts_load(emd_opts *dst, const emd_opts *src)
         return EMD_EINVAL;
     if (o->min_seg_halfwaves < 2 || o->merge > 1)
         return EMD_EINVAL;
-    if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL | EMD_F_CLASSIC)) != 0)
+    if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL | EMD_F_CLASSIC |
+                                EMD_F_LEAN)) != 0)
+        return EMD_EINVAL;
+    /* the lean workspace has the classic EMD's envelope mean only */
+    if ((o->flags & EMD_F_LEAN) && (o->method != EMD_METHOD_EMD || o->mean != EMD_MEAN_ENV))
         return EMD_EINVAL;
     if (!finite_pos(o->rilling_t1) || !finite_pos(o->rilling_t2) ||
         !in_range(o->rilling_alpha, 0.0, 1.0, 0) || emdi_dlt(o->rilling_t2, o->rilling_t1))
@@ -348,6 +353,20 @@ layout(size_t n, const emd_opts *o, size_t elem, lay *h)
         return 0; /* positions must stay exact in float */
     if (n > SIZE_MAX / 64)
         return 0;
+    if (o->flags & EMD_F_LEAN) {
+        /* lean_tmpl.h: four knot arrays of one envelope (at most n/2 extrema
+         * of a kind + the virtual knots of both ends), then 6 K reals for the
+         * other kind's extrema near the ends, K = mirror_n + 2 */
+        size_t pad = (size_t)o->mirror_n + 2u, cap = n / 2u + 1u + 2u * pad;
+        size_t pos = emdi_align_up(sizeof(emdi_hdr));
+        h->off_r = h->off_h = h->off_m = h->off_a = h->off_seg = h->cap_seg = 0;
+        for (int i = 0; i < 5; i++)
+            h->off_k[i] = 0;
+        if (!take(&pos, 4u * cap + 6u * pad, elem, &h->off_k[0]))
+            return 0;
+        h->cap_k = cap;
+        return pos;
+    }
     int need_ma = (o->stop == EMD_STOP_RILLING || o->method == EMD_METHOD_IEMD);
     int nk = (o->mean == EMD_MEAN_EFM) ? 5 : 4;
     size_t cap_k = n + 4u * (size_t)o->mirror_n + 16u;

@@ -1576,7 +1576,8 @@ FN(emd_begin)(ST *st, const R *x)
         if (rabs(x[i]) > mx)
             mx = rabs(x[i]);
     }
-    memcpy(PTR(st, st->h.off_r), x, n * sizeof(R));
+    if (!(st->h.o.flags & EMD_F_LEAN)) /* lean: x is copied into the rows */
+        memcpy(PTR(st, st->h.off_r), x, n * sizeof(R));
     RRUN(&st->h, xmax) = mx;
     st->h.n_imfs = 0;
     st->h.n_extract = 0;
@@ -1664,6 +1665,8 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
     int rc = check_handle(st);
     if (rc != EMD_OK)
         return rc;
+    if (st->h.o.flags & EMD_F_LEAN) /* no residue or sifting buffer of its own */
+        return EMD_ESTATE;
     size_t isz;
     if (imf == NULL || info_size(info, &isz) != EMD_OK)
         return EMD_EINVAL;
@@ -1763,6 +1766,8 @@ FN(emd_residual)(const ST *st, R *res)
     int rc = check_handle(st);
     if (rc != EMD_OK)
         return rc;
+    if (st->h.o.flags & EMD_F_LEAN)
+        return EMD_ESTATE;
     if (res == NULL)
         return EMD_EINVAL;
     if (st->h.state == EMDI_READY)
@@ -1770,6 +1775,8 @@ FN(emd_residual)(const ST *st, R *res)
     memcpy(res, CPTR(st, st->h.off_r), (size_t)st->h.n * sizeof(R));
     return EMD_OK;
 }
+
+#include "lean_tmpl.h"
 
 EMD_API int
 FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
@@ -1785,6 +1792,8 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
         return EMD_EINVAL;
     if (cap > 1 && ld > SIZE_MAX / cap)
         return EMD_EINVAL;
+    if (st->h.o.flags & EMD_F_LEAN) /* emd_decompose_lean_*() */
+        return EMD_ESTATE;
     rc = FN(emd_begin)(st, x);
     if (rc != EMD_OK)
         return rc;
@@ -1817,6 +1826,34 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
     memcpy(rows + k * ld, CPTR(st, st->h.off_r), n * sizeof(R));
     *n_rows = k + 1;
     return status;
+}
+
+EMD_API int
+FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows,
+                       emd_imf_info *info)
+{
+    int rc = check_handle(st);
+    if (rc != EMD_OK)
+        return rc;
+    size_t isz;
+    if (x == NULL || rows == NULL || n_rows == NULL || info_size(info, &isz) != EMD_OK)
+        return EMD_EINVAL;
+    size_t n = (size_t)st->h.n, cap = *n_rows;
+    if (ld < n || cap < 1)
+        return EMD_EINVAL;
+    if (cap > 1 && ld > SIZE_MAX / cap)
+        return EMD_EINVAL;
+    if (!(st->h.o.flags & EMD_F_LEAN))
+        return EMD_ESTATE;
+    /* the rows are the sifting memory: x must lie outside them */
+    uintptr_t xa = (uintptr_t)(const void *)x, ra = (uintptr_t)(const void *)rows;
+    uintptr_t xe = xa + n * sizeof(R), re = ra + ((cap - 1u) * ld + n) * sizeof(R);
+    if (xa < re && ra < xe)
+        return EMD_EINVAL;
+    rc = FN(emd_begin)(st, x);
+    if (rc != EMD_OK)
+        return rc;
+    return lean_decompose(st, x, rows, ld, n_rows, info, isz);
 }
 
 #undef ROPT

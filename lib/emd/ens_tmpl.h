@@ -273,6 +273,8 @@ ens_load(size_t n, const emd_opts *o, const emd_ens_opts *e, emd_opts *io, emd_e
 {
     if (emdi_ens_opts_load(eo, e) != EMD_OK || emdi_opts_load(io, o) != EMD_OK)
         return 0;
+    if (io->flags & EMD_F_LEAN) /* members use the step API */
+        return 0;
     size_t M = emd_ens_rows(n, eo);
     if (M < 2)
         return 0;
@@ -319,7 +321,8 @@ FN(emd_ens_init)(EST **out, void *mem, size_t bytes, size_t n, const emd_opts *o
         return EMD_EINVAL;
     emd_opts io;
     emd_ens_opts eo;
-    if (emdi_ens_opts_load(&eo, e) != EMD_OK || emdi_opts_load(&io, o) != EMD_OK)
+    if (emdi_ens_opts_load(&eo, e) != EMD_OK || emdi_opts_load(&io, o) != EMD_OK ||
+        (io.flags & EMD_F_LEAN))
         return EMD_EINVAL;
     if (n < EMD_MIN_SAMPLES)
         return EMD_ESHORT;

@@ -48,3 +48,7 @@ target_link_libraries(check_hht PRIVATE emd)
 emd_check(check_static_sizes)
 target_link_libraries(check_static_sizes PRIVATE emd)
 target_include_directories(check_static_sizes PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd)
+
+# the lean workspace (EMD_F_LEAN) against the full one, bit for bit
+emd_check(check_lean)
+target_link_libraries(check_lean PRIVATE emd)

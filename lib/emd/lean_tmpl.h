@@ -1,0 +1,523 @@
+/*
+ * The lean workspace (EMD_F_LEAN; classic EMD with the envelope mean): about
+ * 2 reals per sample instead of 6 to 9.  Included by emd_tmpl.h after the
+ * building blocks it shares with the full engine.
+ *
+ * emd_decompose_*() sifts IMF k in the caller's row k and uses row k + 1
+ * (which is free until it receives the residue) for the upper envelope.  The
+ * envelopes are built one at a time in four knot arrays of about n/2 reals
+ * (positions, values, second derivatives, spline scratch): the extrema of
+ * one kind are listed by walking h, with the first and last few extrema of
+ * the other kind that the end conditions need.  The residue is not stored:
+ * row k starts as x - rows 0..k-1, formed in the order of the full engine's
+ * running residue.  Every operation is the full engine's, in its order, so
+ * the rows are identical bit for bit (tests/emd/check_lean.c).
+ */
+
+/* Counts of one walk and the other kind's extrema near the two ends. */
+typedef struct lscan {
+    size_t nM, nm, nzc; /* as scanres */
+    size_t nk;          /* extrema of the wanted kind written */
+    size_t nf, nl;      /* other kind: first nf and last nl (<= K) kept */
+    size_t ring;        /* next slot of the last-K ring */
+} lscan;
+
+/* The lean arrays of a workspace: four knot arrays of cap reals and the
+ * other kind's first/last K positions and values. */
+typedef struct lean {
+    R *t, *z, *M, *w;
+    R *fp, *fv, *lp, *lv, *dd;
+    size_t cap, K, pad;
+} lean;
+
+static void
+lean_load(lean *q, ST *st)
+{
+    const emdi_hdr *h = &st->h;
+    q->cap = (size_t)h->cap_k;
+    q->K = (size_t)h->o.mirror_n + 2u;
+    q->pad = (size_t)h->o.mirror_n + 2u;
+    q->t = PTR(st, h->off_k[0]);
+    q->z = q->t + q->cap;
+    q->M = q->z + q->cap;
+    q->w = q->M + q->cap;
+    q->fp = q->w + q->cap;
+    q->fv = q->fp + q->K;
+    q->lp = q->fv + q->K;
+    q->lv = q->lp + q->K;
+    q->dd = q->lv + q->K;
+}
+
+/* reverse v[a..b) */
+static void
+lean_rev(R *v, size_t a, size_t b)
+{
+    while (a + 1 < b) {
+        R s = v[a];
+        v[a] = v[b - 1];
+        v[b - 1] = s;
+        a++;
+        b--;
+    }
+}
+
+/* One extremum (position p, kind ismax) found by the walk: scan()'s value
+ * and parabolic refinement, the same operations in the same order. */
+static EMDI_NOINLINE void
+lean_emit(const R *x, const emd_opts *o, R p, int ismax, int want_max, const lean *q,
+          lscan *s)
+{
+    R v = x[(size_t)p];
+    if (o->refine) {
+        size_t k = (size_t)p;
+        if ((R)k == p && x[k - 1] != x[k] && x[k + 1] != x[k]) {
+            R n1 = (R)0.5 * (x[k - 1] - x[k + 1]);
+            R d1 = x[k - 1] - (R)2 * x[k] + x[k + 1];
+            if (d1 != (R)0 && rabs(n1) < (R)0.5 * rabs(d1)) {
+                R f = n1 / d1;
+                p = (R)k + f;
+                v = x[k] - (R)0.5 * n1 * f;
+            }
+        }
+    }
+    if (ismax)
+        s->nM++;
+    else
+        s->nm++;
+    if (ismax == want_max) {
+        q->t[q->pad + s->nk] = p;
+        q->z[q->pad + s->nk] = v;
+        s->nk++;
+        return;
+    }
+    if (s->nf < q->K) {
+        q->fp[s->nf] = p;
+        q->fv[s->nf] = v;
+        s->nf++;
+    }
+    q->lp[s->ring] = p;
+    q->lv[s->ring] = v;
+    s->ring = s->ring + 1 == q->K ? 0 : s->ring + 1;
+    if (s->nl < q->K)
+        s->nl++;
+}
+
+/* The extrema of x[0..L-1] of one kind (want_max) into q->t/z from q->pad
+ * on, in order, by scan()'s rules; the other kind's first and last K into
+ * q->fp/fv and q->lp/lv (in order); counts and zero crossings into *s. */
+static EMDI_NOINLINE void
+lean_walk(const R *x, size_t L, const emd_opts *o, int want_zc, int want_max, const lean *q,
+          lscan *s)
+{
+    memset(s, 0, sizeof(*s));
+    const int plat = o->plateau;
+    size_t i = 1, ne = 0;
+    while (i < L && x[i] == x[i - 1])
+        i++;
+    size_t up = i < L ? (size_t)(x[i] > x[i - 1]) : 0;
+    R xi = i < L ? x[i] : (R)0;
+    const size_t first_up = up; /* the first extremum is a maximum */
+    while (i + 1 < L) {
+        R xn = x[i + 1];
+        if (xn != xi) {
+            size_t up1 = (size_t)(xn > xi);
+            if (up ^ up1) {
+                lean_emit(x, o, (R)i, (int)((ne & 1u) ? !first_up : first_up), want_max, q, s);
+                ne++;
+            }
+            up = up1;
+            xi = xn;
+            i++;
+            continue;
+        }
+        size_t a = i, b = i + 1;
+        while (b + 1 < L && x[b + 1] == x[b])
+            b++;
+        if (b + 1 >= L)
+            break;
+        size_t up2 = (size_t)(x[b + 1] > x[b]);
+        if (up != up2 && plat == EMD_PLATEAU_DROP) {
+            ne++; /* keeps the alternation, not an extremum */
+        } else if (up != up2) {
+            R p;
+            if (plat == EMD_PLATEAU_ROUND) {
+                size_t qq = a + b, f = qq / 2;
+                if ((qq & 1u) && (f & 1u))
+                    f++;
+                p = (R)f;
+            } else {
+                p = (R)0.5 * (R)(a + b);
+            }
+            lean_emit(x, o, p, (int)((ne & 1u) ? !first_up : first_up), want_max, q, s);
+            ne++;
+        }
+        up = up2;
+        i = b + 1;
+        xi = x[i];
+    }
+    /* the last-K ring in order: rotate so that the oldest comes first */
+    if (s->nl == q->K && s->ring != 0) {
+        lean_rev(q->lp, 0, s->ring);
+        lean_rev(q->lp, s->ring, q->K);
+        lean_rev(q->lp, 0, q->K);
+        lean_rev(q->lv, 0, s->ring);
+        lean_rev(q->lv, s->ring, q->K);
+        lean_rev(q->lv, 0, q->K);
+    }
+    if (want_zc) {
+        int zs = 0;
+        size_t nzc = 0;
+        for (size_t k = 0; k < L; k++) {
+            int sg = (x[k] > (R)0) - (x[k] < (R)0);
+            nzc += (size_t)((sg != 0) & (zs != 0) & (sg != zs));
+            zs = sg != 0 ? sg : zs;
+        }
+        s->nzc = nzc;
+    }
+}
+
+/* The spline of one envelope after lean_walk: virtual knots at both ends as
+ * env_knots() places them, deduplication, second derivatives.  *sp: the
+ * spline (knots from q->t + lo). */
+static EMDI_NOINLINE void
+lean_env(ctx *c, const R *x, size_t L, int want_max, const lean *q, const lscan *s, spl *sp)
+{
+    const emd_opts *o = c->o;
+    size_t nb = o->mirror_n, pad = q->pad;
+    size_t lo = pad, hi = pad + s->nk;
+    R *dum = q->dd; /* the other envelope's virtual knots (unused): 2 K reals */
+    const size_t dn = q->K;
+    for (int left = 1; left >= 0; left--) {
+        /* the other kind as seen from this end: its first (left) or last
+         * (right) K extrema, enough for every rule (mirror_side reads at
+         * most mirror_n + 1 of them; simple_side none) */
+        const R *op = left ? q->fp : q->lp, *ov = left ? q->fv : q->lv;
+        size_t on = left ? s->nf : s->nl;
+        const R *pw = q->t + pad, *vw = q->z + pad;
+        side sd;
+        if (want_max) {
+            side v = {pw, vw, op, ov, s->nk, on, left, left ? (R)0 : (R)(L - 1)};
+            sd = v;
+        } else {
+            side v = {op, ov, pw, vw, on, s->nk, left, left ? (R)0 : (R)(L - 1)};
+            sd = v;
+        }
+        int e = o->ends;
+        size_t iw = left ? lo - 1 : hi;
+        ptrdiff_t st = left ? -1 : 1;
+        R *dD = left ? dum + dn - 1 : dum, *dz = left ? dum + 2 * dn - 1 : dum + dn;
+        size_t cnt, cdum;
+        if (e == EMD_ENDS_MIRROR) {
+            if (want_max)
+                mirror_side(&sd, x, L, (uint32_t)nb, q->t + iw, q->z + iw, &cnt, dD, dz, &cdum,
+                            st);
+            else
+                mirror_side(&sd, x, L, (uint32_t)nb, dD, dz, &cdum, q->t + iw, q->z + iw, &cnt,
+                            st);
+        } else {
+            cnt = simple_side(e, &sd, x, L, want_max, q->t + iw, q->z + iw);
+        }
+        place_side(q->t, &lo, &hi, cnt, left, L);
+    }
+    R mid = (R)0.5 * (R)(L - 1);
+    size_t k = dedupe(q->t + lo, q->z + lo, NULL, hi - lo, c->knot_tol, mid);
+    int nat = o->spline == EMD_SPLINE_NATURAL;
+    int snat = (o->flags & EMD_F_SMALL_NATURAL) != 0;
+    spline_solve(q->t + lo, q->z + lo, q->M + lo, q->w, k, nat, snat);
+    sp->t = q->t + lo;
+    sp->z = q->z + lo;
+    sp->M = q->M + lo;
+    sp->ih = q->w;
+    sp->k = k;
+}
+
+/* dst[i] = S(i) / 2 with spline_sub_half()'s arithmetic (halved
+ * coefficients, d = (i - t0) + q), so that x - dst equals its result */
+static EMDI_NOINLINE void
+lean_half(const spl *sp, R *dst, size_t L)
+{
+    cur c;
+    cur_init(&c, sp->t, sp->z, sp->M, sp->ih, sp->k, 0);
+    size_t i = 0;
+    while (i < L) {
+        size_t e = c.next < L ? c.next : L;
+        const R c0 = (R)0.5 * c.c0, c1 = (R)0.5 * c.c1, c2 = (R)0.5 * c.c2, c3 = (R)0.5 * c.c3;
+        const R d0 = (R)i - c.t0;
+        R *xi = dst + i;
+        const int32_t m = (int32_t)(e - i);
+        for (int32_t qq = 0; qq < m; qq++) {
+            R d = d0 + (R)qq;
+            xi[qq] = c0 + d * (c1 + d * (c2 + d * c3));
+        }
+        i = e;
+        if (i < L)
+            cur_set(&c, c.j + 1);
+    }
+}
+
+/* dst[i] = S(i) with env_eval()'s cursor arithmetic */
+static EMDI_NOINLINE void
+lean_full(const spl *sp, R *dst, size_t L)
+{
+    cur c;
+    cur_init(&c, sp->t, sp->z, sp->M, sp->ih, sp->k, 0);
+    size_t i = 0;
+    while (i < L) {
+        if (c.next <= i) {
+            cur_set(&c, c.j + 1);
+            continue;
+        }
+        size_t e = c.next < L ? c.next : L;
+        for (; i < e; i++)
+            dst[i] = cur_val(&c, i);
+    }
+}
+
+/* The second pass over the lower envelope l with u[] (the upper one, full
+ * values) stored: what = 0: h -= (u + l)/2 with the sums of the SD rule;
+ * 1: Rilling's counts of sigma = |m| / a only (h untouched); 2: h -= m. */
+typedef struct lacc {
+    R mm, hh;
+    size_t big, cnt, tot;
+} lacc;
+
+static EMDI_NOINLINE void
+lean_pair(const spl *sl, const R *u, R *h, size_t L, int what, R t1, R t2, lacc *acc)
+{
+    cur c;
+    cur_init(&c, sl->t, sl->z, sl->M, sl->ih, sl->k, 0);
+    R smm = (R)0, shh = (R)0;
+    size_t big = 0, cnt = 0;
+    size_t i = 0;
+    while (i < L) {
+        if (c.next <= i) {
+            cur_set(&c, c.j + 1);
+            continue;
+        }
+        size_t e = c.next < L ? c.next : L;
+        if (what == 0) {
+            for (; i < e; i++) {
+                R mv = (R)0.5 * (u[i] + cur_val(&c, i));
+                R hv = h[i];
+                smm += mv * mv;
+                shh += hv * hv;
+                h[i] = hv - mv;
+            }
+        } else if (what == 1) {
+            for (; i < e; i++) {
+                R uv = u[i], lv = cur_val(&c, i);
+                R mv = (R)0.5 * (uv + lv), av = (R)0.5 * rabs(uv - lv);
+                R den = av > R_MIN ? av : R_MIN;
+                R sg = rabs(mv) / den;
+                big += sg > t2;
+                cnt += sg > t1;
+            }
+        } else {
+            for (; i < e; i++)
+                h[i] -= (R)0.5 * (u[i] + cur_val(&c, i));
+        }
+    }
+    acc->mm += smm;
+    acc->hh += shh;
+    acc->big += big;
+    acc->cnt += cnt;
+    acc->tot += what == 1 ? L : 0;
+}
+
+/* One sift of h (classic EMD, one segment) with u = the spare row.  Returns
+ * 0 when h has too few extrema for a mean, 1 after the sift, 2 when Rilling's
+ * rule says h is an IMF (h untouched).  *sr: the walk's counts. */
+static EMDI_NOINLINE int
+lean_sift1(ctx *c, const lean *q, R *h, R *u, int it, lscan *s, lacc *acc)
+{
+    const emd_opts *o = c->o;
+    size_t n = c->n;
+    int want_zc = o->stop != EMD_STOP_FIXED;
+    lean_walk(h, n, o, want_zc, 1, q, s);
+    if (s->nM == 0 || s->nm == 0 || s->nM + s->nm < 3)
+        return 0;
+    size_t E = s->nM + s->nm, Z = s->nzc;
+    int cnt_ok = count_ok(E, Z, o);
+    spl su, sl;
+    lean_env(c, h, n, 1, q, s, &su);
+    if (o->stop != EMD_STOP_RILLING && o->stop != EMD_STOP_SD) {
+        lean_half(&su, u, n);
+        lscan s2;
+        lean_walk(h, n, o, 0, 0, q, &s2);
+        lean_env(c, h, n, 0, q, &s2, &sl);
+        for (size_t i = 0; i < n; i++)
+            h[i] -= u[i];
+        spline_sub_half(sl.t, sl.z, sl.M, sl.ih, sl.k, h, n);
+        return 1;
+    }
+    lean_full(&su, u, n);
+    lscan s2;
+    lean_walk(h, n, o, 0, 0, q, &s2);
+    lean_env(c, h, n, 0, q, &s2, &sl);
+    if (o->stop == EMD_STOP_SD) {
+        lean_pair(&sl, u, h, n, 0, (R)0, (R)0, acc);
+        return 1;
+    }
+    if (it > 0 && cnt_ok) {
+        lacc r = {(R)0, (R)0, 0, 0, 0};
+        lean_pair(&sl, u, h, n, 1, ROPT(c, rilling_t1), ROPT(c, rilling_t2), &r);
+        size_t allowed = (o->flags & EMD_F_CLASSIC) ? 0u : r.tot / 1000u;
+        if (r.big <= allowed && (R)r.cnt <= ROPT(c, rilling_alpha) * (R)r.tot)
+            return 2;
+    }
+    lean_pair(&sl, u, h, n, 2, (R)0, (R)0, acc);
+    return 1;
+}
+
+/* sift() for the lean workspace: h holds r on entry and the candidate on a
+ * return of 1. */
+static EMDI_NOINLINE int
+lean_sift(ctx *c, const lean *q, R *h, R *u, uint32_t *n_sift, uint32_t *maxhit)
+{
+    const emd_opts *o = c->o;
+    size_t n = c->n;
+    uint32_t it = 0, s_cnt = 0;
+    size_t prevE = SIZE_MAX, prevZ = SIZE_MAX;
+    R sd_last = (R)0;
+    *maxhit = 0;
+    for (;;) {
+        if (o->stop == EMD_STOP_FIXED && it >= o->fixed_sifts)
+            break;
+        if (it >= o->max_sifts) {
+            *maxhit = 1;
+            break;
+        }
+        /* the stop tests that need only the counts come before the mean, as
+         * in sift(): a first walk gives them (lean_sift1 walks again) */
+        if (o->stop == EMD_STOP_SNUMBER || o->stop == EMD_STOP_SD) {
+            lscan s0;
+            lean_walk(h, n, o, 1, 1, q, &s0);
+            if (s0.nM == 0 || s0.nm == 0 || s0.nM + s0.nm < 3) {
+                *n_sift = it;
+                return 0;
+            }
+            size_t E = s0.nM + s0.nm, Z = s0.nzc;
+            int cnt_ok = count_ok(E, Z, o);
+            if (o->stop == EMD_STOP_SNUMBER) {
+                if (it > 0 && E == prevE && Z == prevZ && cnt_ok) {
+                    if (++s_cnt >= o->s_number)
+                        break;
+                } else {
+                    s_cnt = 0;
+                }
+                prevE = E;
+                prevZ = Z;
+            }
+            if (o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok)
+                break;
+        }
+        lscan s;
+        lacc acc = {(R)0, (R)0, 0, 0, 0};
+        int rc = lean_sift1(c, q, h, u, (int)it, &s, &acc);
+        if (rc == 0) {
+            *n_sift = it;
+            return 0;
+        }
+        if (rc == 2)
+            break;
+        if (o->stop == EMD_STOP_SD)
+            sd_last = acc.hh > (R)0 ? acc.mm / acc.hh : (R)0;
+        it++;
+    }
+    *n_sift = it;
+    R hm = (R)0;
+    for (size_t i = 0; i < n; i++)
+        if (rabs(h[i]) > hm)
+            hm = rabs(h[i]);
+    return hm > c->tiny && hm > (R)0;
+}
+
+/* row = x - rows[0] - ... - rows[k-1], in the full engine's order */
+static void
+lean_residue(const R *x, const R *rows, size_t ld, size_t k, size_t n, R *row)
+{
+    for (size_t i = 0; i < n; i++) {
+        R v = x[i];
+        for (size_t j = 0; j < k; j++)
+            v -= rows[j * ld + i];
+        row[i] = v;
+    }
+}
+
+/* residue_done() on r */
+static int
+lean_residue_done(ctx *c, const lean *q, const R *r)
+{
+    R mx = (R)0;
+    for (size_t i = 0; i < c->n; i++)
+        if (rabs(r[i]) > mx)
+            mx = rabs(r[i]);
+    if (mx <= c->tiny)
+        return 1;
+    lscan s;
+    lean_walk(r, c->n, c->o, 0, 1, q, &s);
+    return s.nM == 0 || s.nm == 0 || s.nM + s.nm < 3;
+}
+
+/* The IMF loop of lean_decompose: *k_out IMFs written, the residue in row
+ * *k_out; returns the status. */
+static EMDI_NOINLINE int
+lean_loop(ctx *c, const lean *q, const R *x, R *rows, size_t ld, size_t cap, emd_imf_info *info,
+          size_t isz, size_t *k_out)
+{
+    size_t n = c->n, cap_imfs = emd_max_rows(n, c->o) - 1u, k = 0;
+    int status = EMD_OK;
+    memcpy(rows, x, n * sizeof(R));
+    for (;;) {
+        R *r = rows + k * ld;
+        if (k + 1 >= cap || k >= cap_imfs) {
+            if (!lean_residue_done(c, q, r))
+                status = EMD_TRUNCATED;
+            break;
+        }
+        if (lean_residue_done(c, q, r))
+            break;
+        uint32_t sifts = 0, maxhit = 0;
+        int got = lean_sift(c, q, r, rows + (k + 1) * ld, &sifts, &maxhit);
+        if (!got) {
+            lean_residue(x, rows, ld, k, n, r); /* r was sifted in place */
+            break;
+        }
+        if (maxhit && (c->o->flags & EMD_F_STRICT)) {
+            status = EMD_EMAXSIFT;
+            break;
+        }
+        if (info != NULL) {
+            emd_imf_info *ik = (emd_imf_info *)(void *)((unsigned char *)info + k * isz);
+            ik->size = (uint32_t)isz;
+            fill_info(ik, isz, sifts, 1u, 0u, maxhit, 0.0);
+        }
+        k++;
+        lean_residue(x, rows, ld, k, n, rows + k * ld);
+    }
+    *k_out = k;
+    return status;
+}
+
+/* emd_decompose_*() on a lean workspace (x finite, checked by emd_begin;
+ * x outside the rows). */
+static EMDI_NOINLINE int
+lean_decompose(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info,
+               size_t isz)
+{
+    ctx c;
+    ctx_load(&c, st);
+    lean q;
+    lean_load(&q, st);
+    size_t k = 0;
+    int status = lean_loop(&c, &q, x, rows, ld, *n_rows, info, isz, &k);
+    st->h.state = EMDI_FINISHED;
+    if (status == EMD_EMAXSIFT) {
+        *n_rows = k;
+        return status;
+    }
+    st->h.n_imfs = (uint32_t)k;
+    st->h.truncated = status == EMD_TRUNCATED;
+    *n_rows = k + 1;
+    return status;
+}
