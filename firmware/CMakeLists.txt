@@ -75,6 +75,15 @@ set_target_properties(footprint_f32 PROPERTIES SUFFIX .elf
 target_link_libraries(footprint_f32 PRIVATE emd_f32)
 target_link_options(footprint_f32 PRIVATE ${FW_LINK} -Wl,-Map=$<TARGET_FILE:footprint_f32>.map)
 
+# footprint of the lean path alone (emd_decompose_lean_f32, EMD_F_LEAN):
+# what a float logger that only runs classic EMD in the lean workspace pays
+add_executable(footprint_lean_f32 footprint_lean.c startup_m4f.c)
+set_target_properties(footprint_lean_f32 PROPERTIES SUFFIX .elf
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+target_link_libraries(footprint_lean_f32 PRIVATE emd_f32)
+target_link_options(footprint_lean_f32 PRIVATE ${FW_LINK}
+  -Wl,-Map=$<TARGET_FILE:footprint_lean_f32>.map)
+
 # the test vectors, generated on the host with the host libemd (same sources,
 # the host C compiler) at build time
 find_program(VTC_HOST_CC NAMES cc gcc clang DOC "host C compiler for gen_vectors")
@@ -128,11 +137,11 @@ target_compile_options(fw_static_check PRIVATE ${VTC_WARNINGS} ${EMD_EXTRA_WARNI
 
 # ---------------------------------------------------------------- tests
 # frame budgets: 256 B for the float API (what a float logger links: the f32
-# object and the shared code), 384 B for everything (the f64 engine on the
-# M4F is soft-float: doubles in core registers spill; three f64 functions
-# are above 256 B, docs/libemd.md "Firmware (Cortex-M4F)")
+# object and the shared code) and for everything (the f64 engine is
+# soft-float on the M4F, its doubles spill from core registers, so its
+# helpers are split out of line; docs/libemd.md "Firmware (Cortex-M4F)")
 set(STACK_BUDGET_F32 256 CACHE STRING "largest stack frame of the float API of libemd, bytes")
-set(STACK_BUDGET_ALL 384 CACHE STRING "largest stack frame of any libemd function, bytes")
+set(STACK_BUDGET_ALL 256 CACHE STRING "largest stack frame of any libemd function, bytes")
 set(TEXT_BUDGET 12288 CACHE STRING "largest .text of the f32 EMD + IEMD object code, bytes")
 set(CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_lib.sh)
 separate_arguments(_mcu UNIX_COMMAND "${CMAKE_C_FLAGS}")
@@ -141,10 +150,14 @@ execute_process(COMMAND ${CMAKE_C_COMPILER} ${_mcu} -print-libgcc-file-name
 set(CHECK_ENV VTC_NM=${VTC_ARM_NM} VTC_SIZE=${VTC_ARM_SIZE} VTC_OBJDUMP=${VTC_ARM_OBJDUMP}
     VTC_LIBGCC=${VTC_LIBGCC})
 function(fw_check name what sbudget)
+  set(_img footprint_f32)
+  if(name STREQUAL "text_lean")
+    set(_img footprint_lean_f32)
+  endif()
   add_test(NAME fw/${name}
     COMMAND ${CMAKE_COMMAND} -E env ${CHECK_ENV} ${ARGN} sh ${CHECK} ${what}
             $<TARGET_FILE:emd> $<TARGET_FILE:emd_f32> ${PROJECT_BINARY_DIR}
-            $<TARGET_FILE:footprint_f32>.map ${sbudget} ${TEXT_BUDGET})
+            $<TARGET_FILE:${_img}>.map ${sbudget} ${TEXT_BUDGET})
   set_tests_properties(fw/${name} PROPERTIES LABELS firmware TIMEOUT 60)
 endfunction()
 fw_check(undefined undefined 0)
@@ -152,6 +165,8 @@ fw_check(double double 0)
 fw_check(stack_f32 stack ${STACK_BUDGET_F32} "VTC_STACK_OBJS=emd_fw_(f32|common)")
 fw_check(stack stack ${STACK_BUDGET_ALL})
 fw_check(text text 0)
+# the lean path alone (footprint_lean_f32.elf), same budget
+fw_check(text_lean text 0)
 
 # QEMU: skip (77) when it is missing; the exit status comes through semihosting
 find_program(VTC_QEMU_ARM qemu-system-arm)

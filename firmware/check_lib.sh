@@ -194,17 +194,17 @@ text)
             print text["emd_f32.c.obj"] + 0 > "/dev/stderr"
         }' "$map" 2> "$tmp.t" | sort
     t=$(cat "$tmp.t")
-    echo "budget: the f32 EMD + IEMD object code (emd_f32.c.obj) kept in footprint_f32.elf;"
+    echo "budget: the f32 object code (emd_f32.c.obj) kept in $(basename "$map" .map);"
     echo "emd_common.c.obj (options, presets, layout, strerror, IEEE bit helpers: shared"
     echo "by f32 and f64) and libgcc (none expected) are shown, not budgeted"
     echo "whole objects (every function, ensembles, Hilbert and metrics included):"
     "$size" "$lib" | sed 's/^/  /'
     [ "$t" -gt 0 ] || { echo "FAIL: nothing of libemd_f32.a in $map"; exit 1; }
     if [ "$t" -gt "$tbudget" ]; then
-        echo "FAIL: f32 EMD + IEMD .text $t B > budget $tbudget B"
+        echo "FAIL: f32 .text $t B > budget $tbudget B"
         exit 1
     fi
-    echo "ok: f32 EMD + IEMD .text $t B <= $tbudget B"
+    echo "ok: f32 .text $t B <= $tbudget B"
     ;;
 *)
     echo "check_lib.sh: unknown check $what" >&2

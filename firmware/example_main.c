@@ -1,7 +1,9 @@
 /* Example firmware: decompose one block of 1024 float samples on a
  * Cortex-M4F with static buffers only (no malloc), sized at compile time
  * with emd/emd_static.h.  This is the part a logger copies: the buffers,
- * the options, one emd_decompose_f32() per block.
+ * the options, one emd_decompose_lean_f32() per block: classic EMD in the
+ * lean workspace (EMD_F_LEAN, 8 bytes per sample + 608 bytes at most), which
+ * sifts each IMF in its own row of the rows buffer.
  *
  * The block is synthetic and deterministic, shaped like an axle-box
  * acceleration record in the distance domain: a low harmonic of period 128
@@ -10,7 +12,8 @@
  * pass, 1 otherwise (QEMU's exit status through semihosting):
  *   1. the static sizes equal the library's run-time sizes (a boot check;
  *      also checks emd_static.h against this build of libemd on the target);
- *   2. emd_decompose_f32 succeeds within the static rows buffer;
+ *   2. emd_decompose_lean_f32 succeeds within the static rows buffer, and
+ *      the lean workspace is <= 8 bytes per sample + 1 KiB;
  *   3. the rows add up to x: max |sum_k rows[k][i] - x[i]| <= 4 * rows *
  *      FLT_EPSILON * max|x| (float rounding of the running residue);
  *   4. the IMF whose zero-crossing period is nearest 16 samples has a period
@@ -29,7 +32,7 @@
 #include "emd/emd_static.h"
 
 #define N 1024       /* samples per block */
-#define MAX_IMFS 8   /* IMFs per block at most; the residue is the last row */
+#define MAX_IMFS 5   /* IMFs per block at most; the residue is the last row */
 #define P_LOW 128.0  /* period of the low harmonic, samples */
 #define P_HIGH 16.0  /* period of the tone, samples */
 #define A_LOW 1.0f   /* amplitudes */
@@ -40,7 +43,7 @@
 
 /* ---- the static memory: what a logger reserves ---------------------- */
 #define N_ROWS EMD_MAX_ROWS(N, MAX_IMFS) /* MAX_IMFS + 1 */
-#define WS_BYTES EMD_WORKSPACE_F32_EMD(N)
+#define WS_BYTES EMD_WORKSPACE_F32_LEAN(N) /* EMD preset + EMD_F_LEAN */
 /* uint64_t elements: EMD_ALIGN (8) aligned without any attribute */
 static uint64_t workspace[EMD_WORDS(WS_BYTES)];
 static float x[N];
@@ -125,6 +128,12 @@ check_static_sizes(void)
     check(emd_opts_preset(&o, EMD_PRESET_EEMD) == EMD_OK, "preset");
     check(emd_ens_workspace_size_f32(N, &o, &e) == EMD_ENS_WORKSPACE_F32_EEMD(N),
           "ensemble size != emd_static.h");
+    for (int p = 2; p < 5; p++) { /* EMD, PYEMD, EEMD: the lean layout */
+        check(emd_opts_preset(&o, presets[p]) == EMD_OK, "preset");
+        o.flags |= EMD_F_LEAN;
+        check(emd_workspace_size_f32(N, &o) == EMD_WORKSPACE_F32_LEAN(N),
+              "lean size != emd_static.h");
+    }
 }
 
 int
@@ -142,12 +151,15 @@ main(void)
         xmax = a > xmax ? a : xmax;
     }
 
-    /* the decomposition: classic EMD (envelope mean, Rilling stop); the
-     * IEMD-ENV preset gives the same rows here (no gap in the block) */
+    /* the decomposition: classic EMD (envelope mean, Rilling stop) in the
+     * lean workspace; the rows are the same as emd_decompose_f32's in the
+     * full one, bit for bit */
     emd_opts o;
     emd_f32 *st;
     check(emd_opts_preset(&o, EMD_PRESET_EMD) == EMD_OK, "preset");
     o.max_imfs = MAX_IMFS;
+    o.flags |= EMD_F_LEAN;
+    check(WS_BYTES <= 8u * N + 1024u, "lean workspace > 8 B per sample + 1 KiB");
     check(emd_workspace_size_f32(N, &o) == WS_BYTES, "workspace size != emd_static.h");
     int rc = emd_init_f32(&st, workspace, sizeof workspace, N, &o);
     check(rc == EMD_OK, "emd_init_f32");
@@ -156,9 +168,9 @@ main(void)
         return 1;
     }
     size_t nr = N_ROWS;
-    rc = emd_decompose_f32(st, x, rows, N, &nr, NULL);
-    check(rc == EMD_OK || rc == EMD_TRUNCATED, "emd_decompose_f32");
-    printf("emd_decompose_f32: %s, %u rows (%u IMFs + residue)\n", emd_strerror(rc),
+    rc = emd_decompose_lean_f32(st, x, rows, N, &nr, NULL);
+    check(rc == EMD_OK || rc == EMD_TRUNCATED, "emd_decompose_lean_f32");
+    printf("emd_decompose_lean_f32: %s, %u rows (%u IMFs + residue)\n", emd_strerror(rc),
            (unsigned)nr, (unsigned)(nr - 1u));
     if (rc < 0 || nr < 3) {
         printf("FAIL\n");
@@ -218,7 +230,7 @@ main(void)
 
     /* the RAM report */
     size_t ws_b = sizeof workspace, rows_b = sizeof rows, x_b = sizeof x;
-    printf("RAM: workspace %u B (%.2f B/sample, EMD_WORKSPACE_F32_EMD(%d)), rows %u B"
+    printf("RAM: workspace %u B (%.2f B/sample, EMD_WORKSPACE_F32_LEAN(%d)), rows %u B"
            " (%u rows x %d x 4), input %u B; total %u B = %.2f B/sample\n",
            (unsigned)ws_b, (double)ws_b / N, N, (unsigned)rows_b, (unsigned)N_ROWS, N,
            (unsigned)x_b, (unsigned)(ws_b + rows_b + x_b), (double)(ws_b + rows_b + x_b) / N);
