@@ -2,7 +2,9 @@
  *
  * For every signal and preset of emd_vectors.h (generated on the host by
  * gen_vectors.c with the host libemd) this runs emd_decompose_f32 and
- * emd_decompose_f64 on the target and checks
+ * emd_decompose_f64 on the target (and, for the EMD preset, the lean path
+ * emd_decompose_lean_f32/f64, which must give the host's rows bit for bit)
+ * and checks
  *   - the status and the number of rows equal the host's (exact);
  *   - every sample of every row agrees with the host within
  *     FW_TOL32 * max|x| (f32) and FW_TOL64 * max|x| (f64): the same code and
@@ -116,6 +118,30 @@ main(void)
                    " sum f32 %.2e f64 %.2e\n",
                    fw_sig_name[s], fw_preset_name[p], (unsigned)n, (unsigned)r32,
                    (unsigned)r64, d32, d64, e32, e64);
+            if (fw_presets[p] == EMD_PRESET_EMD) {
+                /* the lean path on the target: the host's full-engine rows,
+                 * bit for bit (they are identical on the host) */
+                o.flags |= EMD_F_LEAN;
+                check(emd_init_f32(&s32, ws32, sizeof ws32, n, &o) == EMD_OK, "lean init f32",
+                      s, p);
+                check(emd_init_f64(&s64, ws64, sizeof ws64, n, &o) == EMD_OK, "lean init f64",
+                      s, p);
+                size_t l32 = RMAX, l64 = RMAX;
+                int lc32 = emd_decompose_lean_f32(s32, x32, rows32, n, &l32, NULL);
+                int lc64 = emd_decompose_lean_f64(s64, x, rows64, n, &l64, NULL);
+                long same32 = 0, same64 = 0;
+                for (size_t k = 0; l32 == r32 && k < l32 * n; k++)
+                    same32 += rows32[k] == fw_expect[s][p].r32[k];
+                for (size_t k = 0; l64 == r64 && k < l64 * n; k++)
+                    same64 += rows64[k] == fw_expect[s][p].r64[k];
+                check(lc32 == rc32 && l32 == r32 && same32 == (long)(r32 * n),
+                      "lean f32 rows differ from the host's full engine", s, p);
+                check(lc64 == rc64 && l64 == r64 && same64 == (long)(r64 * n),
+                      "lean f64 rows differ from the host's full engine", s, p);
+                printf("%-8s lean     n=%4u: %ld of %u f32 and %ld of %u f64 samples"
+                       " bit-identical to the host\n", fw_sig_name[s], (unsigned)n, same32,
+                       (unsigned)(r32 * n), same64, (unsigned)(r64 * n));
+            }
             worst32 = d32 > worst32 ? d32 : worst32;
             worst64 = d64 > worst64 ? d64 : worst64;
             worst_sum32 = e32 > worst_sum32 ? e32 : worst_sum32;
