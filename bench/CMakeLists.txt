@@ -43,6 +43,15 @@ add_executable(bench_vtc bench_vtc.c)
 target_compile_options(bench_vtc PRIVATE ${VTC_WARNINGS})
 target_link_libraries(bench_vtc PRIVATE vtc_static)
 set(BENCH_VTC_RUNS 5 CACHE STRING "Interleaved runs of bench/run_vtc.sh")
+# the lean workspace next to the full one: section "lean" (about 2 min)
+add_custom_target(bench_lean
+  COMMAND ${CMAKE_COMMAND} -E env "VTC_BENCH_FLAGS=${_bench_flags}"
+          sh ${CMAKE_CURRENT_SOURCE_DIR}/run_lean.sh $<TARGET_FILE:bench_emd> ${VTC_PYTHON}
+          ${PROJECT_SOURCE_DIR}/docs/benchmarks.md
+  DEPENDS bench_emd
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL VERBATIM)
+
 add_custom_target(bench_vtc_run
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_vtc.sh
           --bench $<TARGET_FILE:bench_vtc>

@@ -1,7 +1,7 @@
 /*
  * bench_emd -- time one libemd decomposition setting on one input signal.
  *
- *   bench_emd --input FILE.f64 --signal NAME --preset emd|pyemd|iemd-efm|iemd-env
+ *   bench_emd --input FILE.f64 --signal NAME --preset SETTING
  *             [--reps R] [--warmup W] [--f32]
  *
  * FILE holds native float64 samples.  Settings (peers.md section 2 "fixed10"):
@@ -9,6 +9,10 @@
  *   pyemd     EMD_PRESET_PYEMD (fixed 10 sifts), max_imfs 10
  *   iemd-efm  EMD_PRESET_IEMD_EFM as shipped (Rilling stop, max_imfs 0)
  *   iemd-env  EMD_PRESET_IEMD_ENV as shipped (Rilling stop, max_imfs 0)
+ *   emd-lean  emd in the lean workspace (EMD_F_LEAN, emd_decompose_lean_*):
+ *             the same rows bit for bit, about 2 reals per sample
+ *   emd-rilling, emd-rilling-lean  EMD_PRESET_EMD as shipped (Rilling
+ *             stop, max_imfs 10), full and lean
  * The fixed-sift settings decompose into caller rows (11 x N, like the peers'
  * M x N output); the IEMD settings stream with emd_begin/emd_next into one
  * IMF buffer (their IMF count is not bounded by max_imfs).
@@ -80,13 +84,18 @@ struct setting {
     const char *name;
     int32_t preset;
     int fixed10; /* stop FIXED 10, max_imfs 10, rows output */
+    int lean;    /* 1: EMD_F_LEAN + emd_decompose_lean_*; 2: rows output with the
+                    preset's own stop (max_imfs 10), 3: both */
 };
 
 static const struct setting settings[] = {
-    {"emd", EMD_PRESET_EMD, 1},
-    {"pyemd", EMD_PRESET_PYEMD, 1},
-    {"iemd-efm", EMD_PRESET_IEMD_EFM, 0},
-    {"iemd-env", EMD_PRESET_IEMD_ENV, 0},
+    {"emd", EMD_PRESET_EMD, 1, 0},
+    {"pyemd", EMD_PRESET_PYEMD, 1, 0},
+    {"iemd-efm", EMD_PRESET_IEMD_EFM, 0, 0},
+    {"iemd-env", EMD_PRESET_IEMD_ENV, 0, 0},
+    {"emd-lean", EMD_PRESET_EMD, 1, 1},
+    {"emd-rilling", EMD_PRESET_EMD, 0, 2},
+    {"emd-rilling-lean", EMD_PRESET_EMD, 0, 3},
 };
 
 /* ---- one run: generic over the real type via two copies ---- */
@@ -99,13 +108,14 @@ struct result {
 
 #define DEFINE_RUN(SUF, REAL)                                                              \
     static struct result run_##SUF(emd_##SUF *ws, const REAL *x, size_t n, REAL *rows,       \
-                                   size_t cap, emd_imf_info *info, int fixed10)            \
+                                   size_t cap, emd_imf_info *info, int fixed10, int lean)  \
     {                                                                                      \
         struct result r = {0, 0, 0, 0};                                                    \
         size_t k;                                                                          \
-        if (fixed10) {                                                                     \
+        if (fixed10 || lean) {                                                             \
             size_t nrows = cap;                                                            \
-            r.status = emd_decompose_##SUF(ws, x, rows, n, &nrows, info);                  \
+            r.status = (lean & 1) ? emd_decompose_lean_##SUF(ws, x, rows, n, &nrows, info) \
+                                  : emd_decompose_##SUF(ws, x, rows, n, &nrows, info);     \
             r.imfs = nrows ? nrows - 1 : 0;                                                \
             for (k = 0; k < r.imfs; k++) {                                                 \
                 r.sifts += info[k].sifts;                                                  \
@@ -160,7 +170,7 @@ int main(int argc, char **argv)
             use_f32 = 1;
         else {
             fprintf(stderr,
-                    "usage: %s --input FILE.f64 --signal NAME --preset emd|pyemd|iemd-efm|iemd-env"
+                    "usage: %s --input FILE.f64 --signal NAME --preset emd|pyemd|iemd-efm|iemd-env|emd-lean|emd-rilling|emd-rilling-lean"
                     " [--reps R] [--warmup W] [--f32]\n",
                     prog);
             return 64;
@@ -188,9 +198,13 @@ int main(int argc, char **argv)
         o.fixed_sifts = 10;
         o.max_imfs = 10;
     }
+    if (s->lean)
+        o.max_imfs = 10;
+    if (s->lean & 1)
+        o.flags |= EMD_F_LEAN;
     bytes = use_f32 ? emd_workspace_size_f32(n, &o) : emd_workspace_size_f64(n, &o);
     bytes32 = emd_workspace_size_f32(n, &o);
-    cap = s->fixed10 ? emd_max_rows(n, &o) : 1;
+    cap = (s->fixed10 || s->lean) ? emd_max_rows(n, &o) : 1;
     if (bytes == 0 || cap == 0) {
         fprintf(stderr, "%s: workspace size 0 (n = %zu)\n", prog, n);
         return 70;
@@ -223,8 +237,8 @@ int main(int argc, char **argv)
         }
         for (r = -warmup; r < reps; r++) {
             double c0 = now(CLOCK_PROCESS_CPUTIME_ID), w0 = now(CLOCK_MONOTONIC), c1, w1;
-            res = use_f32 ? run_f32(w32, xin, n, rows, cap, info, s->fixed10)
-                          : run_f64(w64, xin, n, rows, cap, info, s->fixed10);
+            res = use_f32 ? run_f32(w32, xin, n, rows, cap, info, s->fixed10, s->lean)
+                          : run_f64(w64, xin, n, rows, cap, info, s->fixed10, s->lean);
             c1 = now(CLOCK_PROCESS_CPUTIME_ID);
             w1 = now(CLOCK_MONOTONIC);
             if (res.status < 0) {
