@@ -301,6 +301,7 @@ START_TEST(test_errors)
     size_t bytes = emd_block_size_f64(64, 16, 4, &o);
     ck_assert_uint_gt(bytes, emd_workspace_size_f64(64, &o));
     unsigned char *mem = ws_alloc(bytes + 8);
+    memset(mem, 0, bytes + 8); /* "never initialised": zeros, not indeterminate bytes */
     emd_block_f64 *st = NULL;
     ck_assert_int_eq(emd_block_init_f64(&st, mem, bytes - 1, 64, 16, 4, &o), EMD_ESPACE);
     ck_assert_int_eq(emd_block_init_f64(&st, mem + 4, bytes, 64, 16, 4, &o), EMD_EALIGN);
