@@ -1309,6 +1309,30 @@ count_ok(size_t E, size_t Z, const emd_opts *o)
     return absdiff(E, Z) <= tol;
 }
 
+/* The stop rules that need only the counts (S-number, SD with the last
+ * sift's ratio), tested before the mean of sift it: 1 = stop. */
+typedef struct cstop {
+    uint32_t s_cnt;
+    size_t prevE, prevZ;
+} cstop;
+
+static int
+count_stop(const ctx *c, cstop *q, uint32_t it, size_t E, size_t Z, int cnt_ok, R sd_last)
+{
+    const emd_opts *o = c->o;
+    if (o->stop == EMD_STOP_SNUMBER) {
+        if (it > 0 && E == q->prevE && Z == q->prevZ && cnt_ok) {
+            if (++q->s_cnt >= o->s_number)
+                return 1;
+        } else {
+            q->s_cnt = 0;
+        }
+        q->prevE = E;
+        q->prevZ = Z;
+    }
+    return o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok;
+}
+
 /* Sift r into h.  Returns 1 with an IMF candidate in h, 0 if there is none
  * (r or the sifted h has fewer than 3 extrema, or h vanished). */
 static int
@@ -1344,17 +1368,12 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
             E = sr.nM + sr.nm;
             Z = sr.nzc;
             cnt_ok = count_ok(E, Z, o);
-            if (o->stop == EMD_STOP_SNUMBER) {
-                if (it > 0 && E == prevE && Z == prevZ && cnt_ok) {
-                    if (++s_cnt >= o->s_number)
-                        break;
-                } else {
-                    s_cnt = 0;
-                }
-                prevE = E;
-                prevZ = Z;
-            }
-            if (o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok)
+            cstop q = {s_cnt, prevE, prevZ};
+            int stop_now = count_stop(c, &q, it, E, Z, cnt_ok, sd_last);
+            s_cnt = q.s_cnt;
+            prevE = q.prevE;
+            prevZ = q.prevZ;
+            if (stop_now)
                 break;
             if (o->stop == EMD_STOP_RILLING) {
                 if (!local_mean(c, h, n, &sr, o->ends, o->ends, MODE_STORE, c->m, c->a, NULL)) {
@@ -1778,22 +1797,36 @@ FN(emd_residual)(const ST *st, R *res)
 
 #include "lean_tmpl.h"
 
-EMD_API int
-FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
+/* The argument checks of emd_decompose and emd_decompose_lean: lean = the
+ * workspace kind the function takes (want_lean; EMD_ESTATE for the other); *isz: the
+ * info stride. */
+static int
+decompose_args(const ST *st, const R *x, const R *rows, size_t ld, const size_t *n_rows,
+               const emd_imf_info *info, int want_lean, size_t *isz)
 {
     int rc = check_handle(st);
     if (rc != EMD_OK)
         return rc;
-    size_t isz;
-    if (x == NULL || rows == NULL || n_rows == NULL || info_size(info, &isz) != EMD_OK)
+    if (x == NULL || rows == NULL || n_rows == NULL || info_size(info, isz) != EMD_OK)
         return EMD_EINVAL;
     size_t n = (size_t)st->h.n, cap = *n_rows;
     if (ld < n || cap < 1)
         return EMD_EINVAL;
     if (cap > 1 && ld > SIZE_MAX / cap)
         return EMD_EINVAL;
-    if (st->h.o.flags & EMD_F_LEAN) /* emd_decompose_lean_*() */
+    if (((st->h.o.flags & EMD_F_LEAN) != 0) != (want_lean != 0))
         return EMD_ESTATE;
+    return EMD_OK;
+}
+
+EMD_API int
+FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
+{
+    size_t isz;
+    int rc = decompose_args(st, x, rows, ld, n_rows, info, 0, &isz);
+    if (rc != EMD_OK)
+        return rc;
+    size_t n = (size_t)st->h.n, cap = *n_rows;
     rc = FN(emd_begin)(st, x);
     if (rc != EMD_OK)
         return rc;
@@ -1832,19 +1865,11 @@ EMD_API int
 FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows,
                        emd_imf_info *info)
 {
-    int rc = check_handle(st);
+    size_t isz;
+    int rc = decompose_args(st, x, rows, ld, n_rows, info, 1, &isz);
     if (rc != EMD_OK)
         return rc;
-    size_t isz;
-    if (x == NULL || rows == NULL || n_rows == NULL || info_size(info, &isz) != EMD_OK)
-        return EMD_EINVAL;
     size_t n = (size_t)st->h.n, cap = *n_rows;
-    if (ld < n || cap < 1)
-        return EMD_EINVAL;
-    if (cap > 1 && ld > SIZE_MAX / cap)
-        return EMD_EINVAL;
-    if (!(st->h.o.flags & EMD_F_LEAN))
-        return EMD_ESTATE;
     /* the rows are the sifting memory: x must lie outside them */
     uintptr_t xa = (uintptr_t)(const void *)x, ra = (uintptr_t)(const void *)rows;
     uintptr_t xe = xa + n * sizeof(R), re = ra + ((cap - 1u) * ld + n) * sizeof(R);

@@ -376,8 +376,8 @@ lean_sift(ctx *c, const lean *q, R *h, R *u, uint32_t *n_sift, uint32_t *maxhit)
 {
     const emd_opts *o = c->o;
     size_t n = c->n;
-    uint32_t it = 0, s_cnt = 0;
-    size_t prevE = SIZE_MAX, prevZ = SIZE_MAX;
+    uint32_t it = 0;
+    cstop cs = {0, SIZE_MAX, SIZE_MAX};
     R sd_last = (R)0;
     *maxhit = 0;
     for (;;) {
@@ -397,18 +397,7 @@ lean_sift(ctx *c, const lean *q, R *h, R *u, uint32_t *n_sift, uint32_t *maxhit)
                 return 0;
             }
             size_t E = s0.nM + s0.nm, Z = s0.nzc;
-            int cnt_ok = count_ok(E, Z, o);
-            if (o->stop == EMD_STOP_SNUMBER) {
-                if (it > 0 && E == prevE && Z == prevZ && cnt_ok) {
-                    if (++s_cnt >= o->s_number)
-                        break;
-                } else {
-                    s_cnt = 0;
-                }
-                prevE = E;
-                prevZ = Z;
-            }
-            if (o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok)
+            if (count_stop(c, &cs, it, E, Z, count_ok(E, Z, o), sd_last))
                 break;
         }
         lscan s;
