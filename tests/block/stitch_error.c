@@ -37,6 +37,16 @@ typedef struct table {
 } table;
 
 static void
+table_free(table *t)
+{
+    for (size_t c = 0; c < t->nc; c++) {
+        free(t->name[c]);
+        free(t->v[c]);
+    }
+    t->nc = 0;
+}
+
+static void
 die(const char *msg, const char *what)
 {
     fprintf(stderr, "stitch_error: %s%s%s\n", msg, what ? ": " : "", what ? what : "");
@@ -222,5 +232,7 @@ main(int argc, char **argv)
     int rc = rr > 1e-9;
     free(xs);
     free(dsum);
+    table_free(&W);
+    table_free(&B);
     return rc;
 }
