@@ -239,4 +239,25 @@
     EMD_ENS_WORKSPACE_BYTES(n, 8u, EMD_METHOD_IEMD, EMD_MEAN_EFM, EMD_STOP_RILLING, \
                             EMD_STATIC_MAX_MIRROR, EMD_STATIC_MIN_SEG_HALFWAVES)
 
+/** The header of a block-processing state (emd_block_init_*), rounded to 8. */
+#define EMD_STATIC_BLOCK_HDR_BYTES 240u
+/** == emd_block_size_f32 / _f64(block, overlap, rows, o) when ws_bytes is
+ *  the workspace size of o for `block` samples (an EMD_WORKSPACE_* macro of
+ *  n = block; o's max_imfs does not matter): the state header, the input
+ *  block, the previous block's rows over the overlap and the workspace.  0
+ *  when the block length is out of range; the other limits (rows >= 2,
+ *  overlap <= block / 2) are not checked here. */
+#define EMD_BLOCK_BYTES(block, overlap, rows, elem, ws_bytes)                              \
+    (EMD_STATIC_N_OK(block, elem) && EMD_STATIC_SZ(ws_bytes) != 0                          \
+         ? EMD_STATIC_BLOCK_HDR_BYTES + EMD_STATIC_ALIGN8(EMD_STATIC_SZ(block) * (elem)) + \
+               EMD_STATIC_ALIGN8(EMD_STATIC_SZ(rows) * EMD_STATIC_SZ(overlap) * (elem)) +  \
+               EMD_STATIC_SZ(ws_bytes)                                                     \
+         : EMD_STATIC_SZ(0))
+/** Blocks of classic EMD in the lean workspace (EMD_PRESET_EMD, PYEMD or
+ *  EEMD with EMD_F_LEAN), float: what a logger reserves for its stream. */
+#define EMD_BLOCK_F32_LEAN(block, overlap, rows) \
+    EMD_BLOCK_BYTES(block, overlap, rows, 4u, EMD_WORKSPACE_F32_LEAN(block))
+#define EMD_BLOCK_F64_LEAN(block, overlap, rows) \
+    EMD_BLOCK_BYTES(block, overlap, rows, 8u, EMD_WORKSPACE_F64_LEAN(block))
+
 #endif /* EMD_EMD_STATIC_H */

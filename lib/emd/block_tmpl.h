@@ -24,6 +24,7 @@
 
 #ifndef EMDI_BLK_HDR_DEFINED
 #define EMDI_BLK_HDR_DEFINED
+#include "emd/emd_static.h"
 enum { EMDI_BLK_ABI = 1u };
 /* State header at the start of the caller's memory; offsets only. */
 typedef struct emdi_blk {
@@ -36,6 +37,12 @@ typedef struct emdi_blk {
     uint64_t off_x, off_tail, off_ws, ws_bytes;
     emd_opts o;                    /* validated options, max_imfs = rows - 1 */
 } emdi_blk;
+/* emd_static.h's number for it (C99: an array of negative size on drift) */
+typedef char emdi_static_block_hdr[EMD_STATIC_BLOCK_HDR_BYTES ==
+                                           (sizeof(emdi_blk) + (EMD_ALIGN - 1)) / EMD_ALIGN *
+                                               EMD_ALIGN
+                                       ? 1
+                                       : -1];
 /* The layout part of the header (kept small: frames on an MCU). */
 typedef struct emdi_blk_off {
     uint64_t off_x, off_tail, off_ws, ws_bytes;

@@ -12,6 +12,8 @@
 #include <float.h>
 #include <stdio.h>
 
+#include "emd/emd_static.h"
+
 #include "../support/trun.h"
 #include "../support/tsupport.h"
 
@@ -390,6 +392,47 @@ START_TEST(test_f32_agrees_with_f64)
 }
 END_TEST
 
+START_TEST(test_static_sizes)
+{
+    /* EMD_BLOCK_BYTES / EMD_BLOCK_F32_LEAN (emd_static.h) == emd_block_size_* */
+    const int32_t presets[] = {EMD_PRESET_IEMD_EFM, EMD_PRESET_EMD, EMD_PRESET_PYEMD};
+    size_t cases = 0;
+    for (size_t N = EMD_MIN_SAMPLES; N <= 70000; N += (N < 200 ? 1 : 1237))
+        for (size_t M = 0; M <= N / 2; M += (N / 2) / 3 + 1)
+            for (size_t rows = 2; rows <= 12; rows += 5) {
+                for (int p = 0; p < 3; p++) {
+                    emd_opts o = ts_preset(presets[p]);
+                    ck_assert_uint_eq(emd_block_size_f32(N, M, rows, &o),
+                                      EMD_BLOCK_BYTES(N, M, rows, 4u,
+                                                      emd_workspace_size_f32(N, &o)));
+                    ck_assert_uint_eq(emd_block_size_f64(N, M, rows, &o),
+                                      EMD_BLOCK_BYTES(N, M, rows, 8u,
+                                                      emd_workspace_size_f64(N, &o)));
+                    cases += 2;
+                }
+                emd_opts l = ts_preset(EMD_PRESET_EMD);
+                l.flags |= EMD_F_LEAN;
+                ck_assert_uint_eq(emd_block_size_f32(N, M, rows, &l), EMD_BLOCK_F32_LEAN(N, M, rows));
+                ck_assert_uint_eq(emd_block_size_f64(N, M, rows, &l), EMD_BLOCK_F64_LEAN(N, M, rows));
+                cases += 2;
+            }
+    /* a static state of exactly that size works */
+    enum { SN = 1024, SM = 256, SR = 6 };
+    static uint64_t mem[EMD_WORDS(EMD_BLOCK_F32_LEAN(SN, SM, SR))];
+    emd_opts l = ts_preset(EMD_PRESET_EMD);
+    l.flags |= EMD_F_LEAN;
+    emd_block_f32 *st;
+    ck_assert_int_eq(emd_block_init_f32(&st, mem, EMD_BLOCK_F32_LEAN(SN, SM, SR), SN, SM, SR, &l),
+                     EMD_OK);
+    ck_assert_int_eq(emd_block_init_f32(&st, mem, EMD_BLOCK_F32_LEAN(SN, SM, SR) - 1, SN, SM, SR,
+                                        &l),
+                     EMD_ESPACE);
+    if (getenv("VTC_TEST_VERBOSE"))
+        printf("block sizes: %zu cases; lean f32 state for 1024/256/6: %zu B\n", cases,
+               (size_t)EMD_BLOCK_F32_LEAN(SN, SM, SR));
+}
+END_TEST
+
 static Suite *
 suite(void)
 {
@@ -403,6 +446,7 @@ suite(void)
     tcase_add_test(t, test_rows_are_fixed_and_padded);
     tcase_add_test(t, test_errors);
     tcase_add_test(t, test_f32_agrees_with_f64);
+    tcase_add_test(t, test_static_sizes);
     suite_add_tcase(s, t);
     return s;
 }
