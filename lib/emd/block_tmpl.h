@@ -197,26 +197,27 @@ FN(blk_decompose)(BST *st, size_t L, R *out, size_t ld)
     emdi_blk *b = &st->b;
     size_t rows = (size_t)b->rows;
     const R *x = BPTR(st, b->off_x);
-    for (size_t k = 0; k + 1 < rows; k++)
-        memset(out + k * ld, 0, L * sizeof(R));
+    size_t got = 1; /* rows written, the residue last */
+    int rc = EMD_OK;
     if (L < EMD_MIN_SAMPLES) {
-        memcpy(out + (rows - 1u) * ld, x, L * sizeof(R));
-        return EMD_OK;
+        memcpy(out, x, L * sizeof(R));
+    } else {
+        ST *ws;
+        rc = FN(emd_init)(&ws, BPTR(st, b->off_ws), (size_t)b->ws_bytes, L, &b->o);
+        if (rc != EMD_OK)
+            return rc;
+        got = rows;
+        rc = (b->o.flags & EMD_F_LEAN) ? FN(emd_decompose_lean)(ws, x, out, ld, &got, NULL)
+                                       : FN(emd_decompose)(ws, x, out, ld, &got, NULL);
+        if (rc < 0)
+            return rc;
+        b->blocks++;
     }
-    ST *ws;
-    int rc = FN(emd_init)(&ws, BPTR(st, b->off_ws), (size_t)b->ws_bytes, L, &b->o);
-    if (rc != EMD_OK)
-        return rc;
-    size_t got = rows;
-    rc = (b->o.flags & EMD_F_LEAN) ? FN(emd_decompose_lean)(ws, x, out, ld, &got, NULL)
-                                   : FN(emd_decompose)(ws, x, out, ld, &got, NULL);
-    if (rc < 0)
-        return rc;
-    if (got < rows) { /* residue to the last row */
+    if (got < rows) { /* the residue to the last row, zeros between */
         memcpy(out + (rows - 1u) * ld, out + (got - 1u) * ld, L * sizeof(R));
-        memset(out + (got - 1u) * ld, 0, L * sizeof(R));
+        for (size_t k = got - 1u; k + 1u < rows; k++)
+            memset(out + k * ld, 0, L * sizeof(R));
     }
-    b->blocks++;
     return rc;
 }
 

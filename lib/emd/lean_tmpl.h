@@ -139,6 +139,9 @@ lean_walk(const R *x, size_t L, const emd_opts *o, int want_zc, int want_max, co
         if (up != up2 && plat == EMD_PLATEAU_DROP) {
             ne++; /* keeps the alternation, not an extremum */
         } else if (up != up2) {
+            /* scan()'s placement, repeated rather than shared: a call costs
+             * the full engine's firmware image 82 B; emd_check_lean holds
+             * the two to the same bits for every plateau rule */
             R p;
             if (plat == EMD_PLATEAU_ROUND) {
                 size_t qq = a + b, f = qq / 2;
@@ -324,20 +327,15 @@ lean_pair(const spl *sl, const R *u, R *h, size_t L, int what, R t1, R t2, lacc 
     acc->tot += what == 1 ? L : 0;
 }
 
-/* One sift of h (classic EMD, one segment) with u = the spare row.  Returns
- * 0 when h has too few extrema for a mean, 1 after the sift, 2 when Rilling's
- * rule says h is an IMF (h untouched).  *sr: the walk's counts. */
+/* One sift of h (classic EMD, one segment) with u = the spare row, after
+ * lean_walk() listed the maxima of h into q (*s, >= 3 extrema of both
+ * kinds).  Returns 1 after the sift, 2 when Rilling's rule says h is an IMF
+ * (h untouched). */
 static EMDI_NOINLINE int
-lean_sift1(ctx *c, const lean *q, R *h, R *u, int it, lscan *s, lacc *acc)
+lean_sift1(ctx *c, const lean *q, R *h, R *u, int it, int cnt_ok, const lscan *s, lacc *acc)
 {
     const emd_opts *o = c->o;
     size_t n = c->n;
-    int want_zc = o->stop != EMD_STOP_FIXED;
-    lean_walk(h, n, o, want_zc, 1, q, s);
-    if (s->nM == 0 || s->nm == 0 || s->nM + s->nm < 3)
-        return 0;
-    size_t E = s->nM + s->nm, Z = s->nzc;
-    int cnt_ok = count_ok(E, Z, o);
     spl su, sl;
     lean_env(c, h, n, 1, q, s, &su);
     if (o->stop != EMD_STOP_RILLING && o->stop != EMD_STOP_SD) {
@@ -387,26 +385,20 @@ lean_sift(ctx *c, const lean *q, R *h, R *u, uint32_t *n_sift, uint32_t *maxhit)
             *maxhit = 1;
             break;
         }
-        /* the stop tests that need only the counts come before the mean, as
-         * in sift(): a first walk gives them (lean_sift1 walks again) */
-        if (o->stop == EMD_STOP_SNUMBER || o->stop == EMD_STOP_SD) {
-            lscan s0;
-            lean_walk(h, n, o, 1, 1, q, &s0);
-            if (s0.nM == 0 || s0.nm == 0 || s0.nM + s0.nm < 3) {
-                *n_sift = it;
-                return 0;
-            }
-            size_t E = s0.nM + s0.nm, Z = s0.nzc;
-            if (count_stop(c, &cs, it, E, Z, count_ok(E, Z, o), sd_last))
-                break;
-        }
+        /* one walk: the counts (the stop tests that need only them come
+         * before the mean, as in sift()) and the maxima for the envelope */
         lscan s;
-        lacc acc = {(R)0, (R)0, 0, 0, 0};
-        int rc = lean_sift1(c, q, h, u, (int)it, &s, &acc);
-        if (rc == 0) {
+        lean_walk(h, n, o, o->stop != EMD_STOP_FIXED, 1, q, &s);
+        if (s.nM == 0 || s.nm == 0 || s.nM + s.nm < 3) {
             *n_sift = it;
             return 0;
         }
+        size_t E = s.nM + s.nm, Z = s.nzc;
+        int cnt_ok = count_ok(E, Z, o);
+        if (count_stop(c, &cs, it, E, Z, cnt_ok, sd_last))
+            break;
+        lacc acc = {(R)0, (R)0, 0, 0, 0};
+        int rc = lean_sift1(c, q, h, u, (int)it, cnt_ok, &s, &acc);
         if (rc == 2)
             break;
         if (o->stop == EMD_STOP_SD)
@@ -414,7 +406,7 @@ lean_sift(ctx *c, const lean *q, R *h, R *u, uint32_t *n_sift, uint32_t *maxhit)
         it++;
     }
     *n_sift = it;
-    R hm = (R)0;
+    R hm = (R)0; /* sift()'s test: a candidate at the rounding level is none */
     for (size_t i = 0; i < n; i++)
         if (rabs(h[i]) > hm)
             hm = rabs(h[i]);
