@@ -165,6 +165,20 @@ typedef struct scanres {
     size_t nM, nm, nzc;
 } scanres;
 
+/* Where a flat extremum x[a] = ... = x[b] is placed (opts.plateau CENTER or
+ * ROUND; DROP is the caller's): scan() and the lean walk. */
+static R
+plateau_pos(size_t a, size_t b, int plat)
+{
+    if (plat == EMD_PLATEAU_ROUND) {
+        size_t q = a + b, f = q / 2; /* round q/2 half to even */
+        if ((q & 1u) && (f & 1u))
+            f++;
+        return (R)f;
+    }
+    return (R)0.5 * (R)(a + b);
+}
+
 /* Extrema of x[0..L-1]: maxima to (pM, vM), minima to (pm, vm).
  * An extremum lies between consecutive non-zero steps of opposite sign; a
  * flat top x[a..b] is placed by opts.plateau; plateaus touching an end are
@@ -208,16 +222,7 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
         if (up != up2 && plat == EMD_PLATEAU_DROP) {
             s1[ne++] = (R)-1;
         } else if (up != up2) {
-            R p;
-            if (plat == EMD_PLATEAU_ROUND) {
-                size_t q = a + b, f = q / 2; /* round q/2 half to even */
-                if ((q & 1u) && (f & 1u))
-                    f++;
-                p = (R)f;
-            } else {
-                p = (R)0.5 * (R)(a + b);
-            }
-            s1[ne++] = p;
+            s1[ne++] = plateau_pos(a, b, plat);
         }
         up = up2;
         i = b + 1;
@@ -1333,6 +1338,18 @@ count_stop(const ctx *c, cstop *q, uint32_t it, size_t E, size_t Z, int cnt_ok, 
     return o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok;
 }
 
+/* A candidate at the rounding level is not an IMF: the residue is a fixed
+ * point of the mean operator and cannot be decomposed further. */
+static int
+candidate_ok(const ctx *c, const R *h)
+{
+    R hm = (R)0;
+    for (size_t i = 0; i < c->n; i++)
+        if (rabs(h[i]) > hm)
+            hm = rabs(h[i]);
+    return hm > c->tiny && hm > (R)0;
+}
+
 /* Sift r into h.  Returns 1 with an IMF candidate in h, 0 if there is none
  * (r or the sifted h has fewer than 3 extrema, or h vanished). */
 static int
@@ -1452,13 +1469,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
         it++;
     }
     *n_sift = it;
-    /* a candidate at the rounding level is not an IMF: the residue is a fixed
-     * point of the mean operator and cannot be decomposed further */
-    R hm = (R)0;
-    for (size_t i = 0; i < n; i++)
-        if (rabs(h[i]) > hm)
-            hm = rabs(h[i]);
-    return hm > c->tiny && hm > (R)0;
+    return candidate_ok(c, h);
 }
 
 /* median half-wave length of h on the current support (<= 0: undefined) */

@@ -139,19 +139,8 @@ lean_walk(const R *x, size_t L, const emd_opts *o, int want_zc, int want_max, co
         if (up != up2 && plat == EMD_PLATEAU_DROP) {
             ne++; /* keeps the alternation, not an extremum */
         } else if (up != up2) {
-            /* scan()'s placement, repeated rather than shared: a call costs
-             * the full engine's firmware image 82 B; emd_check_lean holds
-             * the two to the same bits for every plateau rule */
-            R p;
-            if (plat == EMD_PLATEAU_ROUND) {
-                size_t qq = a + b, f = qq / 2;
-                if ((qq & 1u) && (f & 1u))
-                    f++;
-                p = (R)f;
-            } else {
-                p = (R)0.5 * (R)(a + b);
-            }
-            lean_emit(x, o, p, (int)((ne & 1u) ? !first_up : first_up), want_max, q, s);
+            lean_emit(x, o, plateau_pos(a, b, plat), (int)((ne & 1u) ? !first_up : first_up),
+                      want_max, q, s);
             ne++;
         }
         up = up2;
@@ -406,11 +395,7 @@ lean_sift(ctx *c, const lean *q, R *h, R *u, uint32_t *n_sift, uint32_t *maxhit)
         it++;
     }
     *n_sift = it;
-    R hm = (R)0; /* sift()'s test: a candidate at the rounding level is none */
-    for (size_t i = 0; i < n; i++)
-        if (rabs(h[i]) > hm)
-            hm = rabs(h[i]);
-    return hm > c->tiny && hm > (R)0;
+    return candidate_ok(c, h);
 }
 
 /* row = x - rows[0] - ... - rows[k-1], in the full engine's order */
