@@ -65,7 +65,7 @@ add_custom_target(bench_vtc_run
   COMMENT "libvtc benchmark -> docs/benchmarks.md (section libvtc)")
 add_dependencies(bench bench_vtc_run)
 
-# libemd ensembles vs PyEMD (issue 4) -> docs/benchmarks.md (section ensembles)
+# libemd ensembles vs PyEMD -> docs/benchmarks.md (section ensembles)
 add_executable(bench_ens bench_ens.c)
 target_compile_options(bench_ens PRIVATE ${VTC_WARNINGS})
 target_link_libraries(bench_ens PRIVATE vtc_appcommon)
@@ -83,7 +83,7 @@ add_custom_target(bench_ens_run
   COMMENT "libemd ensembles vs PyEMD -> docs/benchmarks.md (section ensembles)")
 add_dependencies(bench bench_ens_run)
 
-# Work-precision of the integrators (issue 5): Zhai at several steps, CVODE /
+# Work-precision of the integrators: Zhai at several steps, CVODE /
 # ARKODE at several tolerances, against a fine Zhai reference ->
 # docs/benchmarks.md (section workprecision) and docs/workprecision.svg
 add_executable(bench_wp bench_wp.c)

@@ -4,7 +4,7 @@
  *   bench_emd --input FILE.f64 --signal NAME --preset SETTING
  *             [--reps R] [--warmup W] [--f32]
  *
- * FILE holds native float64 samples.  Settings (peers.md section 2 "fixed10"):
+ * FILE holds native float64 samples.  Settings (docs/emd-peers.md §2 "fixed10"):
  *   emd       EMD_PRESET_EMD, stop FIXED, 10 sifts per IMF, max_imfs 10
  *   pyemd     EMD_PRESET_PYEMD (fixed 10 sifts), max_imfs 10
  *   iemd-efm  EMD_PRESET_IEMD_EFM as shipped (Rilling stop, max_imfs 0)

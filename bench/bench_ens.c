@@ -1,5 +1,5 @@
 /*
- * bench_ens -- time one ensemble decomposition (issue 4, peers.md 2.3).
+ * bench_ens -- time one ensemble decomposition (docs/emd-peers.md §2.3).
  *
  *   bench_ens --input FILE.f64 --method eemd|ceemdan [--members 100]
  *             [--threads 1] [--reps 3] [--noise 0.2] [--rows 11]

@@ -1,4 +1,4 @@
-/* Work-precision of libvtc's integrators (issue 5): the seed's single
+/* Work-precision of libvtc's integrators: the seed's single
  * harmonic (10 m / 5 mm from 25 m to 125 m, wheelset 1 from x = 0 to
  * 127 m) at 350 km/h with the defaults of vtc_params_init() (element rail,
  * travelling section), read on an output grid of 1e-4 s (31 probes per

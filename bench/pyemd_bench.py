@@ -7,7 +7,7 @@
 Prints one key=value line like bench_emd: median CPU (time.process_time) and
 wall seconds of the emd() call only, IMFs (excluding the residue), total
 sifts = 10 x IMFs (FIXE), ns per sample per sift, peak RSS (KiB) of this
-process.  --gen writes sines_<N>.f64 and noise_<N>.f64 (peers.md section 2:
+process.  --gen writes sines_<N>.f64 and noise_<N>.f64 (docs/emd-peers.md §2:
 (a) sin(2 pi 5 t) + 0.5 sin(2 pi 40 t) + 0.2 sin(2 pi 200 t), t = n/N;
 (b) numpy.random.default_rng(12345).standard_normal(N)), native float64.
 """

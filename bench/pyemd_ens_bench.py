@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""PyEMD 1.10 EEMD / CEEMDAN on the same input as bench_ens (issue 4).
+"""PyEMD 1.10 EEMD / CEEMDAN on the same input as bench_ens.
 
     pyemd_ens_bench.py --input FILE.f64 --method eemd|ceemdan [--members 100] [--reps 1]
 

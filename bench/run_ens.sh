@@ -1,5 +1,5 @@
 #!/bin/sh
-# Ensemble benchmark (issue 4; peers.md 2.3): EEMD and CEEMDAN, 100 members,
+# Ensemble benchmark (docs/emd-peers.md §2.3): EEMD and CEEMDAN, 100 members,
 # N = 1e4 "sines" signal, inner EMD with exactly 10 sifts, at most 10 IMFs,
 # libemd through the host driver with 1 and 2 threads, PyEMD 1.10 on the same
 # input in the same run; peak RSS against the number of members.  Writes the
@@ -71,7 +71,7 @@ print('| libemd | git %s, host driver `vtc_ens_decompose_f64` (apps/common/ens_h
 print('| PyEMD | %s, one process, `parallel=False` |' % pyv)
 print('| runs | libemd: %s interleaved runs, medians; PyEMD: one run (it takes tens of seconds) |' % runs)
 print()
-print('Input: `sines`, N = 1e4 (peers.md 2.3 signal (a)); 100 members, noise 0.2 std, seed 12345; inner EMD '
+print('Input: `sines`, N = 1e4 (docs/emd-peers.md §2.3 signal (a)); 100 members, noise 0.2 std, seed 12345; inner EMD '
       '`EMD_PRESET_EEMD` (envelope mean, mirror ends, exactly 10 sifts per IMF), at most 10 IMFs + residue. '
       'PyEMD: `EEMD(trials=100, noise_width=0.2 std/range, ext_EMD=EMD(FIXE=10)).eemd(x, max_imf=10)` and '
       '`CEEMDAN(trials=100, epsilon=0.2, ext_EMD=EMD(FIXE=10))` (its epsilon convention differs in detail). '

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The lean workspace next to the full one (issue 7): bench_emd's settings
+# The lean workspace next to the full one: bench_emd's settings
 # emd / emd-lean (EMD, 10 fixed sifts, max 10 IMFs) and emd-rilling /
 # emd-rilling-lean (the EMD preset's Rilling stop, max 10 IMFs), f64 and f32,
 # one process each, interleaved; writes section "lean" of OUT

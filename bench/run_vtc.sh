@@ -1,5 +1,5 @@
 #!/bin/sh
-# libvtc benchmark (issue 3): the seed's case at 350 km/h over 200 m and
+# libvtc benchmark: the seed's case at 350 km/h over 200 m and
 # 2 km, default (converged) model, Zhai's method; each measurement is a
 # separate process (peak RSS = ru_maxrss of that process); RUNS interleaved
 # runs, medians.  Writes the section after "<!-- libvtc -->" of OUT.

@@ -12,7 +12,7 @@ import argparse
 import statistics
 import sys
 
-# peers.md section 2.1, throughput table (fixed10, CPU ns per sample per sift)
+# docs/emd-peers.md §2.1, throughput table (fixed10, CPU ns per sample per sift)
 LIBEEMD_NS = {
     ("sines", 1000): 17, ("sines", 10000): 16, ("sines", 100000): 16, ("sines", 1000000): 23,
     ("noise", 1000): 24, ("noise", 10000): 31, ("noise", 100000): 32, ("noise", 1000000): 29,
@@ -131,7 +131,7 @@ def main():
     w("| runs | %s interleaved runs; every (setting, signal, N) is a separate process |"
       % info.get("runs", "?"))
     w("")
-    w("Signals (peers.md §2): `sines` = sin(2π·5t) + 0.5 sin(2π·40t) + 0.2 sin(2π·200t), "
+    w("Signals (docs/emd-peers.md §2): `sines` = sin(2π·5t) + 0.5 sin(2π·40t) + 0.2 sin(2π·200t), "
       "t = n/N; `noise` = `numpy.random.default_rng(12345).standard_normal(N)`; the same float64 "
       "files are fed to libemd and PyEMD.")
     w("")
@@ -147,7 +147,7 @@ def main():
     w("")
 
     # ---- table 1: fixed10 ----
-    w("## 1. EMD, fixed 10 sifts per IMF, at most 10 IMFs (peers.md `fixed10`)")
+    w("## 1. EMD, fixed 10 sifts per IMF, at most 10 IMFs (docs/emd-peers.md §2 `fixed10`)")
     w("")
     w("libemd: `EMD_PRESET_EMD` (envelope mean, mirror ends, not-a-knot, centred plateaus, "
       "parabolic refinement) with `stop = EMD_STOP_FIXED`, `fixed_sifts = 10`, `max_imfs = 10`, "
@@ -159,7 +159,7 @@ def main():
     if have_py:
         hdr += "PyEMD CPU s (wall) | IMFs | PyEMD ns/sample/sift | PyEMD/libemd per sift | PyEMD/libemd total | "
         sep += "---|---|---|---|---|"
-    hdr += "libeemd ns/sample/sift (peers.md) | libeemd/libemd | peak RSS libemd MiB |"
+    hdr += "libeemd ns/sample/sift (docs/emd-peers.md §2.1) | libeemd/libemd | peak RSS libemd MiB |"
     sep += "---|---|---|"
     if have_py:
         hdr += " peak RSS PyEMD MiB |"
@@ -196,7 +196,7 @@ def main():
     if t:
         w("**Target** ≤ %.0f ns per sample per sift at N = 1e5 on one core: %s." % (TARGET_NS, "; ".join(t)))
         w("")
-    w("libeemd figures are copied from peers.md §2.1 (same machine type, an earlier day, "
+    w("libeemd figures are copied from docs/emd-peers.md §2.1 (same machine type, an earlier day, "
       "libeemd 1.5.0 built with its own Makefile); they were not re-measured in this run, so "
       "that ratio carries the machine-load uncertainty of two separate sessions.")
     w("")

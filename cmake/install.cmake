@@ -1,4 +1,4 @@
-# Install rules and package files for libemd (style.md B9 "Packaging").
+# Install rules and package files for libemd (docs/conventions.md §9 "Packaging").
 # Included from the top-level CMakeLists.txt right after lib/emd.
 #
 #   include/emd/emd.h, include/emd/emd_static.h (compile-time workspace sizes),
@@ -64,7 +64,7 @@ configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/emdConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/cmake/emdConfig.cmake"
   INSTALL_DESTINATION "${EMD_INSTALL_CMAKEDIR}"
   PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_DATADIR)
-# Before 1.0 a MINOR bump may break the ABI (style.md B9), so only the same
+# Before 1.0 a MINOR bump may break the ABI (docs/conventions.md §9), so only the same
 # MAJOR.MINOR is compatible; from 1.0 on, SameMajorVersion.
 if(EMD_VERSION_MAJOR EQUAL 0)
   set(_emd_compat SameMinorVersion)

@@ -1,4 +1,4 @@
-# Install rules and package files for libvtc (style.md B9 "Packaging"), the
+# Install rules and package files for libvtc (docs/conventions.md §9 "Packaging"), the
 # twin of cmake/install.cmake for libemd.  Included from the top-level
 # CMakeLists.txt right after lib/vtc.
 #
@@ -85,7 +85,7 @@ configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/vtcConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/cmake/vtcConfig.cmake"
   INSTALL_DESTINATION "${VTC_INSTALL_CMAKEDIR}"
   PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_DATADIR)
-# Before 1.0 a MINOR bump may break the ABI (style.md B9), so only the same
+# Before 1.0 a MINOR bump may break the ABI (docs/conventions.md §9), so only the same
 # MAJOR.MINOR is compatible; from 1.0 on, SameMajorVersion.
 if(VTC_VERSION_MAJOR EQUAL 0)
   set(_vtc_compat SameMinorVersion)

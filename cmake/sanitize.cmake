@@ -1,4 +1,4 @@
-# Sanitizer builds (style.md B9: "a sanitizer job runs with ASan and UBSan").
+# Sanitizer builds (docs/conventions.md §9: the tests also run under ASan and UBSan).
 #
 #   cmake -S . -B build-asan -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
 #         -DCMAKE_BUILD_TYPE=Debug -DVTC_SANITIZE=address,undefined

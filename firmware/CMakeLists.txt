@@ -1,4 +1,4 @@
-# Firmware side of vtc (issue 7): libemd for a Cortex-M4F and its checks.
+# Firmware side of vtc: libemd for a Cortex-M4F and its checks.
 #
 #   cmake -S firmware -B build-fw -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi-m4f.cmake
 #   cmake --build build-fw -j2 && ctest --test-dir build-fw

@@ -1,4 +1,4 @@
-# Manual pages (mdoc, style.md B11), installed into ${CMAKE_INSTALL_MANDIR}.
+# Manual pages (mdoc, docs/conventions.md §11), installed into ${CMAKE_INSTALL_MANDIR}.
 # libemd.3 documents every function; each function name gets a one-line
 # ".so man3/libemd.3" page so that `man emd_init_f64` works.
 set(VTC_MAN_PAGES

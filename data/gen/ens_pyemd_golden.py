@@ -48,21 +48,21 @@ M64 = (1 << 64) - 1
 
 
 def sig_sines(np, n):
-    """peers.md section 2 signal (a)."""
+    """docs/emd-peers.md §2a."""
     t = np.arange(n) / n
     return (np.sin(2 * np.pi * 5 * t) + 0.5 * np.sin(2 * np.pi * 40 * t)
             + 0.2 * np.sin(2 * np.pi * 200 * t))
 
 
 def sig_noise(np, n):
-    """peers.md section 2 signal (b)."""
+    """docs/emd-peers.md §2b."""
     return np.random.default_rng(12345).standard_normal(n)
 
 
 CASES = {
     "sines_1000": (sig_sines, 1000,
-                   "x = sin(2 pi 5 t) + 0.5 sin(2 pi 40 t) + 0.2 sin(2 pi 200 t), t = n/N (peers.md 2a)"),
-    "noise_1000": (sig_noise, 1000, "x = numpy.random.default_rng(12345).standard_normal(N) (peers.md 2b)"),
+                   "x = sin(2 pi 5 t) + 0.5 sin(2 pi 40 t) + 0.2 sin(2 pi 200 t), t = n/N (docs/emd-peers.md §2a)"),
+    "noise_1000": (sig_noise, 1000, "x = numpy.random.default_rng(12345).standard_normal(N) (docs/emd-peers.md §2b)"),
 }
 
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Regenerate data/golden/vtc/: reference numbers of the numpy prototype of
-Zhai's vertical vehicle-track model for the seed harmonic cases (model.md
+Zhai's vertical vehicle-track model for the seed harmonic cases (docs/vtc-model.md
 sections 6 and 11), so that the libvtc tests need no prototype at test time.
 
 The prototype (vtc_model.py, harmonic.py) is reference material outside the
@@ -17,9 +17,12 @@ irregularity spans x_m in [25, 125].
 Never run by CI.  Needs numpy and scipy; run from the repository root:
 
     python3 data/gen/vtc_prototype_golden.py \\
-        [--prototype ../shared/reference/vtc_prototype] [--out data/golden/vtc]
+        --prototype DIR [--out data/golden/vtc]
 
-It prints the prototype numbers next to model.md section 11's table and exits
+DIR holds vtc_model.py and harmonic.py (or set VTC_PROTOTYPE_DIR); the .meta
+files identify them by sha256, not by their location.
+
+It prints the prototype numbers next to docs/vtc-model.md §11's table and exits
 with status 1, writing nothing, if any of the checked numbers differs from the
 published one by more than 0.5 % (--force writes the files anyway).
 """
@@ -61,7 +64,7 @@ TOL_STATIC_REL = 1e-6
 TOL_STATIC_ABS = 1e-12
 CHECK_REL = 0.005
 
-# model.md section 11: speed -> (NM=300 raw_ss, NM=300 lp_ss, NM=300 raw_all,
+# docs/vtc-model.md §11: speed -> (NM=300 raw_ss, NM=300 lp_ss, NM=300 raw_all,
 # NM=30 lp_ss, NM=300 P_w1 min kN, P_w1 max kN)
 PUBLISHED = {
     "single": {
@@ -176,12 +179,12 @@ def static_rows(np, vtc_model, p):
 
 
 def check_table(runs):
-    """Print the comparison with model.md section 11; return the worst
+    """Print the comparison with docs/vtc-model.md §11; return the worst
     relative deviation among the gated numbers."""
     by = {(r["case"], r["config"], r["speed"]): r for r in runs}
     worst = 0.0
     print()
-    print("comparison with model.md section 11 (dev = prototype/published - 1, %%; "
+    print("comparison with docs/vtc-model.md §11 (dev = prototype/published - 1, %%; "
           "gate |dev| <= %.1f %%)" % (100 * CHECK_REL))
     hdr = ("%-6s %4s | %-18s | %-18s | %-18s | %-18s | %s" %
            ("case", "V", "nm300 raw_ss", "nm300 lp_ss", "nm300 raw_all", "nm30 lp_ss",
@@ -217,13 +220,16 @@ def write_meta(path, lines, common):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--prototype", default=os.path.join("..", "shared", "reference", "vtc_prototype"),
-                    help="directory with vtc_model.py and harmonic.py (relative to the repo root)")
+    ap.add_argument("--prototype", default=os.environ.get("VTC_PROTOTYPE_DIR"),
+                    help="directory with vtc_model.py and harmonic.py (relative to the repo root; "
+                         "default $VTC_PROTOTYPE_DIR)")
     ap.add_argument("--out", default=os.path.join("data", "golden", "vtc"),
                     help="output directory (relative to the repo root)")
     ap.add_argument("--force", action="store_true",
                     help="write the files even if the section 11 check fails")
     args = ap.parse_args()
+    if not args.prototype:
+        raise SystemExit("give --prototype DIR (or VTC_PROTOTYPE_DIR): the prototype is not in the repository")
     proto = args.prototype if os.path.isabs(args.prototype) else os.path.join(ROOT, args.prototype)
     outdir = args.out if os.path.isabs(args.out) else os.path.join(ROOT, args.out)
     for fn in PROTO_FILES:
@@ -263,19 +269,29 @@ def main():
     elapsed = time.time() - t_start
     print("runtime %.1f s" % elapsed)
     if worst > CHECK_REL and not args.force:
-        print("FAIL: a number differs from model.md section 11 by more than %.1f %%; "
+        print("FAIL: a number differs from docs/vtc-model.md §11 by more than %.1f %%; "
               "nothing written" % (100 * CHECK_REL))
         return 1
 
     os.makedirs(outdir, exist_ok=True)
     rel_out = os.path.relpath(outdir, ROOT)
+    # the prototype's location is the user's; the .meta records DIR
+    argv, it = [], iter(sys.argv[1:])
+    for a in it:
+        if a == "--prototype":
+            argv += [a, "DIR"]
+            next(it, None)
+        elif a.startswith("--prototype="):
+            argv.append("--prototype=DIR")
+        else:
+            argv.append(a)
     cmd = "python3 " + shlex.join([os.path.relpath(os.path.abspath(sys.argv[0]), os.getcwd())]
-                                  + sys.argv[1:])
+                                  + argv)
     common = [
         "generator: data/gen/vtc_prototype_golden.py",
         "generator_version: %s" % GENERATOR_VERSION,
         "command: %s   (from the repository root, a python with numpy and scipy)" % cmd,
-        "prototype_dir: %s" % args.prototype,
+        "prototype_dir: DIR (outside the repository; its files by sha256 below)",
     ] + ["prototype_file: %s sha256 %s" % (fn, sha256(os.path.join(proto, fn))) for fn in PROTO_FILES] + [
         "date: %s" % datetime.date.today().isoformat(),
         "python: %s" % platform.python_version(),
@@ -285,7 +301,7 @@ def main():
         "rear wheel at 15 m, wheelset 1 at 35.5 m at t=0; lead-in 25 m; continuous harmonic 100 m, "
         "z0 = sum a(1-cos(2 pi s/lambda))/2, sign +1 (dip); dt = 1e-4 s; static start; "
         "Zhai psi = phi = 0.5, psi = phi = 0 on the first step; t_end = (lead + 100 + 2 m)/v",
-        "parameters: model.md 5 defaults: Ms = 170 kg per rail seat, Mb = %.4f kg (pyramid, no overlap), "
+        "parameters: docs/vtc-model.md §5 defaults: Ms = 170 kg per rail seat, Mb = %.4f kg (pyramid, no overlap), "
         "G = 4.57e-8 R^-0.149 = %.6g m/N^(2/3), ballast end neighbours fixed, Kb = 2.4e8, Kf = 6.5e7, "
         "Cpz = 5e5" % (srows[0]["Mb"], srows[0]["G"]),
         "coordinates: x_m = v t = position of wheelset 1 from its t=0 position (irregularity on [25, 125] m; "
@@ -301,7 +317,7 @@ def main():
                              + [fmt(r[k]) for k in ("raw_ss", "raw_all", "lp_ss", "pmin", "pmax")]) + "\n")
     worst_sos = max(r["sos_dev"] for r in runs)
     write_meta(os.path.join(outdir, "prototype_peaks.meta"), [
-        "# golden data for the libvtc seed-case tests: prototype peak values (model.md 11)",
+        "# golden data for the libvtc seed-case tests: prototype peak values (docs/vtc-model.md §11)",
         "file: %s/prototype_peaks.csv" % rel_out,
     ], common + [
         "cases: single = %s, bi = %s in phase at the start; " % (comps_str(CASES["single"]), comps_str(CASES["bi"]))
@@ -315,8 +331,8 @@ def main():
         "a_w1: acceleration of wheelset 1 (positive downward, no gravity term)",
         "window: samples t = n dt, n = 1 .. nsteps, with x_m = v t inside the closed interval",
         "compare: every number of columns 4..8, each row matched on (config, case, speed_kmh)",
-        "tolerance_rel: %g   (issue: same cases in the same set-up agree within 1%%)" % TOL_PEAKS_REL,
-        "check: model.md 11 table reproduced within %.3f %% (gate 0.5 %%)" % (100 * worst),
+        "tolerance_rel: %g   (docs/vtc-model.md §11 (i): same cases in the same set-up agree within 1%%)" % TOL_PEAKS_REL,
+        "check: docs/vtc-model.md §11 table reproduced within %.3f %% (gate 0.5 %%)" % (100 * worst),
     ])
 
     # b. histories
@@ -355,7 +371,7 @@ def main():
             f.write(",".join([s["config"]] + [fmt(x) for x in s["vals"]]) + "\n")
     s0 = srows[0]
     write_meta(os.path.join(outdir, "prototype_static.meta"), [
-        "# golden data for the libvtc static-state tests: prototype static equilibrium at t = 0 (model.md 6)",
+        "# golden data for the libvtc static-state tests: prototype static equilibrium at t = 0 (docs/vtc-model.md §6)",
         "file: %s/prototype_static.csv" % rel_out,
     ], common + [
         "call: FastModel(default_params(), L=180, NM).static_state() for NM = 300 (nm300) and 30 (nm30); "

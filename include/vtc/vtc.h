@@ -259,7 +259,7 @@ VTC_API int vtc_param_index(const char *key, size_t *index);
 /** Hertz constant G (m/N^(2/3)) for a wheel radius and tread. */
 VTC_API double vtc_hertz_constant(double wheel_radius_m, int32_t tread);
 /** Ballast mass, ballast and subgrade stiffness from the pressure-cone model
- *  (model.md 5.2): reads rho_b, E_b, h_b, alpha, l_e, l_b, l_s, E_f and
+ *  (docs/vtc-model.md §5.2): reads rho_b, E_b, h_b, alpha, l_e, l_b, l_s, E_f and
  *  ballast_overlap.  Any output may be NULL. */
 VTC_API int vtc_ballast_pyramid(const vtc_params *p, double *mass_kg, double *K_b_N_m,
                                 double *K_f_N_m);

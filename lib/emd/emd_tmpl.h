@@ -8,7 +8,7 @@
  *   MAGIC  EMDI_MAGIC_F32 / EMDI_MAGIC_F64
  *   R_EPS  FLT_EPSILON / DBL_EPSILON,  R_MIN  FLT_MIN / DBL_MIN
  *
- * Algorithm: ../../docs/libemd-design.md (from shared docs/iemd.md).
+ * Algorithm: docs/emd-algorithms.md; implementation record: docs/libemd.md.
  * No recursion, no VLAs, no allocation, no hosted headers.
  */
 
@@ -149,7 +149,7 @@ ctx_load(ctx *c, ST *st)
         tol = (R)1e-5;
 #endif
     c->tiny = tol * RRUN(h, xmax);
-    /* knots closer than this are merged (iemd.md 3.4) */
+    /* knots closer than this are merged (docs/emd-algorithms.md §3.4) */
 #if EMD_R_IS_F32
     c->knot_tol = (R)1e-4 + (R)c->n * (R)4 * FLT_EPSILON;
 #else
@@ -1081,7 +1081,7 @@ scan_into(ctx *c, const R *x, size_t L, int want_zc, scanres *sr)
 }
 
 /* ------------------------------------------------------------------------ */
-/* generalized-IMF segmentation (iemd.md 3.6)                               */
+/* generalized-IMF segmentation (docs/emd-algorithms.md §3.6)               */
 /* ------------------------------------------------------------------------ */
 
 /* in-mode neighbours' median (up to 3 each side of half-waves [i0, j0]);

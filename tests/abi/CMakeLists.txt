@@ -1,4 +1,4 @@
-# tests/abi: the library's binary interface (style.md B3, B5, B6, B9, B12).
+# tests/abi: the library's binary interface (docs/conventions.md §3, §5, §6, §9, §12).
 #
 #   abi/exports            nm -D --defined-only libemd.so == globals of libemd.map
 #                          (with their version nodes); SONAME libemd.so.MAJOR

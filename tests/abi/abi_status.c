@@ -3,7 +3,7 @@
  * CMake into emd_status_list.h) and the texts of emd_strerror() agree both
  * ways: every declared code has its own text, and no undeclared code has one.
  * abi/version: the run-time version equals the compile-time one.
- * style.md B5, B9.
+ * docs/conventions.md §5, §9.
  */
 #include "emd/emd.h"
 #include "emd_status_list.h" /* generated: EMD_STATUS_LIST(X) */

@@ -6,7 +6,7 @@
  * code and "unknown status" for every undeclared one.  Errors (VTC_E*) are
  * negative, the rest >= 0, and no two codes share a value or a text.
  * abi/vtc/version: the run-time version equals the compile-time one.
- * style.md B5, B9.
+ * docs/conventions.md §5, §9.
  */
 #include "vtc/vtc.h"
 #include "vtc_status_list.h" /* generated: VTC_STATUS_LIST(X) */

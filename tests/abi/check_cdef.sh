@@ -1,5 +1,5 @@
 #!/bin/sh
-# Checks on share/emd/emd_cdef.h, the FFI form of emd.h (style.md B3, B12):
+# Checks on share/emd/emd_cdef.h, the FFI form of emd.h (docs/conventions.md §3, §12):
 #   check_cdef.sh CDEF clean              no '#' line, no __attribute__, no
 #                                         GNU keyword (__extension__, __asm__ ...)
 #   check_cdef.sh CDEF compiles CC        valid C99 after <stddef.h>, <stdint.h>

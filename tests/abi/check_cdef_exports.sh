@@ -1,6 +1,6 @@
 #!/bin/sh
 # The functions that an FFI header declares are exactly the globals of the
-# library's version script (style.md B3, B9, B12); check_cdef.sh's "exports"
+# library's version script (docs/conventions.md §3, §9, §12); check_cdef.sh's "exports"
 # mode for any prefix (used for libvtc: share/vtc/vtc_cdef.h, libvtc.map).
 #   check_cdef_exports.sh PREFIX CDEF MAP
 set -eu

@@ -1,7 +1,7 @@
 #!/bin/sh
 # abi/exports: the dynamic symbols libemd.so defines are exactly the globals of
 # lib/emd/libemd.map, each bound to the version node it is listed in; the
-# SONAME is libemd.so.MAJOR.  style.md B9.
+# SONAME is libemd.so.MAJOR.  docs/conventions.md §9.
 #   check_exports.sh NM READELF LIB MAP SONAME [EXCLUDE_ERE]
 set -eu
 nm=$1 readelf=$2 lib=$3 map=$4 soname=$5 exclude=${6:-}

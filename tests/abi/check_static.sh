@@ -1,5 +1,5 @@
 #!/bin/sh
-# Checks on the objects of libemd.a (style.md B0.1, B6.5, B7, B12):
+# Checks on the objects of libemd.a (docs/conventions.md §0.1, §6.5, §7, §12):
 #   check_static.sh NM ARCHIVE heap          no reference to malloc & co., stdio,
 #                                            exit/abort or errno
 #   check_static.sh NM ARCHIVE freestanding  undefined symbols are only memcpy,
@@ -61,7 +61,7 @@ data)
             bad = 1
         }
         END { exit bad ? 1 : 0 }' > "$tmp/bad" || {
-        echo "FAIL: writable static data in $(basename "$ar") (style.md B6.5: no mutable globals):"
+        echo "FAIL: writable static data in $(basename "$ar") (docs/conventions.md §6.5: no mutable globals):"
         cat "$tmp/bad"
         exit 1
     }

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Checks on a hosted library archive that may allocate (libvtc.a; style.md
-# B0, B6, B13 "the library makes no I/O, prints nothing"):
+# Checks on a hosted library archive that may allocate (libvtc.a;
+# docs/conventions.md §0, §6, §13: no I/O, no printing):
 #   check_static_hosted.sh NM ARCHIVE noio
 #       no reference to stdio streams or printing, file or process I/O,
 #       exit/abort/assert, getenv, signals or locale: formatting into a

@@ -1,4 +1,4 @@
-# Block processing of streams (libemd emd_block_*, iemd --block; issue 7).
+# Block processing of streams (libemd emd_block_*, iemd --block).
 #   emd_check_block   the API's contract (Check): exactness for one block,
 #                     reconstruction, push/move invariance, locality, errors
 #   block/stitch      the stitching error of iemd --block against the whole

@@ -1,4 +1,4 @@
-/* Suite emd_block: block processing of streams (emd_block_*, issue 7).
+/* Suite emd_block: block processing of streams (emd_block_*).
  *  - a stream of at most one block is exactly the whole decomposition;
  *  - the stitched rows sum to the stream (the cross-fade is a partition of
  *    unity), f64 and f32;

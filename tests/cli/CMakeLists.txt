@@ -1,4 +1,4 @@
-# CLI golden tests, zstd style (style.md B12): one CTest test per case
+# CLI golden tests, zstd style (docs/conventions.md §12): one CTest test per case
 # tests/cli/<app>/<case>.sh.  EXEC_PREFIX in the environment wraps every
 # program (e.g. EXEC_PREFIX='valgrind -q --error-exitcode=125 --leak-check=full').
 # Re-bless expectations: tests/cli/run.sh --set-exact-output --bin-dir <build>/apps \

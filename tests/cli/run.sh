@@ -1,5 +1,5 @@
 #!/bin/sh
-# CLI test runner in the style of zstd's tests/cli-tests (style.md B12).
+# CLI test runner in the style of zstd's tests/cli-tests (docs/conventions.md §12).
 #
 #   run.sh --bin-dir DIR --data-dir DIR [--exec-prefix CMD] [--set-exact-output]
 #          [--verbose] CASE.sh...

@@ -13,7 +13,7 @@ emd_check(check_api)
 target_link_libraries(check_api PRIVATE emd)
 target_compile_definitions(check_api PRIVATE VTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# ground truth of iemd.md section 5 through the public API
+# ground truth of docs/emd-algorithms.md §5 through the public API
 emd_check(check_truth)
 target_link_libraries(check_truth PRIVATE emd)
 

@@ -1,4 +1,4 @@
-/* Suite emd_blocks: the building blocks of libemd (iemd.md 5.2): extrema and
+/* Suite emd_blocks: the building blocks of libemd (docs/emd-algorithms.md §5.2): extrema and
  * plateau rules, parabolic refinement, zero crossings, the spline against an
  * independent dense solve, the mirror end condition, the extremum-field mean
  * and the generalized-IMF segmentation.  The template is instantiated here
@@ -419,7 +419,7 @@ efm_err(size_t n, const double *x, double slope, int refine, size_t guard)
 
 START_TEST(test_efm_on_sinusoids)
 {
-    /* iemd.md 5.2-6: the field mean of a sinusoid vanishes (< 1e-4 with
+    /* docs/emd-algorithms.md §5.2-6: the field mean of a sinusoid vanishes (< 1e-4 with
      * refined extrema, ~1e-2 without); a slow trend is followed.  At T = 20
      * (10 samples per half-wave) the parabola's residual bias is 1.66e-4 for
      * phase 0.4, in the numpy prototype too (docs/libemd.md): bound 3e-4. */

@@ -30,7 +30,7 @@
 static double *
 sines(size_t n)
 {
-    /* peers.md 2a */
+    /* docs/emd-peers.md §2a */
     double *x = malloc(n * sizeof(double));
     for (size_t i = 0; i < n; i++) {
         double t = (double)i / (double)n;

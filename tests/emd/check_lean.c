@@ -1,4 +1,4 @@
-/* Suite emd_lean: the lean workspace (EMD_F_LEAN, issue 7 "Footprint").
+/* Suite emd_lean: the lean workspace (EMD_F_LEAN, docs/libemd.md §6).
  *  - its emd_decompose_* rows, statuses and IMF infos equal the full
  *    workspace's bit for bit over the options a classic EMD can take (end
  *    conditions, stopping rules, plateaus, refinement, splines, mirror

@@ -1,4 +1,4 @@
-/* Suite emd_truth: ground truth of iemd.md section 5 (claims A-D) through the
+/* Suite emd_truth: ground truth of docs/emd-algorithms.md §5 (claims A-D) through the
  * public API.  Signals have known components; the thresholds are the spec's
  * pass thresholds (prototype medians with a margin).  Monte-Carlo parameters
  * come from a seeded splitmix64, so every run is identical. */
@@ -419,11 +419,12 @@ START_TEST(test_segments_contain_bursts)
 {
     /* A5 on the canonical instance: T_L 200, T_H 12, A 0.2, bursts
      * [150,300) [500,650) [850,950).  IMF 1 is exactly zero outside its
-     * segments; each burst lies in one segment.  iemd.md asks for bounds
+     * segments; each burst lies in one segment.  The design asked for bounds
      * within one HF period; the prototype's own segments are 136-301,
      * 498-652, 835-952 (1.25 periods early at two burst starts), and so are
      * ours: the bound is 1.5 periods for IEMD-ENV and 2 periods for IEMD-EFM,
-     * whose IMF 1 also holds merged same-scale candidates (docs/libemd.md). */
+     * whose IMF 1 also holds merged same-scale candidates (docs/libemd.md §3,
+     * docs/emd-algorithms.md §5.4 A5). */
     double x[N], hf[N];
     const size_t ba[3] = {150, 500, 850}, bb[3] = {300, 650, 950};
     for (size_t i = 0; i < N; i++) {

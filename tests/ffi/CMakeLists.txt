@@ -1,4 +1,4 @@
-# tests/ffi: Python loads the built libemd.so (style.md B3, B12).
+# tests/ffi: Python loads the built libemd.so (docs/conventions.md §3, §12).
 #   ffi/ctypes  test_ctypes.py, standard library only
 #   ffi/cffi    test_cffi.py: share/emd/emd_cdef.h goes into ffi.cdef() as is
 # Skipped (not failed) when no Python 3 (or, for ffi/cffi, no cffi) is there.

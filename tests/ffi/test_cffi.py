@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""cffi smoke test of libemd (style.md B3: the header "must load into cffi").
+"""cffi smoke test of libemd (docs/conventions.md §3: the header loads into cffi).
 
 Feeds the installed FFI header share/emd/emd_cdef.h to cffi's ffi.cdef()
 unchanged, opens libemd.so with ffi.dlopen(), and decomposes a short signal

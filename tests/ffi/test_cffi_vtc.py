@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""cffi smoke test of libvtc (style.md B3: the header "must load into cffi").
+"""cffi smoke test of libvtc (docs/conventions.md §3: the header loads into cffi).
 
 Feeds the FFI header share/vtc/vtc_cdef.h to cffi's ffi.cdef() unchanged,
 opens libvtc.so with ffi.dlopen(), sets a parameter by key, creates the

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ctypes smoke test of libemd (style.md B7, B12): what a Python user does.
+"""ctypes smoke test of libemd (docs/conventions.md §7, §12): what a Python user does.
 
 Loads the built libemd.so with ctypes (standard library only, no numpy),
 declares emd_opts / emd_imf_info and the function signatures by hand, the way

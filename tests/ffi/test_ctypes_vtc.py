@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ctypes smoke test of libvtc (style.md B3, B8, B12): what a Python user does.
+"""ctypes smoke test of libvtc (docs/conventions.md §3, §8, §12): what a Python user does.
 
 Loads the built libvtc.so with ctypes (standard library only, no numpy),
 declares vtc_params, vtc_param_desc, vtc_derived and vtc_csc and the function

@@ -1,4 +1,4 @@
-# tests/headers: every public header compiles on its own (style.md B3, B12),
+# tests/headers: every public header compiles on its own (docs/conventions.md §3, §12),
 # as C99 with -pedantic and as C++11, twice in a row (include guard).  The
 # compiler runs at test time, so a broken header fails its test rather than
 # the build.  A C++ program is also linked against libemd.so and run: that

@@ -1,4 +1,4 @@
-# Manual pages (style.md B11): lint every page with groff (and mandoc when
+# Manual pages (docs/conventions.md §11): lint every page with groff (and mandoc when
 # installed), run the EXAMPLES of the pages as tests (mantest.sh), compile
 # and run the C and Python examples of libemd(3), and check that libemd(3)
 # covers the whole API and iemd(1), vtsim(1), vtsweep(1) and vtplot(1) every

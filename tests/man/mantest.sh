@@ -1,7 +1,7 @@
 #!/bin/sh
 # mantest.sh --bin-dir DIR --data-dir DIR [--exec-prefix CMD] PAGE...
 #
-# The examples of the manual are tests (style.md B11): every ".Dl $ command"
+# The examples of the manual are tests (docs/conventions.md §11): every ".Dl $ command"
 # line in the EXAMPLES section of each PAGE runs with sh in a fresh scratch
 # directory that has "data" linked to the repository's data/, with the
 # programs of --bin-dir first on PATH (wrapped by EXEC_PREFIX, as in

@@ -1,6 +1,6 @@
 #!/bin/sh
 # options_sync.sh PROGRAM PAGE: the long options of PROGRAM --help and of
-# its manual page are the same set (style.md B13: keep them in step).
+# its manual page are the same set (docs/conventions.md §13: keep them in step).
 set -u
 prog=$1 page=$2
 help=$("$prog" --help | grep -o -- '--[a-z][a-z-]*' | sort -u) || exit 1

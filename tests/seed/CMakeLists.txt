@@ -1,4 +1,4 @@
-# The seed study end to end (scripts/seed-study, issue 6): runs the
+# The seed study end to end (scripts/seed-study): runs the
 # reproduction into a scratch folder and checks its claims (check_study.sh).
 # Labels: physics (several minutes), seed.
 find_program(VTC_BASH bash REQUIRED)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Run scripts/seed-study into DIR and check what issue 6 asks of it:
+# Run scripts/seed-study into DIR and check what the seed study must show
+# (docs/seed-study.md §8):
 #  1. with seed-paper.params every peak |a_w1| is within 2 % of the seed's;
 #  2. IEMD (mirror ends, low-passed) puts >= 99 % of the single-harmonic
 #     response into one IMF whose mean spatial frequency is 0.1 1/m within
