@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 
-foreach(sub emd block vtc host cli man headers abi install ffi pyemd seed)
+foreach(sub emd block vtc host cli man headers abi install ffi pyemd seed docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
