@@ -9,7 +9,8 @@
 #      heading "## N." (or "### N.M"), or item M. of the list in section N;
 #      "docs/NAME.md VN" names a row "| VN |" of its table.
 # Files: `git ls-files` when SRCDIR is a git work tree, else every file under
-# SRCDIR except build trees.  Prints each offence as FILE:LINE: TEXT and
+# SRCDIR except build trees; never tests/docs/ itself (this checker and its
+# planted offences).  Prints each offence as FILE:LINE: TEXT and
 # exits 1 if there is any, 0 otherwise.
 #
 # check_citations.sh --selftest: runs the checks on a small tree with one
@@ -84,6 +85,8 @@ else
     find . \( -name .git -o -name 'build*' -o -name '_build*' -o -name __pycache__ \
         -o -name .venv -o -name venv \) -prune -o -type f -print | sed 's|^\./||' > "$list"
 fi
+grep -v '^tests/docs/' "$list" > "$list.t"
+mv "$list.t" "$list"
 
 status=0
 
