@@ -3,14 +3,25 @@
  * the firmware build must not reference it), in the real type R of the
  * including template (emd_f32.c / emd_f64.c define R, FN, EMD_R_IS_F32).
  *
- *   emdi_sqrt   x >= 0 (0 for x <= 0 or NaN)
- *   emdi_log    x > 0  (very negative for x <= 0)
- *   emdi_sincos any finite x (accurate for |x| < 1e6)
- *   emdi_atan2  any finite y, x; atan2(0, 0) = 0
+ *   emdi_sqrt   x >= 0, subnormals included (0 for x <= 0 or NaN, +inf kept)
+ *   emdi_log    x > 0, subnormals included (-R_MAX for x <= 0 or NaN, +inf kept)
+ *   emdi_sincos f64: |x| < 1e6; f32: |x| < 2^17 (beyond, k pi/2 is not exact
+ *               in float and the result is wrong); the library calls it on [0, pi]
+ *   emdi_atan2  any finite y, x; atan2(0, 0) = 0; signed zeros are not told
+ *               apart (atan2(-0, x < 0) = +pi)
  *
- * Accuracy (tests/emd/check_math.c against libm over wide grids): a few ulp
- * in double, a few ulp in float.  IEEE binary32/binary64 is assumed (the bit
- * patterns are read with memcpy).
+ * Accuracy against libm (tests/emd/check_math.c sweeps every binade, the
+ * subnormals and the special points, and asserts these bounds), largest error
+ * measured (f32 exhaustively over one reduction period, f64 on 2e7 random
+ * arguments there) / bound:
+ *   sqrt    0.75 ulp / 1 ulp (f32 and f64)
+ *   log     f32 2.9 / 3 ulp, f64 4.6 / 5 ulp
+ *   sincos  |x| <= pi/4: f32 2.5 / 3 ulp, f64 3.7 / 4 ulp; beyond, near a zero
+ *           of sin or cos only an absolute bound holds (two-part pi/2):
+ *           f64 1.7 / 2 eps up to 1e6; f32 1.7 / 2 eps up to 8192, 18 / 20 eps
+ *           up to 2^17
+ *   atan2   f32 4.9 / 5 ulp, f64 5.9 / 6 ulp
+ * IEEE binary32/binary64 is assumed (the bit patterns are read with memcpy).
  */
 #ifndef FN
 #error "emd_math_tmpl.h is included by emd_f32.c / emd_f64.c only"
@@ -33,9 +44,9 @@ static inline R FN(emdi_frexp)(R x, int *e)
 {
     FN(emdi_bits) u;
     int adj = 0;
-    if (x < R_MIN) { /* subnormal: scale up by 2^40 first */
-        x *= (R)1099511627776.0;
-        adj = -40;
+    if (x < R_MIN) { /* subnormal: scale up by 2^64 first (normal for every subnormal) */
+        x *= (R)18446744073709551616.0;
+        adj = -64;
     }
     memcpy(&u, &x, sizeof u);
     int ex = (int)((u >> MB_MANT) & MB_EXPMASK) - MB_BIAS;

@@ -52,3 +52,8 @@ target_include_directories(check_static_sizes PRIVATE ${PROJECT_SOURCE_DIR}/lib/
 # the lean workspace (EMD_F_LEAN) against the full one, bit for bit
 emd_check(check_lean)
 target_link_libraries(check_lean PRIVATE emd)
+
+# the elementary functions of lib/emd/emd_math_tmpl.h (sqrt, log, sincos,
+# atan2), instantiated in the test for float and double, against libm
+emd_check(check_math)
+target_include_directories(check_math PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd)
