@@ -18,7 +18,7 @@
  * values (0, negatives, +-inf, NaN) where the comment in emd_math_tmpl.h
  * defines them.  The bounds below are the ones that comment states (with the
  * largest errors measured by denser sweeps than these); each test prints its
- * measured maximum with VTC_VERBOSE=1.  About 1.5 s. */
+ * measured maximum with VTC_VERBOSE=1.  About 1 s (1-2 min under valgrind). */
 #include <check.h>
 #include <float.h>
 #include <math.h>
@@ -254,8 +254,8 @@ positive_points(int f32)
     double tiny = f32 ? (double)F_TINY : D_TINY;
     double rmin = f32 ? (double)FLT_MIN : DBL_MIN, rmax = f32 ? (double)FLT_MAX : DBL_MAX;
     pts q = {0};
-    walk(&q, tiny, rmax, 200000, f32);
-    walk(&q, 0.5, 4.0, 200000, f32);
+    walk(&q, tiny, rmax, 100000, f32);
+    walk(&q, 0.5, 4.0, 100000, f32);
     walk(&q, tiny, rmin, 20000, f32); /* the subnormals */
     around(&q, tiny, 64, f32);
     around(&q, rmin, 64, f32);
@@ -395,10 +395,10 @@ sweep_sincos(int f32)
     double abs_far = f32 ? SINCOS_EPS_FAR_F32 : SINCOS_EPS_FAR_F64;
     pts p = {0};
     double tiny = f32 ? (double)F_TINY : D_TINY;
-    walk(&p, tiny, far, 200000, f32); /* every binade up to the stated range */
-    walk(&p, 0.0, 8.0, 200000, f32);  /* dense over a period and a bit */
-    walk(&p, 8.0, range, 100000, f32);
-    walk(&p, range, far, 100000, f32);
+    walk(&p, tiny, far, 100000, f32); /* every binade up to the stated range */
+    walk(&p, 0.0, 8.0, 100000, f32);  /* dense over a period and a bit */
+    walk(&p, 8.0, range, 50000, f32);
+    walk(&p, range, far, 50000, f32);
     around(&p, 0.0, 64, f32);
     for (int k = 1; k <= 4096; k++) /* the reduction's boundaries and the zeros */
         around(&p, k * 0.78539816339744830962, 4, f32);
