@@ -142,14 +142,22 @@ target_compile_options(fw_static_check PRIVATE ${VTC_WARNINGS} ${EMD_EXTRA_WARNI
 # helpers are split out of line; docs/libemd.md "Firmware (Cortex-M4F)")
 set(STACK_BUDGET_F32 256 CACHE STRING "largest stack frame of the float API of libemd, bytes")
 set(STACK_BUDGET_ALL 256 CACHE STRING "largest stack frame of any libemd function, bytes")
-set(TEXT_BUDGET 12288 CACHE STRING "largest .text of the f32 EMD + IEMD object code, bytes")
+# deepest call chains (frames added along the longest call path): 1152 B for
+# the float API, 1376 B with f64 at the time of writing
+set(CHAIN_BUDGET_F32 1280 CACHE STRING "deepest call chain of the float API of libemd, bytes")
+set(CHAIN_BUDGET_ALL 1536 CACHE STRING "deepest call chain of libemd, bytes")
+# .text of libemd_f32.a kept by an image (f32 object + shared code + libgcc):
+# every EMD/IEMD entry point (footprint_f32), the lean path alone
+# (footprint_lean_f32)
+set(TEXT_BUDGET_F32 15360 CACHE STRING "largest .text of the f32 EMD + IEMD code, bytes")
+set(TEXT_BUDGET_LEAN 9728 CACHE STRING "largest .text of the f32 lean EMD code, bytes")
 set(CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_lib.sh)
 separate_arguments(_mcu UNIX_COMMAND "${CMAKE_C_FLAGS}")
 execute_process(COMMAND ${CMAKE_C_COMPILER} ${_mcu} -print-libgcc-file-name
                 OUTPUT_VARIABLE VTC_LIBGCC OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(CHECK_ENV VTC_NM=${VTC_ARM_NM} VTC_SIZE=${VTC_ARM_SIZE} VTC_OBJDUMP=${VTC_ARM_OBJDUMP}
     VTC_LIBGCC=${VTC_LIBGCC})
-function(fw_check name what sbudget)
+function(fw_check name what sbudget tbudget)
   set(_img footprint_f32)
   if(name STREQUAL "text_lean")
     set(_img footprint_lean_f32)
@@ -157,16 +165,17 @@ function(fw_check name what sbudget)
   add_test(NAME fw/${name}
     COMMAND ${CMAKE_COMMAND} -E env ${CHECK_ENV} ${ARGN} sh ${CHECK} ${what}
             $<TARGET_FILE:emd> $<TARGET_FILE:emd_f32> ${PROJECT_BINARY_DIR}
-            $<TARGET_FILE:${_img}>.map ${sbudget} ${TEXT_BUDGET})
+            $<TARGET_FILE:${_img}>.map ${sbudget} ${tbudget})
   set_tests_properties(fw/${name} PROPERTIES LABELS firmware TIMEOUT 60)
 endfunction()
-fw_check(undefined undefined 0)
-fw_check(double double 0)
-fw_check(stack_f32 stack ${STACK_BUDGET_F32} "VTC_STACK_OBJS=emd_fw_(f32|common)")
-fw_check(stack stack ${STACK_BUDGET_ALL})
-fw_check(text text 0)
-# the lean path alone (footprint_lean_f32.elf), same budget
-fw_check(text_lean text 0)
+fw_check(undefined undefined 0 0)
+fw_check(double double 0 0)
+fw_check(stack_f32 stack ${STACK_BUDGET_F32} 0 "VTC_STACK_OBJS=emd_fw_(f32|common)"
+         "VTC_CHAIN_BUDGET=${CHAIN_BUDGET_F32}")
+fw_check(stack stack ${STACK_BUDGET_ALL} 0 "VTC_CHAIN_BUDGET=${CHAIN_BUDGET_ALL}")
+fw_check(text text 0 ${TEXT_BUDGET_F32})
+# the lean path alone (footprint_lean_f32.elf)
+fw_check(text_lean text 0 ${TEXT_BUDGET_LEAN})
 
 # QEMU: skip (77) when it is missing; the exit status comes through semihosting
 find_program(VTC_QEMU_ARM qemu-system-arm)

@@ -18,12 +18,13 @@
 #             options are converted and compared on their bit patterns
 #             (emdi_d2f, emdi_dlt, ... in emd_common.c)
 #  stack      every frame (-fstack-usage) <= STACK_BUDGET bytes and static
-#             (objects chosen by VTC_STACK_OBJS);
-#             prints the worst frames and the deepest call chain computed
-#             from -fcallgraph-info=su (no recursion allowed)
-#  text       .text the linker keeps from the f32 object for an image that
-#             calls every EMD/IEMD entry point (footprint_f32.elf) <= TEXT_BUDGET
-#             (the shared emd_common.c.obj and any libgcc are reported beside it)
+#             (objects chosen by VTC_STACK_OBJS), and the deepest call chain
+#             computed from -fcallgraph-info=su <= VTC_CHAIN_BUDGET bytes (no
+#             recursion allowed); prints the worst frames and that chain
+#  text       .text the linker keeps from libemd_f32.a (the f32 object, the
+#             shared emd_common.c.obj, ...) and libgcc for the image of the map
+#             (footprint_f32.elf: every EMD/IEMD entry point) <= TEXT_BUDGET;
+#             each object is reported
 set -eu
 what=$1 lib=$2 lib32=$3 dir=$4 map=$5 sbudget=$6 tbudget=$7
 nm=${VTC_NM:-arm-none-eabi-nm}
@@ -130,7 +131,9 @@ stack)
     # deepest call chain: longest path through the call graphs of all objects
     # (node = function with its frame, edge = call; callees outside libemd,
     # e.g. memcpy, count 0 here)
-    cat $ci | awk '
+    cb=${VTC_CHAIN_BUDGET:-}
+    [ -n "$cb" ] || { echo "FAIL: VTC_CHAIN_BUDGET not set"; exit 1; }
+    cat $ci | awk -v cb="$cb" '
         function dfs(v,   i, w, d, best, bw) {
             if (v in memo) return memo[v]
             if (onstack[v]) { cycle = cycle " " v; return 0 }
@@ -161,6 +164,8 @@ stack)
             for (v = top; v != ""; v = nxt[v]) printf " %s (%d)", v, frame[v]
             printf "\n"
             if (cycle != "") { print "FAIL: recursion through" cycle; exit 1 }
+            if (tb > cb + 0) { printf "FAIL: deepest call chain %d B > budget %d B\n", tb, cb; exit 1 }
+            printf "ok: deepest call chain %d B <= %d B\n", tb, cb
         }' || rc=1
     exit $rc
     ;;
@@ -190,21 +195,23 @@ text)
             else if (sec ~ /^\.rodata/) ro[obj] += hex(sz)
         }
         END {
-            for (o in text) printf "  %-18s .text %6d B  .rodata %4d B\n", o, text[o], ro[o]
-            print text["emd_f32.c.obj"] + 0 > "/dev/stderr"
+            for (o in text) { printf "  %-18s .text %6d B  .rodata %4d B\n", o, text[o], ro[o]; all += text[o] }
+            print all + 0, text["emd_f32.c.obj"] + 0 > "/dev/stderr"
         }' "$map" 2> "$tmp.t" | sort
-    t=$(cat "$tmp.t")
-    echo "budget: the f32 object code (emd_f32.c.obj) kept in $(basename "$map" .map);"
-    echo "emd_common.c.obj (options, presets, layout, strerror, IEEE bit helpers: shared"
-    echo "by f32 and f64) and libgcc (none expected) are shown, not budgeted"
+    t=$(awk '{ print $1 }' "$tmp.t")
+    t32=$(awk '{ print $2 }' "$tmp.t")
+    echo "budget: all the code the linker keeps from libemd_f32.a and libgcc in"
+    echo "$(basename "$map" .map): the f32 object (emd_f32.c.obj), the shared"
+    echo "emd_common.c.obj (options, presets, layout, strerror, IEEE bit helpers) and"
+    echo "libgcc (none expected)"
     echo "whole objects (every function, ensembles, Hilbert and metrics included):"
     "$size" "$lib" | sed 's/^/  /'
-    [ "$t" -gt 0 ] || { echo "FAIL: nothing of libemd_f32.a in $map"; exit 1; }
+    [ "$t32" -gt 0 ] || { echo "FAIL: nothing of emd_f32.c.obj in $map"; exit 1; }
     if [ "$t" -gt "$tbudget" ]; then
-        echo "FAIL: f32 .text $t B > budget $tbudget B"
+        echo "FAIL: f32 library .text $t B (f32 object $t32 B) > budget $tbudget B"
         exit 1
     fi
-    echo "ok: f32 .text $t B <= $tbudget B"
+    echo "ok: f32 library .text $t B (f32 object $t32 B) <= $tbudget B"
     ;;
 *)
     echo "check_lib.sh: unknown check $what" >&2

@@ -6,25 +6,25 @@
  * emd_decompose_lean_f32/f64, which must give the host's rows bit for bit)
  * and checks
  *   - the status and the number of rows equal the host's (exact);
- *   - every sample of every row agrees with the host within
- *     FW_TOL32 * max|x| (f32) and FW_TOL64 * max|x| (f64): the same code and
- *     the same IEEE operations, but another compiler, -Os instead of -O3,
- *     the M4F's single-precision FPU and libgcc's soft double instead of
- *     SSE2; nothing in C99 promises the same bits (contraction into fused
- *     multiply-adds, which the M4F has, would already change them);
+ *   - every sample of every row equals the host's bit for bit (f32 and f64):
+ *     the same code and the same IEEE operations under another compiler,
+ *     -Os instead of -O3, the M4F's single-precision FPU and libgcc's soft
+ *     double instead of SSE2.  C99 does not promise this; the build makes it
+ *     hold (-ffp-contract=off: no fused multiply-adds, which the M4F has), and
+ *     this test is what says it still does;
  *   - the rows add up to the input within float / double rounding
  *     (rows * 4 eps * max|x|), on the target's own result.
- * Prints one line per case and the largest deviations seen; returns 0 when
+ * Prints one line per case with the largest deviation from the host
+ * (relative to max|x|: 0 when bit-identical), and the totals; returns 0 when
  * everything passed (QEMU's exit status through semihosting). */
 #include <float.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "emd/emd.h"
 #include "emd_vectors.h"
 
-#define FW_TOL32 1e-4
-#define FW_TOL64 1e-10
 #define NMAX 1024
 #define RMAX 40
 
@@ -83,16 +83,19 @@ main(void)
             if (r32 != fw_expect[s][p].nr32 || r64 != fw_expect[s][p].nr64)
                 continue;
             double d32 = 0, d64 = 0, e32 = 0, e64 = 0;
+            long same32 = 0, same64 = 0;
             for (size_t k = 0; k < r32 * n; k++) {
                 double d = dabs((double)rows32[k] - (double)fw_expect[s][p].r32[k]);
-                bitexact32 += rows32[k] == fw_expect[s][p].r32[k];
+                same32 += memcmp(&rows32[k], &fw_expect[s][p].r32[k], sizeof(float)) == 0;
                 d32 = d > d32 ? d : d32;
             }
             for (size_t k = 0; k < r64 * n; k++) {
                 double d = dabs(rows64[k] - fw_expect[s][p].r64[k]);
-                bitexact64 += rows64[k] == fw_expect[s][p].r64[k];
+                same64 += memcmp(&rows64[k], &fw_expect[s][p].r64[k], sizeof(double)) == 0;
                 d64 = d > d64 ? d : d64;
             }
+            bitexact32 += same32;
+            bitexact64 += same64;
             total32 += (long)(r32 * n);
             total64 += (long)(r64 * n);
             for (size_t i = 0; i < n; i++) {
@@ -110,8 +113,8 @@ main(void)
             d64 /= xmax;
             e32 /= xmax;
             e64 /= xmax;
-            check(d32 <= FW_TOL32, "f32 rows differ from the host", s, p);
-            check(d64 <= FW_TOL64, "f64 rows differ from the host", s, p);
+            check(same32 == (long)(r32 * n), "f32 rows not bit-identical to the host's", s, p);
+            check(same64 == (long)(r64 * n), "f64 rows not bit-identical to the host's", s, p);
             check(e32 <= 4.0 * (double)r32 * (double)FLT_EPSILON, "f32 rows do not add up", s, p);
             check(e64 <= 4.0 * (double)r64 * DBL_EPSILON, "f64 rows do not add up", s, p);
             printf("%-8s %-8s n=%4u rows f32 %2u f64 %2u | vs host f32 %.2e f64 %.2e |"
@@ -129,11 +132,11 @@ main(void)
                 size_t l32 = RMAX, l64 = RMAX;
                 int lc32 = emd_decompose_lean_f32(s32, x32, rows32, n, &l32, NULL);
                 int lc64 = emd_decompose_lean_f64(s64, x, rows64, n, &l64, NULL);
-                long same32 = 0, same64 = 0;
+                same32 = same64 = 0;
                 for (size_t k = 0; l32 == r32 && k < l32 * n; k++)
-                    same32 += rows32[k] == fw_expect[s][p].r32[k];
+                    same32 += memcmp(&rows32[k], &fw_expect[s][p].r32[k], sizeof(float)) == 0;
                 for (size_t k = 0; l64 == r64 && k < l64 * n; k++)
-                    same64 += rows64[k] == fw_expect[s][p].r64[k];
+                    same64 += memcmp(&rows64[k], &fw_expect[s][p].r64[k], sizeof(double)) == 0;
                 check(lc32 == rc32 && l32 == r32 && same32 == (long)(r32 * n),
                       "lean f32 rows differ from the host's full engine", s, p);
                 check(lc64 == rc64 && l64 == r64 && same64 == (long)(r64 * n),
@@ -148,10 +151,10 @@ main(void)
             worst_sum64 = e64 > worst_sum64 ? e64 : worst_sum64;
         }
     }
-    printf("largest deviation from the host (relative to max|x|): f32 %.3e (tolerance %.0e),"
-           " f64 %.3e (tolerance %.0e)\n", worst32, FW_TOL32, worst64, FW_TOL64);
-    printf("bit-identical samples: f32 %ld of %ld, f64 %ld of %ld\n", bitexact32, total32,
-           bitexact64, total64);
+    printf("largest deviation from the host (relative to max|x|): f32 %.3e, f64 %.3e\n",
+           worst32, worst64);
+    printf("bit-identical samples (all required): f32 %ld of %ld, f64 %ld of %ld\n", bitexact32,
+           total32, bitexact64, total64);
     printf("largest |sum of rows - x| / max|x|: f32 %.3e, f64 %.3e\n", worst_sum32,
            worst_sum64);
     printf("%s\n", fails ? "FAIL" : "PASS");
