@@ -1,9 +1,9 @@
 # PyEMD compatibility: libemd's EMD_PRESET_PYEMD against PyEMD 1.10
 # EMD(FIXE=10), IMFs equal to <= 1e-10 absolute (data/golden/emd/pyemd_*.meta).
 #
-# pyemd_<case>         runs PyEMD live when VTC_PYTHON can `import PyEMD`
-#                      (and also checks the golden file), else the golden file.
-# pyemd_<case>_golden  always the golden path (plain python3, no numpy).
+# pyemd_<case>         against PyEMD run live; skipped (77) when VTC_PYTHON
+#                      cannot `import numpy, PyEMD`.
+# pyemd_<case>_golden  against the golden file (plain python3, no numpy).
 #
 # Configure with -DVTC_PYTHON=<venv>/bin/python to use a venv with PyEMD.
 
@@ -35,8 +35,9 @@ foreach(c IN LISTS _pyemd_cases)
   set(_g ${_pyemd_golden_dir}/pyemd_${c}.csv)
   add_test(NAME pyemd_${c}
            COMMAND ${VTC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pyemd_compare.py
-                   --driver $<TARGET_FILE:pyemd_driver> --golden ${_g} --mode auto
+                   --driver $<TARGET_FILE:pyemd_driver> --golden ${_g} --mode live
                    --diagnose --tmpdir ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(pyemd_${c} PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME pyemd_${c}_golden
            COMMAND ${VTC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pyemd_compare.py
                    --driver $<TARGET_FILE:pyemd_driver> --golden ${_g} --mode golden)

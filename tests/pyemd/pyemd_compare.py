@@ -8,11 +8,11 @@ The input signal is the x_1 column of the golden CSV (data/gen/pyemd_golden.py
 wrote it).  The C driver decomposes it with libemd; its IMFs are compared,
 sample by sample, with
 
-  * live:   PyEMD's EMD(FIXE=10).emd(x) run now (needs numpy + PyEMD), and the
-            golden file as well;
+  * live:   PyEMD's EMD(FIXE=10).emd(x) run now (needs numpy + PyEMD; exit 77,
+            skipped, when they are not importable);
   * golden: the IMFs stored in the golden file (plain python3, no numpy).
 
-auto (default) = live when `import PyEMD` works, else golden.  Only the first
+auto (default) = both when `import PyEMD` works, else golden.  Only the first
 min(K_libemd, K_pyemd) IMFs are compared (PyEMD also stops on absolute
 residue thresholds, libemd does not), but when PyEMD stopped because its
 residue had <= 2 extrema, libemd must return the same number of IMFs, and
@@ -23,7 +23,7 @@ exactly 10 sifts.
 on the residue before the first differing IMF and print the first differing
 sift, sample, the local means and PyEMD's envelope knots near that sample.
 
-Exit 0 = pass, 1 = mismatch, 2 = setup error.
+Exit 0 = pass, 1 = mismatch, 2 = setup error, 77 = live without numpy/PyEMD.
 """
 
 import argparse
@@ -203,8 +203,8 @@ def main():
             from PyEMD import EMD
         except ImportError as e:
             if mode == "live":
-                print("live mode needs numpy and PyEMD: %s" % e)
-                return 2
+                print("live mode needs numpy and PyEMD: %s: skipped" % e)
+                return 77
             mode = "golden"
         else:
             mode = "live"
@@ -222,7 +222,8 @@ def main():
         print("FAIL: libemd sifts per IMF %s, expected %d each" % (sifts, FIXE))
         ok = False
 
-    refs = [("golden", gold, gmeta.get("pyemd_stop", ""))]
+    # --mode live: PyEMD alone (the golden file has its own test)
+    refs = [] if args.mode == "live" else [("golden", gold, gmeta.get("pyemd_stop", ""))]
     if mode == "live":
         print("PyEMD %s, numpy %s (golden: %s)" % (PyEMD.__version__, np.__version__,
                                                    gmeta.get("pyemd", "?")))

@@ -14,6 +14,12 @@ function(vtc_check name label)
 endfunction()
 
 vtc_check(check_vtc unit)
+# its case "sundials" (the SUNDIALS Jacobian against finite differences) as a
+# test of its own: skipped (77), not passed, without SUNDIALS; no label
+# sundials, so that the ASan stage runs it
+add_test(NAME vtc_check_vtc_sundials COMMAND check_vtc sundials)
+set_tests_properties(vtc_check_vtc_sundials PROPERTIES LABELS "unit;vtc" TIMEOUT 600
+                     SKIP_RETURN_CODE 77)
 vtc_check(seed_vtc physics)
 # SUNDIALS integrators against Zhai (issue 5): heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out

@@ -362,11 +362,9 @@ START_TEST(static_equilibrium)
     for (int j = 0; j < 4; j++)
         REL(row[19 + j], 78480.0, 1e-9);
     /* car body, bogie: primary and secondary deflections on the wheels */
-    double zw = 0.25 * (row[11] + row[12] + row[13] + row[14]);
     REL(row[5] - 0.5 * (row[11] + row[12]), 38.30e-3, 2e-4);
     REL(row[2] - 0.5 * (row[5] + row[8]), 74.15e-3, 2e-4);
     REL(row[11] - row[23], 9.412e-5, 1e-3); /* Hertz compression */
-    (void)zw;
     /* V3: static rail deflection under wheel 1 ~ 0.89-0.90 mm */
     ck_assert_msg(row[23] > 0.88e-3 && row[23] < 0.91e-3, "z_r1 = %g", row[23]);
     free(xs);
@@ -674,11 +672,12 @@ START_TEST(contact_loss)
 END_TEST
 
 /* The analytic Jacobian of the first-order form (CVODE, ARKODE DIRK) against
- * central differences of the right-hand side, with the wheels loaded */
+ * central differences of the right-hand side, with the wheels loaded.  Case
+ * "sundials": its own CTest test (vtc_check_vtc_sundials), skipped (77) by
+ * main() when the SUNDIALS integrators are not built in. */
 START_TEST(jacobian_vs_fd)
 {
-    if (!vtc_method_available(VTC_METHOD_CVODE_BDF))
-        return;
+    ck_assert(vtc_method_available(VTC_METHOD_CVODE_BDF));
     vtc_params p = defaults();
     p.rail_length_m = 33.0;
     p.integrator = VTC_METHOD_CVODE_BDF;
@@ -746,16 +745,26 @@ static Suite *suite(void)
     tcase_add_test(t, sim_errors);
     tcase_add_test(t, travelling_section);
     tcase_add_test(t, contact_loss);
-    tcase_add_test(t, jacobian_vs_fd);
     suite_add_tcase(s, t);
+    TCase *sun = tcase_create("sundials");
+    tcase_set_timeout(sun, 600);
+    tcase_add_test(sun, jacobian_vs_fd);
+    suite_add_tcase(s, sun);
     return s;
 }
 
-int main(void)
+/* check_vtc: the case "unit"; check_vtc sundials: the case "sundials", exit
+ * 77 (skipped) without the SUNDIALS integrators */
+int main(int argc, char **argv)
 {
+    const char *tc = argc > 1 ? argv[1] : "unit";
+    if (strcmp(tc, "sundials") == 0 && !vtc_method_available(VTC_METHOD_CVODE_BDF)) {
+        printf("libvtc built without SUNDIALS: the case sundials is skipped\n");
+        return 77;
+    }
     SRunner *r = srunner_create(suite());
-    srunner_run_all(r, CK_NORMAL);
-    int failed = srunner_ntests_failed(r);
+    srunner_run(r, NULL, tc, CK_NORMAL);
+    int failed = srunner_ntests_failed(r), run = srunner_ntests_run(r);
     srunner_free(r);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return failed || run == 0 ? EXIT_FAILURE : EXIT_SUCCESS;
 }
