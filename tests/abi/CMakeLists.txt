@@ -2,9 +2,9 @@
 #
 #   abi/exports            nm -D --defined-only libemd.so == globals of libemd.map
 #                          (with their version nodes); SONAME libemd.so.MAJOR
-#   abi/static_no_heap     libemd.a references no malloc/calloc/realloc/free, no stdio,
-#                          no exit/abort/errno: the "no heap use" proof
 #   abi/static_freestanding  libemd.a needs nothing but memcpy/memmove/memset/memcmp
+#                          (strong or weak references): the "no heap, no stdio, no
+#                          exit/abort/errno" proof
 #   abi/static_no_data     libemd.a has no writable data (no D/d/B/b in .data/.bss)
 #   abi/cdef_clean         share/emd/emd_cdef.h: no '#' line, no __attribute__
 #   abi/cdef_compiles      the cdef is plain C99 after <stddef.h>, <stdint.h>
@@ -31,8 +31,6 @@ add_test(NAME abi/exports
          COMMAND sh "${_sh}/check_exports.sh" "${VTC_NM}" "${VTC_READELF}"
                  $<TARGET_FILE:emd> "${_map}" libemd.so.${EMD_VERSION_MAJOR} "${_exclude}")
 
-add_test(NAME abi/static_no_heap
-         COMMAND sh "${_sh}/check_static.sh" "${VTC_NM}" $<TARGET_FILE:emd_static> heap)
 add_test(NAME abi/static_freestanding
          COMMAND sh "${_sh}/check_static.sh" "${VTC_NM}" $<TARGET_FILE:emd_static> freestanding)
 set(_san "")

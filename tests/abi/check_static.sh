@@ -1,10 +1,10 @@
 #!/bin/sh
 # Checks on the objects of libemd.a (style.md B0.1, B6.5, B7, B12):
-#   check_static.sh NM ARCHIVE heap          no reference to malloc & co., stdio,
+#   check_static.sh NM ARCHIVE freestanding  undefined symbols (U or weak w) are
+#                                            only memcpy, memmove, memset, memcmp
+#                                            (and sanitizer hooks in sanitizer
+#                                            builds): no malloc & co., stdio,
 #                                            exit/abort or errno
-#   check_static.sh NM ARCHIVE freestanding  undefined symbols are only memcpy,
-#                                            memmove, memset, memcmp (and
-#                                            sanitizer hooks in sanitizer builds)
 #   check_static.sh NM ARCHIVE data [sanitized]
 #                                            no writable static data: no symbol
 #                                            in .data/.bss/.tdata/.tbss/COMMON
@@ -18,20 +18,10 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 # "member symbol" for every symbol undefined in its member and defined in no
 # other member of the archive
 "$nm" --defined-only "$ar" | awk 'NF == 3 {print $3}' | sort -u > "$tmp/defined"
-"$nm" -A -u "$ar" | sed -n 's/^[^:]*:\([^:]*\): *U \(.*\)$/\1 \2/p' | sort -u |
+"$nm" -A -u "$ar" | sed -n 's/^[^:]*:\([^:]*\): *[Uwv] \(.*\)$/\1 \2/p' | sort -u |
     awk 'NR == FNR {def[$1] = 1; next} !($2 in def)' "$tmp/defined" - > "$tmp/undef"
 
 case $mode in
-heap)
-    deny='^(malloc|calloc|realloc|reallocarray|free|aligned_alloc|posix_memalign|memalign|valloc|pvalloc|strdup|strndup|printf|fprintf|vprintf|vfprintf|sprintf|snprintf|vsprintf|vsnprintf|puts|fputs|putchar|fputc|putc|_IO_putc|fwrite|fread|fopen|fclose|fflush|perror|getchar|fgets|scanf|sscanf|fscanf|stdin|stdout|stderr|__printf_chk|__fprintf_chk|__sprintf_chk|__snprintf_chk|__vfprintf_chk|__vsnprintf_chk|abort|exit|_exit|__assert_fail|errno|__errno_location)$'
-    awk -v re="$deny" '$2 ~ re {print "    " $2 " (in " $1 ")"}' "$tmp/undef" > "$tmp/bad"
-    if [ -s "$tmp/bad" ]; then
-        echo "FAIL: libemd.a references heap, stdio or process functions:"
-        cat "$tmp/bad"
-        exit 1
-    fi
-    echo "OK: no malloc/calloc/realloc/free, no stdio, no exit/abort/errno in $(basename "$ar")"
-    ;;
 freestanding)
     allow='^(memcpy|memmove|memset|memcmp|__(asan|ubsan|sanitizer|lsan|msan|tsan|sancov|gcov|llvm_gcov|llvm_profile)[A-Za-z0-9_]*|__stack_chk_fail)$'
     awk '{print $2}' "$tmp/undef" | grep -Ev "$allow" | sort -u > "$tmp/bad" || true
@@ -68,7 +58,7 @@ data)
     echo "OK: no writable data symbols in $(basename "$ar")"
     ;;
 *)
-    echo "usage: $0 NM ARCHIVE heap|freestanding|data [sanitized]" >&2
+    echo "usage: $0 NM ARCHIVE freestanding|data [sanitized]" >&2
     exit 2
     ;;
 esac

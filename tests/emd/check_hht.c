@@ -212,11 +212,9 @@ START_TEST(test_tone_frequency)
     /* 0.02 cycles/sample, dx = 0.05: f = 0.4 per axis unit */
     acc r = measure(SIG_TONE, 0.05);
     report("tone 0.02", &r);
-    ck_assert_msg(r.f.in <= 5e-3, "interior IF error %g", r.f.in);
     ck_assert_msg(r.f.in <= 1e-9, "interior IF error %g (measured 2e-13)", r.f.in);
     ck_assert_msg(r.f.first <= 1e-6 && r.f.last <= 1e-6, "end IF %g %g", r.f.first, r.f.last);
     ck_assert_msg(r.a.in <= 1e-9 && r.a.first <= 1e-9 && r.a.last <= 1e-9, "amplitude");
-    ck_assert_msg(r.d32f <= 3e-4, "f32 vs f64 IF %g", r.d32f);
     ck_assert_msg(r.d32f <= 5e-5, "f32 vs f64 IF %g (measured 6e-6)", r.d32f);
 }
 END_TEST
@@ -225,7 +223,6 @@ START_TEST(test_chirp_frequency)
 {
     acc r = measure(SIG_CHIRP, 1.0);
     report("chirp 0.01-0.05", &r);
-    ck_assert_msg(r.f.in <= 5e-3, "interior IF error %g", r.f.in);
     ck_assert_msg(r.f.in <= 1e-3, "interior IF error %g (measured 2.2e-4)", r.f.in);
     ck_assert_msg(r.f.first <= 2e-2 && r.f.last <= 2e-2, "end IF %g %g", r.f.first, r.f.last);
     ck_assert_msg(r.a.in <= 1e-4, "amplitude %g", r.a.in);
@@ -237,9 +234,7 @@ START_TEST(test_am_amplitude)
 {
     acc r = measure(SIG_AM, 1.0);
     report("AM (1 + 0.5 cos 2pi 0.001 t) cos 2pi 0.03 t", &r);
-    ck_assert_msg(r.a.in <= 1e-2, "interior amplitude error %g", r.a.in);
     ck_assert_msg(r.a.in <= 1e-4, "interior amplitude error %g (measured 5e-6)", r.a.in);
-    ck_assert_msg(r.f.in <= 5e-3, "interior IF error %g", r.f.in);
     ck_assert_msg(r.f.in <= 1e-4, "interior IF error %g (measured 6e-6)", r.f.in);
     ck_assert_msg(r.a.first <= 2e-2 && r.a.last <= 2e-2, "end amplitude %g %g", r.a.first,
                   r.a.last);
