@@ -70,7 +70,8 @@ stream64(const double *x, size_t n, size_t N, size_t M, size_t rows, const emd_o
             rc = emd_block_push_f64(st, x + pos, want, &used, out, N, &nout);
             ck_assert_uint_le(used, want);
         }
-        ck_assert_int_ge(rc, 0);
+        /* a block may stop at its row capacity: what the caller gets back */
+        ck_assert(rc == EMD_OK || rc == EMD_TRUNCATED);
         if (rc > worst)
             worst = rc;
         pos += used;
@@ -95,7 +96,7 @@ whole64(const double *x, size_t n, size_t rows, const emd_opts *o0)
     emd_opts o = *o0;
     o.max_imfs = (uint32_t)(rows - 1);
     ts_dec d = ts_decompose(x, n, &o);
-    ck_assert_int_ge(d.rc, 0);
+    ck_assert(d.rc == EMD_OK || d.rc == EMD_TRUNCATED); /* max_imfs = rows - 1 */
     ck_assert_uint_le(d.nimf, rows - 1);
     double *w = calloc(rows * n, sizeof(double));
     memcpy(w, d.imf, d.nimf * n * sizeof(double));
@@ -175,7 +176,7 @@ START_TEST(test_rows_sum_to_the_stream)
         last = pos >= n;
         int rc = last ? emd_block_flush_f32(st, out, N, &nout)
                       : emd_block_push_f32(st, xf + pos, n - pos, &used, out, N, &nout);
-        ck_assert_int_ge(rc, 0);
+        ck_assert(rc == EMD_OK || rc == EMD_TRUNCATED); /* row capacity */
         for (size_t i = 0; i < nout; i++) {
             double s = 0;
             for (size_t k = 0; k < rows; k++)
@@ -370,7 +371,7 @@ START_TEST(test_f32_agrees_with_f64)
         rc = last ? emd_block_flush_f32(st, out, N, &nout)
                   : emd_block_push_f32(st, xf + pos, 500 < n - pos ? 500 : n - pos, &used, out,
                                        N, &nout);
-        ck_assert_int_ge(rc, 0);
+        ck_assert(rc == EMD_OK || rc == EMD_TRUNCATED); /* row capacity */
         for (size_t k = 0; k < rows; k++)
             memcpy(bf + k * n + done, out + k * N, nout * sizeof(float));
         pos += used;

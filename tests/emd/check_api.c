@@ -56,7 +56,7 @@ START_TEST(test_reconstruction_all_presets)
                 emd_opts o = ts_preset(presets[p]);
                 o.ends = ends[e];
                 ts_dec d = ts_decompose(xs[s], ns[s], &o);
-                ck_assert_int_ge(d.rc, 0);
+                ck_assert_int_eq(d.rc, EMD_OK);
                 ck_assert_uint_ge(d.nimf, 1);
                 double re = ts_recon(&d, xs[s]);
                 ck_assert_msg(re <= 1e-12, "signal %d preset %d ends %d: recon %g", s, p, e, re);
@@ -294,9 +294,9 @@ START_TEST(test_deterministic_and_scale_invariant)
 }
 END_TEST
 
-/* f32 decomposition of x converted to float */
+/* f32 decomposition of x converted to float; its status must be want */
 static size_t
-dec_f32(const double *x, size_t n, const emd_opts *o, float *rows, size_t cap)
+dec_f32(const double *x, size_t n, const emd_opts *o, float *rows, size_t cap, int want)
 {
     size_t sz = emd_workspace_size_f32(n, o);
     ck_assert_uint_gt(sz, 0);
@@ -308,7 +308,7 @@ dec_f32(const double *x, size_t n, const emd_opts *o, float *rows, size_t cap)
         xf[i] = (float)x[i];
     size_t nr = cap;
     int rc = emd_decompose_f32(st, xf, rows, n, &nr, NULL);
-    ck_assert_int_ge(rc, 0);
+    ck_assert_int_eq(rc, want);
     /* float reconstruction */
     for (size_t i = 0; i < n; i++) {
         float s = 0;
@@ -346,8 +346,9 @@ START_TEST(test_f32_agrees_with_f64)
         o.stop = c[q].stop;
         o.max_imfs = 2;
         ts_dec d = ts_decompose(x, n, &o);
+        ck_assert_int_eq(d.rc, EMD_TRUNCATED); /* max_imfs = 2 */
         float *rows = malloc(8 * n * sizeof(float));
-        size_t nr = dec_f32(x, n, &o, rows, 8);
+        size_t nr = dec_f32(x, n, &o, rows, 8, EMD_TRUNCATED);
         ck_assert_uint_eq(nr, d.nimf + 1);
         for (size_t k = 0; k < d.nimf; k++) {
             double es = 0, ee = 0;

@@ -402,7 +402,7 @@ START_TEST(test_imf_of_noise)
         x[i] = ts_gauss(&r);
     emd_opts o = ts_preset(EMD_PRESET_EMD);
     ts_dec d = ts_decompose(x, n, &o);
-    ck_assert_int_ge(d.rc, 0);
+    ck_assert_int_eq(d.rc, EMD_OK);
     ck_assert_uint_ge(d.nimf, 4);
     for (size_t k = 0; k < d.nimf; k++) {
         const double *c = d.imf + k * n;
@@ -679,7 +679,7 @@ START_TEST(test_energy_of_decomposition)
     for (int p = 0; p < 3; p++) {
         emd_opts o = ts_preset(presets[p]);
         ts_dec d = ts_decompose(x, n, &o);
-        ck_assert_int_ge(d.rc, 0);
+        ck_assert_int_eq(d.rc, EMD_OK);
         ck_assert_uint_ge(d.nimf, 2);
         size_t m = d.nimf + 1;
         double *rows = malloc(m * n * sizeof(double)), pct[128], tot = 0, e[128];

@@ -109,9 +109,10 @@ same(const void *x, size_t n, emd_opts o, size_t cap, int f32, char *why, size_t
     res b = run(x, n, &o, cap, f32);
     size_t el = f32 ? sizeof(float) : sizeof(double);
     int ok = a.rc == b.rc && a.nr == b.nr;
-    if (ok && a.rc >= 0)
+    int wrote = a.rc == EMD_OK || a.rc == EMD_TRUNCATED; /* rows written */
+    if (ok && wrote)
         ok = memcmp(a.rows, b.rows, a.nr * n * el) == 0;
-    for (size_t k = 0; ok && a.rc >= 0 && k + 1 < a.nr && k < 64; k++)
+    for (size_t k = 0; ok && wrote && k + 1 < a.nr && k < 64; k++)
         ok = a.info[k].sifts == b.info[k].sifts && a.info[k].max_sift_hit == b.info[k].max_sift_hit;
     if (!ok)
         snprintf(why, wl, "rc %d/%d rows %zu/%zu", a.rc, b.rc, a.nr, b.nr);

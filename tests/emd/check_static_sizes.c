@@ -507,7 +507,7 @@ START_TEST(test_ens_exact)
         size_t nr = M;
         int rc = f64 ? emd_ens_decompose_f64(s64, x, rows, n, &nr)
                      : emd_ens_decompose_f32(s32, x32, rows32, n, &nr);
-        ck_assert_msg(rc >= 0, "ens decompose n=%zu: %s", n, emd_strerror(rc));
+        ck_assert_msg(rc == EMD_OK, "ens decompose n=%zu: %s", n, emd_strerror(rc));
         ck_assert_uint_eq(nr, M);
         free(x);
         free(rows);

@@ -128,7 +128,7 @@ START_TEST(test_pure_tone_one_imf)
         for (int p = 0; p < 4; p++) {
             emd_opts o = ts_preset(p);
             ts_dec d = ts_decompose(x, N, &o);
-            ck_assert_int_ge(d.rc, 0);
+            ck_assert_int_eq(d.rc, EMD_OK);
             double rho;
             size_t j = ts_match(&d, x, &rho);
             ck_assert_msg(ts_share(&d, j) >= 0.995, "T %g preset %d: share %g", T[q], p,

@@ -98,7 +98,7 @@ ts_decompose(const double *x, size_t n, const emd_opts *o)
         size_t nr = cap;
         d.info[0].size = sizeof(emd_imf_info);
         d.rc = emd_decompose_f64(st, x, rows, n, &nr, d.info);
-        if (d.rc >= 0) {
+        if (d.rc == EMD_OK || d.rc == EMD_TRUNCATED) { /* rows written */
             d.nimf = nr - 1;
             d.imf = malloc((d.nimf ? d.nimf : 1) * n * sizeof(double));
             memcpy(d.imf, rows, d.nimf * n * sizeof(double));
