@@ -460,15 +460,23 @@ START_TEST(static_vs_prototype)
     FILE *f = fopen(VTC_DATA_DIR "/golden/vtc/prototype_static.csv", "r");
     ck_assert_ptr_nonnull(f);
     char line[1024];
-    double g[13];
-    int ok = 0;
-    while (fgets(line, sizeof line, f))
-        if (strncmp(line, "nm300,", 6) == 0 &&
-            sscanf(line + 6, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &g[0], &g[1], &g[2],
-                   &g[3], &g[4], &g[5], &g[6], &g[7], &g[8], &g[9], &g[10], &g[11], &g[12]) == 13)
-            ok = 1;
+    double g[13], v[13];
+    int ok = 0, got;
+    ck_assert_int_eq(vs_line(line, sizeof line, f), 1); /* header */
+    ck_assert(strncmp(line, "config,z_c_m,", 13) == 0);
+    while ((got = vs_line(line, sizeof line, f)) != 0) {
+        /* every row must be a config name and 13 numbers */
+        char cfg[32];
+        const char *c = line;
+        ck_assert_msg(got > 0 && vs_field(&c, cfg, sizeof cfg) == 0 && vs_csv_numbers(c, v, 13) == 0,
+                      "malformed line in prototype_static.csv: %s", line);
+        if (strcmp(cfg, "nm300") == 0) {
+            memcpy(g, v, sizeof g);
+            ok++;
+        }
+    }
     fclose(f);
-    ck_assert(ok);
+    ck_assert_int_eq(ok, 1);
     /* z_c, z_t1, z_t2, z_w1..4, z_r1 (tolerance of the .meta: 1e-6) */
     REL(row[2], g[0], 1e-6);
     REL(row[5], g[2], 1e-6);

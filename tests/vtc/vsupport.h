@@ -186,48 +186,143 @@ static inline vs_result vs_run_seed(const vtc_params *p0, double V_kmh, int whic
     return r;
 }
 
-/* Read "key = value" lines (# comments) into p.  0 or -1. */
+/* Strict readers: a line that does not parse fails the read (-1); nothing
+ * is skipped.  fgets into buf of size n: 1 = a whole line (or the last,
+ * unterminated one), 0 = end of file, -1 = longer than the buffer. */
+static inline int vs_line(char *buf, int n, FILE *f)
+{
+    if (!fgets(buf, n, f))
+        return 0;
+    size_t l = strlen(buf);
+    if (l > 0 && buf[l - 1] == '\n')
+        return 1;
+    return feof(f) ? 1 : -1;
+}
+
+/* the end of a line: nothing but an optional CR LF / LF */
+static inline int vs_eol(const char *s)
+{
+    return s[0] == '\0' || strcmp(s, "\n") == 0 || strcmp(s, "\r\n") == 0;
+}
+
+/* one number at *s (no leading blank, finite), *s moved past it; 0 or -1 */
+static inline int vs_number(const char **s, double *v)
+{
+    char *end;
+    if (!(**s == '-' || **s == '+' || **s == '.' || (**s >= '0' && **s <= '9')))
+        return -1;
+    *v = strtod(*s, &end);
+    if (end == *s || !isfinite(*v))
+        return -1;
+    *s = end;
+    return 0;
+}
+
+/* a text field up to the next comma (non-empty, fits in out[n]), *s moved
+ * past the comma; 0 or -1 */
+static inline int vs_field(const char **s, char *out, size_t n)
+{
+    const char *c = strchr(*s, ',');
+    if (!c || c == *s || (size_t)(c - *s) >= n)
+        return -1;
+    memcpy(out, *s, (size_t)(c - *s));
+    out[c - *s] = '\0';
+    *s = c + 1;
+    return 0;
+}
+
+/* exactly n comma-separated numbers and the end of the line; 0 or -1 */
+static inline int vs_csv_numbers(const char *s, double *v, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (vs_number(&s, &v[i]))
+            return -1;
+        if (i + 1 < n && *s++ != ',')
+            return -1;
+    }
+    return vs_eol(s) ? 0 : -1;
+}
+
+/* Read "key = value" lines (# comments, blank lines) into p: every other
+ * line must be exactly that, with a key vtc_params_set() knows.  0 or -1. */
 static inline int vs_read_params(const char *path, vtc_params *p)
 {
     FILE *f = fopen(path, "r");
     if (!f)
         return -1;
     char line[512];
-    int rc = 0;
-    while (fgets(line, sizeof line, f)) {
+    int rc = 0, got;
+    while (rc == 0 && (got = vs_line(line, sizeof line, f)) != 0) {
+        if (got < 0) {
+            rc = -1;
+            break;
+        }
         char *h = strchr(line, '#');
         if (h)
             *h = '\0';
+        const char *c = line;
+        while (*c == ' ' || *c == '\t')
+            c++;
+        if (vs_eol(c))
+            continue; /* blank or comment only */
         char key[128];
+        size_t k = 0;
+        while (k + 1 < sizeof key && (*c == '_' || (*c >= 'A' && *c <= 'Z') ||
+                                      (*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9')))
+            key[k++] = *c++;
+        key[k] = '\0';
+        while (*c == ' ' || *c == '\t')
+            c++;
         double v;
-        if (sscanf(line, " %127[A-Za-z0-9_] = %lf", key, &v) == 2) {
-            if (vtc_params_set(p, key, v))
-                rc = -1;
+        if (k == 0 || *c++ != '=') {
+            rc = -1;
+            break;
         }
+        while (*c == ' ' || *c == '\t')
+            c++;
+        if (vs_number(&c, &v)) {
+            rc = -1;
+            break;
+        }
+        while (*c == ' ' || *c == '\t')
+            c++;
+        if (!vs_eol(c) || vtc_params_set(p, key, v))
+            rc = -1;
     }
     fclose(f);
     return rc;
 }
 
 /* Find the row of data/golden/vtc/prototype_peaks.csv for (config, case,
- * speed); fills the five numbers.  0 or -1. */
+ * speed); fills the five numbers.  0, or -1 when not found, when the header
+ * is not the expected one or when any line is malformed. */
 static inline int vs_golden_peaks(const char *path, const char *config, const char *cs, double V,
                            double out[5])
 {
+    static const char header[] =
+        "config,case,speed_kmh,raw_ss_m_s2,raw_all_m_s2,lp_ss_m_s2,F_wr1_min_N,F_wr1_max_N";
     FILE *f = fopen(path, "r");
     if (!f)
         return -1;
     char line[512];
-    int found = -1;
-    while (fgets(line, sizeof line, f)) {
+    int found = -1, got = vs_line(line, sizeof line, f);
+    if (got <= 0 || strncmp(line, header, sizeof header - 1) != 0 ||
+        !vs_eol(line + sizeof header - 1)) {
+        fclose(f);
+        return -1;
+    }
+    while ((got = vs_line(line, sizeof line, f)) != 0) {
         char c1[32], c2[32];
-        double v, a[5];
-        if (sscanf(line, "%31[^,],%31[^,],%lf,%lf,%lf,%lf,%lf,%lf", c1, c2, &v, &a[0], &a[1], &a[2],
-                   &a[3], &a[4]) == 8 &&
-            strcmp(c1, config) == 0 && strcmp(c2, cs) == 0 && v == V) {
-            memcpy(out, a, sizeof a);
-            found = 0;
+        double v[6];
+        const char *s = line;
+        if (got < 0 || vs_field(&s, c1, sizeof c1) || vs_field(&s, c2, sizeof c2) ||
+            vs_csv_numbers(s, v, 6)) {
+            found = -1; /* malformed: the whole read fails */
             break;
+        }
+        if (found != 0 && strcmp(c1, config) == 0 && strcmp(c2, cs) == 0 && v[0] == V) {
+            memcpy(out, v + 1, 5 * sizeof *out);
+            found = 0;
         }
     }
     fclose(f);
