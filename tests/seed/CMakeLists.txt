@@ -1,8 +1,10 @@
 # The seed study end to end (scripts/seed-study, issue 6): runs the
-# reproduction into a scratch folder and checks its claims (check_study.sh).
+# reproduction into a scratch folder and checks its claims (check_study.sh;
+# skipped, 77, without xmllint for the figures).
 # Labels: physics (several minutes), seed.
 find_program(VTC_BASH bash REQUIRED)
 add_test(NAME seed/study
          COMMAND ${VTC_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/check_study.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/study)
-set_tests_properties(seed/study PROPERTIES LABELS "physics;seed" TIMEOUT 1500)
+set_tests_properties(seed/study PROPERTIES LABELS "physics;seed" TIMEOUT 1500
+                     SKIP_RETURN_CODE 77)

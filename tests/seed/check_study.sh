@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Run scripts/seed-study into DIR and check what issue 6 asks of it:
-#  1. with seed-paper.params every peak |a_w1| is within 2 % of the seed's;
+#  1. with seed-paper.params every peak |a_w1| is within 0.8 % of the seed's
+#     (the README's and docs/seed-study.md's claim; the largest is -0.78 %);
 #  2. IEMD (mirror ends, low-passed) puts >= 99 % of the single-harmonic
 #     response into one IMF whose mean spatial frequency is 0.1 1/m within
 #     1 %, at every speed;
@@ -11,7 +12,8 @@
 #     >= 99 % in the IMF at 0.1 1/m, EMD's IMF there holds < 50 %;
 #  5. the power-law fit of the seed's own five peaks reproduces them within
 #     0.5 % and our fit's exponent b is within 0.1 of the seed's;
-#  6. every figure is well-formed XML with the expected number of panels.
+#  6. every figure is well-formed XML with the expected number of panels
+#     (xmllint; without it the test ends skipped, exit 77, after 1-5).
 #   check_study.sh SOURCE_DIR BUILD_DIR DIR
 set -euo pipefail
 src=$1 build=$2 dir=$3
@@ -21,7 +23,7 @@ bad() { echo "FAIL: $*"; fail=1; }
 
 # 1
 awk -F, 'NR > 1 { d = $5 < 0 ? -$5 : $5; printf "peak %s %s km/h: seed %s, vtc %s (%+.3f %%)\n", $1, $2, $3, $4, $5
-                  if (d > 2) bad = 1 } END { exit bad }' "$dir/peaks.csv" || bad "a peak is not within 2 % of the seed's"
+                  if (d > 0.8) bad = 1 } END { exit bad }' "$dir/peaks.csv" || bad "a peak is not within 0.8 % of the seed's"
 [ "$(tail -n +2 "$dir/peaks.csv" | wc -l)" -eq 10 ] || bad "peaks.csv has not 10 rows"
 
 # 2
@@ -73,7 +75,7 @@ if command -v xmllint > /dev/null 2>&1; then
     done
     [ "$(ls "$dir"/*.svg | wc -l)" -eq 9 ] || bad "not 9 figures"
 else
-    echo "xmllint missing: figures not checked"
+    [ $fail = 0 ] && { echo "xmllint missing: checks 1-5 passed, the figures (6) not checked: skipped"; exit 77; }
 fi
 [ $fail = 0 ] && echo "seed study: all checks passed"
 exit $fail

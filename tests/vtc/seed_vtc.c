@@ -72,11 +72,15 @@ static double history_rms_ratio(const vs_result *r, const char *file)
     ck_assert_ptr_nonnull(f);
     char line[512];
     double se = 0.0, sr = 0.0;
-    if (!fgets(line, sizeof line, f))
-        return 1.0;
-    while (fgets(line, sizeof line, f)) {
-        double t, x, a;
-        if (sscanf(line, "%lf,%lf,%lf", &t, &x, &a) != 3 || x < 25.0 || x > 125.0)
+    int got;
+    ck_assert_int_eq(vs_line(line, sizeof line, f), 1);
+    ck_assert(strncmp(line, "t_s,x_m,a_w1_m_s2,", 18) == 0);
+    while ((got = vs_line(line, sizeof line, f)) != 0) {
+        double v[6]; /* t_s,x_m,a_w1_m_s2,F_wr1_N,z_w1_m,z_r1_m; a bad line fails */
+        ck_assert_msg(got > 0 && vs_csv_numbers(line, v, 6) == 0, "malformed line in %s: %s",
+                      file, line);
+        double t = v[0], x = v[1], a = v[2];
+        if (x < 25.0 || x > 125.0)
             continue;
         size_t k = (size_t)llround(t / r->dt);
         ck_assert(k < r->n && fabs(r->t[k] - t) < 1e-9);
@@ -111,7 +115,8 @@ START_TEST(prototype_converged)
 }
 END_TEST
 
-/* The seed paper's ten peaks with data/params/seed-paper.params: 2 % */
+/* The seed paper's ten peaks with data/params/seed-paper.params: within 0.8 %
+ * (the README's claim; largest -0.77 %, raw and low-passed) */
 START_TEST(seed_paper_params)
 {
     vtc_params p = defaults();
@@ -125,8 +130,8 @@ START_TEST(seed_paper_params)
             if (verbose())
                 printf("seed-paper %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f  %+.2f %%\n", cname[c],
                        vs_speeds[i], r.lp_ss, r.raw_ss, seed, 100.0 * (r.lp_ss / seed - 1.0));
-            ck_assert(fabs(r.lp_ss / seed - 1.0) < 0.02);
-            ck_assert(fabs(r.raw_ss / seed - 1.0) < 0.02);
+            ck_assert(fabs(r.lp_ss / seed - 1.0) < 0.008);
+            ck_assert(fabs(r.raw_ss / seed - 1.0) < 0.008);
             vs_result_free(&r);
         }
 }
