@@ -1,7 +1,13 @@
 #!/bin/sh
 # --marginal: a tone of amplitude 2 at 3.1 cycles/m, 2000 samples 0.05 m
 # apart (Nyquist 10 cycles/m): 50 bins of 0.2, the peak in the bin centred on
-# 3.1; the bins add up to amplitude x length, 2 x 100 m, within 1 %
+# 3.1; the bins add up to amplitude x length, 2 x 100 m, within 1 %.
+# Every line of the expected output is an independent value, not this
+# program's own number blessed by --set-exact-output: the header and the
+# line count (50 bins + header) from the arguments, the peaks in the bins
+# centred on the tones' frequencies 3.1 and 1.3, the integrals of the two
+# channels against amplitude x length (2 x 100 and 1 x 100), the last bin
+# centre 9.9 (Nyquist 10, bins of 0.2).
 awk 'BEGIN { pi = atan2(0, -1); print "x_m,a_w1_m_s2,F_N"
     for (i = 0; i < 2000; i++) { x = i * 0.05; printf "%.17g,%.17g,%.17g\n", x, 2 * sin(2 * pi * 3.1 * x + 0.7), cos(2 * pi * 1.3 * x) } }' > tone.csv
 iemd -m emd --marginal 50 -c a_w1_m_s2 -c F_N tone.csv > m.csv
