@@ -18,7 +18,7 @@
  * values (0, negatives, +-inf, NaN) where the comment in emd_math_tmpl.h
  * defines them.  The bounds below are the ones that comment states (with the
  * largest errors measured by denser sweeps than these); each test prints its
- * measured maximum with VTC_VERBOSE=1.  About 1 s (1-2 min under valgrind). */
+ * measured maximum with EMD_TEST_VERBOSE=1.  About 1 s (1-2 min under valgrind). */
 #include <check.h>
 #include <float.h>
 #include <math.h>
@@ -84,7 +84,7 @@
 static int
 verbose(void)
 {
-    const char *v = getenv("VTC_VERBOSE");
+    const char *v = getenv("EMD_TEST_VERBOSE");
     return v && *v && *v != '0';
 }
 
