@@ -6,7 +6,7 @@
  *
  * FILE holds native float64 samples.  Inner EMD: EMD_PRESET_EEMD (fixed 10
  * sifts); rows = 11 (at most 10 IMFs + residue, like the peers' max_imf=10
- * runs); noise 0.2 std.  Host driver vtc_ens_decompose_f64 (threads; the
+ * runs); noise 0.2 std.  Host driver app_ens_decompose_f64 (threads; the
  * same bits for any thread count).  One process per setting: ru_maxrss is
  * the peak RSS of that setting.  Prints key=value fields: median CPU seconds
  * (all threads, CLOCK_PROCESS_CPUTIME_ID) and wall seconds over the reps,
@@ -97,7 +97,7 @@ int main(int argc, char **argv)
     for (unsigned r = 0; r < reps; r++) {
         got = M;
         double c0 = now(CLOCK_PROCESS_CPUTIME_ID), w0 = now(CLOCK_MONOTONIC);
-        int rc = vtc_ens_decompose_f64(x, n, &o, &e, threads, rows, n, &got);
+        int rc = app_ens_decompose_f64(x, n, &o, &e, threads, rows, n, &got);
         cpu[r] = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
         wall[r] = now(CLOCK_MONOTONIC) - w0;
         if (rc < 0) {

@@ -8,7 +8,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-size_t vtc_butter_pad(size_t n, double r)
+size_t app_butter_pad(size_t n, double r)
 {
     /* ten periods of the cut-off frequency, at most the record */
     double p = ceil(10.0 / r);
@@ -16,9 +16,9 @@ size_t vtc_butter_pad(size_t n, double r)
     return pad > n - 1 ? n - 1 : pad;
 }
 
-size_t vtc_butter_work(size_t n, double r)
+size_t app_butter_work(size_t n, double r)
 {
-    return n + 2 * vtc_butter_pad(n, r);
+    return n + 2 * app_butter_pad(n, r);
 }
 
 /* One biquad (RBJ low-pass form = bilinear transform of the analog section
@@ -48,14 +48,14 @@ static void reverse(double *y, size_t m)
     }
 }
 
-int vtc_butter_lowpass(double *x, size_t n, double r, double *work)
+int app_butter_lowpass(double *x, size_t n, double r, double *work)
 {
     /* the two sections of the 4th-order Butterworth: Q = 1 / (2 cos(theta_k)),
      * theta_k = pi/8, 3 pi/8 */
     const double q1 = 1.0 / (2.0 * cos(M_PI / 8.0)), q2 = 1.0 / (2.0 * cos(3.0 * M_PI / 8.0));
     if (!x || !work || n < 2 || !(r > 0.0 && r < 0.5))
         return -1;
-    size_t pad = vtc_butter_pad(n, r), m = n + 2 * pad;
+    size_t pad = app_butter_pad(n, r), m = n + 2 * pad;
     for (size_t i = 0; i < pad; i++) {
         work[pad - 1 - i] = 2.0 * x[0] - x[i + 1];
         work[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
@@ -77,7 +77,7 @@ int vtc_butter_lowpass(double *x, size_t n, double r, double *work)
     return 0;
 }
 
-double vtc_butter_gain(double q, double r)
+double app_butter_gain(double q, double r)
 {
     double u = tan(M_PI * q) / tan(M_PI * r), u2 = u * u, u4 = u2 * u2;
     return 1.0 / (1.0 + u4 * u4);

@@ -15,45 +15,45 @@ static const char *g_prog = "vtc";
 static const char *g_usage = "";
 static void (*g_cleanup)(void);
 
-void vtc_cli_atexit(void (*cleanup)(void))
+void app_cli_atexit(void (*cleanup)(void))
 {
     g_cleanup = cleanup;
 }
 
-void vtc_die(int code)
+void app_die(int code)
 {
     if (g_cleanup != NULL)
         g_cleanup();
     exit(code);
 }
 
-void vtc_die_nomem(void)
+void app_die_nomem(void)
 {
-    vtc_diag("out of memory");
-    vtc_die(EX_OSERR);
+    app_diag("out of memory");
+    app_die(EX_OSERR);
 }
 
-void vtc_die_usage(const char *fmt, ...)
+void app_die_usage(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    vtc_usage_vmsg(fmt, ap);
+    app_usage_vmsg(fmt, ap);
     va_end(ap);
-    vtc_die(EX_USAGE);
+    app_die(EX_USAGE);
 }
 
-void vtc_cli_init(const char *prog, const char *usage_line)
+void app_cli_init(const char *prog, const char *usage_line)
 {
     g_prog = prog;
     g_usage = usage_line;
 }
 
-const char *vtc_cli_prog(void)
+const char *app_cli_prog(void)
 {
     return g_prog;
 }
 
-void vtc_diag(const char *fmt, ...)
+void app_diag(const char *fmt, ...)
 {
     va_list ap;
     fprintf(stderr, "%s: ", g_prog);
@@ -63,7 +63,7 @@ void vtc_diag(const char *fmt, ...)
     fputc('\n', stderr);
 }
 
-void vtc_diag_at(const char *file, unsigned long line, const char *fmt, ...)
+void app_diag_at(const char *file, unsigned long line, const char *fmt, ...)
 {
     va_list ap;
     if (line > 0)
@@ -76,22 +76,22 @@ void vtc_diag_at(const char *file, unsigned long line, const char *fmt, ...)
     fputc('\n', stderr);
 }
 
-void vtc_usage_vmsg(const char *fmt, va_list ap)
+void app_usage_vmsg(const char *fmt, va_list ap)
 {
     fprintf(stderr, "%s: ", g_prog);
     vfprintf(stderr, fmt, ap);
     fprintf(stderr, "\n%s\nTry '%s --help'.\n", g_usage, g_prog);
 }
 
-void vtc_usage_msg(const char *fmt, ...)
+void app_usage_msg(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    vtc_usage_vmsg(fmt, ap);
+    app_usage_vmsg(fmt, ap);
     va_end(ap);
 }
 
-int vtc_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
+int app_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
 {
     uint64_t v = 0;
     const char *p;
@@ -110,12 +110,12 @@ int vtc_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
     return 0;
 }
 
-int vtc_parse_real(const char *s, double *out)
+int app_parse_real(const char *s, double *out)
 {
-    return vtc_csv_parse_number(s, out) == VTC_NUM_OK ? 0 : -1;
+    return app_csv_parse_number(s, out) == APP_NUM_OK ? 0 : -1;
 }
 
-char *vtc_fmt_real(char *buf, double v)
+char *app_fmt_real(char *buf, double v)
 {
     int prec;
     for (prec = 1; prec < 17; prec++) {
@@ -127,45 +127,45 @@ char *vtc_fmt_real(char *buf, double v)
     return buf;
 }
 
-void vtc_die_csv(const struct vtc_csv *c, int rc)
+void app_die_csv(const struct app_csv *c, int rc)
 {
     switch (rc) {
-    case VTC_CSV_ENOMEM:
-        vtc_die_nomem();
-    case VTC_CSV_EIO:
-        vtc_diag_at(c->name, c->line + 1, "read error: %s", strerror(c->sys_errno));
-        vtc_die(EX_IOERR);
+    case APP_CSV_ENOMEM:
+        app_die_nomem();
+    case APP_CSV_EIO:
+        app_diag_at(c->name, c->line + 1, "read error: %s", strerror(c->sys_errno));
+        app_die(EX_IOERR);
     default:
-        vtc_diag_at(c->name, c->err_line, "%s", c->msg);
-        vtc_die(EX_DATAERR);
+        app_diag_at(c->name, c->err_line, "%s", c->msg);
+        app_die(EX_DATAERR);
     }
 }
 
-void vtc_die_getopt(int ch, char *const argv[])
+void app_die_getopt(int ch, char *const argv[])
 {
     const char *arg = argv[optind - 1];
     if (ch == ':') {
         if (strncmp(arg, "--", 2) == 0)
-            vtc_die_usage("option '%s' needs an argument", arg);
-        vtc_die_usage("option '-%c' needs an argument", optopt);
+            app_die_usage("option '%s' needs an argument", arg);
+        app_die_usage("option '-%c' needs an argument", optopt);
     }
     if (optopt != 0 && strncmp(arg, "--", 2) == 0 && strchr(arg, '=') != NULL)
-        vtc_die_usage("option '%.*s' takes no argument", (int)(strchr(arg, '=') - arg), arg);
+        app_die_usage("option '%.*s' takes no argument", (int)(strchr(arg, '=') - arg), arg);
     if (optopt != 0 && optopt < 256)
-        vtc_die_usage("unknown option '-%c'", optopt);
-    vtc_die_usage("unknown option '%s'", arg);
+        app_die_usage("unknown option '-%c'", optopt);
+    app_die_usage("unknown option '%s'", arg);
 }
 
-int vtc_csv_axis(struct vtc_csv *c, size_t idx, size_t n, double prev, double *t)
+int app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t)
 {
-    int rc = vtc_csv_number(c, idx, t);
-    if (rc != VTC_CSV_OK)
+    int rc = app_csv_number(c, idx, t);
+    if (rc != APP_CSV_OK)
         return rc;
     if (n > 0 && !(*t > prev)) {
         char a[32], b[32];
-        vtc_csv_fail(c, 0, "axis '%s' is not strictly increasing: %s after %s", c->names[idx],
-                     vtc_fmt_real(a, *t), vtc_fmt_real(b, prev));
-        return VTC_CSV_EDATA;
+        app_csv_fail(c, 0, "axis '%s' is not strictly increasing: %s after %s", c->names[idx],
+                     app_fmt_real(a, *t), app_fmt_real(b, prev));
+        return APP_CSV_EDATA;
     }
-    return VTC_CSV_OK;
+    return APP_CSV_OK;
 }

@@ -9,12 +9,12 @@
 static const char *const units[] = {"s",  "m",  "m_s", "m_s2", "km_h", "rad", "rad_s", "N",
                                     "N_m", "Pa", "Hz",  "1_m",  "kg",   "1",   NULL};
 
-const char *const *vtc_colname_units(void)
+const char *const *app_colname_units(void)
 {
     return units;
 }
 
-int vtc_colname_valid(const char *name)
+int app_colname_valid(const char *name)
 {
     const char *p = name;
     if (!((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z')))
@@ -27,7 +27,7 @@ int vtc_colname_valid(const char *name)
     return 1;
 }
 
-size_t vtc_colname_split(const char *name, const char **unit)
+size_t app_colname_split(const char *name, const char **unit)
 {
     size_t n = strlen(name), best = 0, i;
     *unit = "";
@@ -43,7 +43,7 @@ size_t vtc_colname_split(const char *name, const char **unit)
     return best == 0 ? n : n - best - 1;
 }
 
-char *vtc_colname_make(const char *base, size_t baselen, const char *tag, const char *unit)
+char *app_colname_make(const char *base, size_t baselen, const char *tag, const char *unit)
 {
     size_t t = strlen(tag), u = strlen(unit);
     char *s = malloc(baselen + 1 + t + (u != 0 ? 1 + u : 0) + 1);

@@ -9,14 +9,14 @@
 #include <string.h>
 #include <sys/types.h>
 
-void vtc_csv_init(vtc_csv *c, FILE *fp, const char *name)
+void app_csv_init(app_csv *c, FILE *fp, const char *name)
 {
     memset(c, 0, sizeof *c);
     c->fp = fp;
     c->name = name;
 }
 
-void vtc_csv_free(vtc_csv *c)
+void app_csv_free(app_csv *c)
 {
     size_t i;
     if (c->names != NULL) {
@@ -32,18 +32,18 @@ void vtc_csv_free(vtc_csv *c)
     c->cap = 0;
 }
 
-int vtc_csv_fail(vtc_csv *c, unsigned long line, const char *fmt, ...)
+int app_csv_fail(app_csv *c, unsigned long line, const char *fmt, ...)
 {
     va_list ap;
     c->err_line = line != 0 ? line : c->line;
     va_start(ap, fmt);
     vsnprintf(c->msg, sizeof c->msg, fmt, ap);
     va_end(ap);
-    return VTC_CSV_EDATA;
+    return APP_CSV_EDATA;
 }
 
 /* Read one line, strip "\n" / "\r\n".  OK, EOF, EIO or EDATA (NUL byte). */
-static int next_line(vtc_csv *c, size_t *len)
+static int next_line(app_csv *c, size_t *len)
 {
     ssize_t n;
     errno = 0;
@@ -51,32 +51,32 @@ static int next_line(vtc_csv *c, size_t *len)
     if (n < 0) {
         if (ferror(c->fp)) {
             c->sys_errno = errno != 0 ? errno : EIO;
-            return VTC_CSV_EIO;
+            return APP_CSV_EIO;
         }
         if (errno == ENOMEM)
-            return VTC_CSV_ENOMEM;
-        return VTC_CSV_EOF;
+            return APP_CSV_ENOMEM;
+        return APP_CSV_EOF;
     }
     c->line++;
     if (memchr(c->buf, '\0', (size_t)n) != NULL)
-        return vtc_csv_fail(c, 0, "NUL byte in line");
+        return app_csv_fail(c, 0, "NUL byte in line");
     if (n > 0 && c->buf[n - 1] == '\n')
         c->buf[--n] = '\0';
     if (n > 0 && c->buf[n - 1] == '\r')
         c->buf[--n] = '\0';
     *len = (size_t)n;
-    return VTC_CSV_OK;
+    return APP_CSV_OK;
 }
 
 /* Split the header line into unquoted names. */
-static int parse_header(vtc_csv *c, char *p)
+static int parse_header(app_csv *c, char *p)
 {
     size_t cap = 8, n = 0;
     char **names = malloc(cap * sizeof *names);
-    int rc = VTC_CSV_OK;
+    int rc = APP_CSV_OK;
 
     if (names == NULL)
-        return VTC_CSV_ENOMEM;
+        return APP_CSV_ENOMEM;
     for (;;) {
         char *out = p, *start = p;
         char *name;
@@ -85,7 +85,7 @@ static int parse_header(vtc_csv *c, char *p)
             p++;
             for (;;) {
                 if (*p == '\0') {
-                    rc = vtc_csv_fail(c, 0, "header: unterminated quote in column %zu", n + 1);
+                    rc = app_csv_fail(c, 0, "header: unterminated quote in column %zu", n + 1);
                     goto fail;
                 }
                 if (*p == '"') {
@@ -100,13 +100,13 @@ static int parse_header(vtc_csv *c, char *p)
                 *out++ = *p++;
             }
             if (*p != ',' && *p != '\0') {
-                rc = vtc_csv_fail(c, 0, "header: text after the closing quote of column %zu", n + 1);
+                rc = app_csv_fail(c, 0, "header: text after the closing quote of column %zu", n + 1);
                 goto fail;
             }
         } else {
             while (*p != ',' && *p != '\0') {
                 if (*p == '"') {
-                    rc = vtc_csv_fail(c, 0, "header: quote inside unquoted column %zu", n + 1);
+                    rc = app_csv_fail(c, 0, "header: quote inside unquoted column %zu", n + 1);
                     goto fail;
                 }
                 *out++ = *p++;
@@ -114,12 +114,12 @@ static int parse_header(vtc_csv *c, char *p)
         }
         len = (size_t)(out - start);
         if (len == 0) {
-            rc = vtc_csv_fail(c, 0, "header: column %zu has an empty name", n + 1);
+            rc = app_csv_fail(c, 0, "header: column %zu has an empty name", n + 1);
             goto fail;
         }
         name = malloc(len + 1);
         if (name == NULL) {
-            rc = VTC_CSV_ENOMEM;
+            rc = APP_CSV_ENOMEM;
             goto fail;
         }
         memcpy(name, start, len);
@@ -128,13 +128,13 @@ static int parse_header(vtc_csv *c, char *p)
             char **grown;
             if (cap > SIZE_MAX / 2 / sizeof *names) {
                 free(name);
-                rc = VTC_CSV_ENOMEM;
+                rc = APP_CSV_ENOMEM;
                 goto fail;
             }
             grown = realloc(names, 2 * cap * sizeof *names);
             if (grown == NULL) {
                 free(name);
-                rc = VTC_CSV_ENOMEM;
+                rc = APP_CSV_ENOMEM;
                 goto fail;
             }
             names = grown;
@@ -147,12 +147,12 @@ static int parse_header(vtc_csv *c, char *p)
     }
     c->fields = malloc(n * sizeof *c->fields);
     if (c->fields == NULL) {
-        rc = VTC_CSV_ENOMEM;
+        rc = APP_CSV_ENOMEM;
         goto fail;
     }
     c->names = names;
     c->nfields = n;
-    return VTC_CSV_OK;
+    return APP_CSV_OK;
 fail:
     while (n > 0)
         free(names[--n]);
@@ -160,16 +160,16 @@ fail:
     return rc;
 }
 
-int vtc_csv_read_header(vtc_csv *c)
+int app_csv_read_header(app_csv *c)
 {
     size_t len = 0;
     char *p;
     int rc;
     for (;;) {
         rc = next_line(c, &len);
-        if (rc == VTC_CSV_EOF)
-            return vtc_csv_fail(c, c->line + 1, "empty input: no header");
-        if (rc != VTC_CSV_OK)
+        if (rc == APP_CSV_EOF)
+            return app_csv_fail(c, c->line + 1, "empty input: no header");
+        if (rc != APP_CSV_OK)
             return rc;
         p = c->buf;
         if (c->line == 1 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB &&
@@ -179,20 +179,20 @@ int vtc_csv_read_header(vtc_csv *c)
             break;
     }
     if (*p == '\0')
-        return vtc_csv_fail(c, 0, "empty header line");
+        return app_csv_fail(c, 0, "empty header line");
     c->hdr_line = c->line;
     return parse_header(c, p);
 }
 
-int vtc_csv_read_row(vtc_csv *c)
+int app_csv_read_row(app_csv *c)
 {
     size_t len = 0, n = 0;
     char *p;
     int rc = next_line(c, &len);
-    if (rc != VTC_CSV_OK)
+    if (rc != APP_CSV_OK)
         return rc;
     if (len == 0)
-        return vtc_csv_fail(c, 0, "empty line");
+        return app_csv_fail(c, 0, "empty line");
     p = c->buf;
     for (;;) {
         char *comma = strchr(p, ',');
@@ -205,9 +205,9 @@ int vtc_csv_read_row(vtc_csv *c)
         p = comma + 1;
     }
     if (n != c->nfields)
-        return vtc_csv_fail(c, 0, "expected %zu field%s, found %zu", c->nfields,
+        return app_csv_fail(c, 0, "expected %zu field%s, found %zu", c->nfields,
                             c->nfields == 1 ? "" : "s", n);
-    return VTC_CSV_OK;
+    return APP_CSV_OK;
 }
 
 static int all_digits(const char *s)
@@ -220,7 +220,7 @@ static int all_digits(const char *s)
     return 1;
 }
 
-int vtc_csv_find_column(vtc_csv *c, const char *spec, size_t *idx)
+int app_csv_find_column(app_csv *c, const char *spec, size_t *idx)
 {
     size_t i, hits = 0, at = 0;
     if (all_digits(spec)) {
@@ -233,10 +233,10 @@ int vtc_csv_find_column(vtc_csv *c, const char *spec, size_t *idx)
             k = k * 10 + (size_t)(*spec - '0');
         }
         if (k < 1 || k > c->nfields)
-            return vtc_csv_fail(c, c->hdr_line, "no column %zu (the header has %zu column%s)",
+            return app_csv_fail(c, c->hdr_line, "no column %zu (the header has %zu column%s)",
                                 k, c->nfields, c->nfields == 1 ? "" : "s");
         *idx = k - 1;
-        return VTC_CSV_OK;
+        return APP_CSV_OK;
     }
     for (i = 0; i < c->nfields; i++) {
         if (strcmp(c->names[i], spec) == 0) {
@@ -245,27 +245,27 @@ int vtc_csv_find_column(vtc_csv *c, const char *spec, size_t *idx)
         }
     }
     if (hits == 0)
-        return vtc_csv_fail(c, c->hdr_line, "no column '%s'", spec);
+        return app_csv_fail(c, c->hdr_line, "no column '%s'", spec);
     if (hits > 1)
-        return vtc_csv_fail(c, c->hdr_line, "column name '%s' is not unique (%zu columns)",
+        return app_csv_fail(c, c->hdr_line, "column name '%s' is not unique (%zu columns)",
                             spec, hits);
     *idx = at;
-    return VTC_CSV_OK;
+    return APP_CSV_OK;
 }
 
-int vtc_csv_number(vtc_csv *c, size_t col, double *v)
+int app_csv_number(app_csv *c, size_t col, double *v)
 {
     const char *s = c->fields[col];
     const char *what;
-    switch (vtc_csv_parse_number(s, v)) {
-    case VTC_NUM_OK:
-        return VTC_CSV_OK;
-    case VTC_NUM_EMPTY:
-        return vtc_csv_fail(c, 0, "column '%s': empty field", c->names[col]);
-    case VTC_NUM_NONFINITE:
+    switch (app_csv_parse_number(s, v)) {
+    case APP_NUM_OK:
+        return APP_CSV_OK;
+    case APP_NUM_EMPTY:
+        return app_csv_fail(c, 0, "column '%s': empty field", c->names[col]);
+    case APP_NUM_NONFINITE:
         what = "not finite";
         break;
-    case VTC_NUM_RANGE:
+    case APP_NUM_RANGE:
         what = "out of range";
         break;
     default:
@@ -273,8 +273,8 @@ int vtc_csv_number(vtc_csv *c, size_t col, double *v)
         break;
     }
     if (strlen(s) > 40)
-        return vtc_csv_fail(c, 0, "column '%s': %s: \"%.40s...\"", c->names[col], what, s);
-    return vtc_csv_fail(c, 0, "column '%s': %s: \"%s\"", c->names[col], what, s);
+        return app_csv_fail(c, 0, "column '%s': %s: \"%.40s...\"", c->names[col], what, s);
+    return app_csv_fail(c, 0, "column '%s': %s: \"%s\"", c->names[col], what, s);
 }
 
 static int lower(int ch)
@@ -290,7 +290,7 @@ static int word_is(const char *s, const char *w)
     return *s == '\0' || *s == '(';
 }
 
-int vtc_csv_parse_number(const char *s, double *v)
+int app_csv_parse_number(const char *s, double *v)
 {
     const char *p = s;
     char *end;
@@ -298,11 +298,11 @@ int vtc_csv_parse_number(const char *s, double *v)
     double x;
 
     if (*s == '\0')
-        return VTC_NUM_EMPTY;
+        return APP_NUM_EMPTY;
     if (*p == '+' || *p == '-')
         p++;
     if (word_is(p, "nan") || word_is(p, "inf") || word_is(p, "infinity"))
-        return VTC_NUM_NONFINITE;
+        return APP_NUM_NONFINITE;
     while (*p >= '0' && *p <= '9') {
         p++;
         digits++;
@@ -315,41 +315,41 @@ int vtc_csv_parse_number(const char *s, double *v)
         }
     }
     if (digits == 0)
-        return VTC_NUM_BAD;
+        return APP_NUM_BAD;
     if (*p == 'e' || *p == 'E') {
         p++;
         if (*p == '+' || *p == '-')
             p++;
         if (!(*p >= '0' && *p <= '9'))
-            return VTC_NUM_BAD;
+            return APP_NUM_BAD;
         while (*p >= '0' && *p <= '9')
             p++;
     }
     if (*p != '\0')
-        return VTC_NUM_BAD;
+        return APP_NUM_BAD;
     errno = 0;
     x = strtod(s, &end);
     if (*end != '\0')
-        return VTC_NUM_BAD;
+        return APP_NUM_BAD;
     if (!isfinite(x) || (errno == ERANGE && fabs(x) > 1.0))
-        return VTC_NUM_RANGE;
+        return APP_NUM_RANGE;
     *v = x;
-    return VTC_NUM_OK;
+    return APP_NUM_OK;
 }
 
-int vtc_csv_put_text(FILE *f, const char *s, int first)
+int app_csv_put_text(FILE *f, const char *s, int first)
 {
     if (!first && putc(',', f) == EOF)
         return EOF;
     return fputs(s, f) < 0 ? EOF : 0;
 }
 
-int vtc_csv_put_number(FILE *f, double v, int digits, int first)
+int app_csv_put_number(FILE *f, double v, int digits, int first)
 {
     return fprintf(f, first ? "%.*g" : ",%.*g", digits, v) < 0 ? EOF : 0;
 }
 
-int vtc_csv_end_row(FILE *f)
+int app_csv_end_row(FILE *f)
 {
     return putc('\n', f) == EOF ? EOF : 0;
 }

@@ -10,19 +10,19 @@
 
 enum { MAX_THREADS = 1024 };
 
-const char *vtc_host_strerror(int status)
+const char *app_host_strerror(int status)
 {
     switch (status) {
-    case VTC_HOST_ENOMEM:
+    case APP_HOST_ENOMEM:
         return "out of memory";
-    case VTC_HOST_EFFT:
+    case APP_HOST_EFFT:
         return "the FFT failed";
     default:
         return emd_strerror(status);
     }
 }
 
-unsigned vtc_host_cpus(void)
+unsigned app_host_cpus(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     if (n < 1)
@@ -219,9 +219,9 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
             return EMD_ENONFINITE;
     }
     if (m > ((size_t)-1) / n / rsz)
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
 
-    nw = threads != 0 ? threads : vtc_host_cpus();
+    nw = threads != 0 ? threads : app_host_cpus();
     if (nw > MAX_THREADS)
         nw = MAX_THREADS;
     if (nw > e->members)
@@ -232,13 +232,13 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
 
     w = calloc(nw, sizeof *w);
     if (w == NULL)
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
     for (i = 0; i < nw; i++) {
         w[i].mem = alloc_aligned(bytes);
         w[i].buf = malloc(buf_elems * rsz);
         if (w[i].mem == NULL || w[i].buf == NULL) {
             free_workers(w, nw);
-            return VTC_HOST_ENOMEM;
+            return APP_HOST_ENOMEM;
         }
         if (f32)
             rc = emd_ens_init_f32((emd_ens_f32 **)&w[i].st, w[i].mem, bytes, n, o, e);
@@ -258,12 +258,12 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
     p.members = e->members;
     if (pthread_mutex_init(&p.mu, NULL) != 0) {
         free_workers(w, nw);
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
     }
     if (pthread_cond_init(&p.cv, NULL) != 0) {
         pthread_mutex_destroy(&p.mu);
         free_workers(w, nw);
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
     }
 
     for (k = 0; k < m; k++)
@@ -294,7 +294,7 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
          * yields no further mode; r is the last row */
         r = malloc(n * rsz);
         if (r == NULL)
-            rc = VTC_HOST_ENOMEM;
+            rc = APP_HOST_ENOMEM;
         else
             memcpy(r, x, n * rsz);
         p.ceemdan = 1;
@@ -342,13 +342,13 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
     return rc;
 }
 
-int vtc_ens_decompose_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+int app_ens_decompose_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
                           unsigned threads, double *rows, size_t ld, size_t *n_rows)
 {
     return decompose(0, x, n, o, e, threads, rows, ld, n_rows);
 }
 
-int vtc_ens_decompose_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+int app_ens_decompose_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
                           unsigned threads, float *rows, size_t ld, size_t *n_rows)
 {
     return decompose(1, x, n, o, e, threads, rows, ld, n_rows);

@@ -18,8 +18,8 @@
  * Statuses: the libemd statuses (enum emd_status) and the host statuses
  * below (< -99, never used by libemd).
  */
-#ifndef VTC_ENS_HOST_H
-#define VTC_ENS_HOST_H
+#ifndef APP_ENS_HOST_H
+#define APP_ENS_HOST_H
 
 #include <emd/emd.h>
 
@@ -27,31 +27,31 @@
 
 /** Host statuses (libemd has no allocation, hence no out-of-memory code). */
 enum {
-    VTC_HOST_ENOMEM = -100, /* malloc failed */
-    VTC_HOST_EFFT = -101    /* the GSL FFT failed (hilbert_fft) */
+    APP_HOST_ENOMEM = -100, /* malloc failed */
+    APP_HOST_EFFT = -101    /* the GSL FFT failed (hilbert_fft) */
 };
 
 /** Text for a host or libemd status. */
-const char *vtc_host_strerror(int status);
+const char *app_host_strerror(int status);
 
 /** Number of online CPUs (sysconf), at least 1. */
-unsigned vtc_host_cpus(void);
+unsigned app_host_cpus(void);
 
 /**
  * Ensemble decomposition of x[n] with e->method (EEMD or CEEMDAN), inner EMD
  * o, into rows[M][ld] (IMF 1 ... IMF M-1, residue last, M = emd_ens_rows(n,
  * e)), bitwise equal to emd_ens_decompose_*().  threads: worker threads, 0 =
- * vtc_host_cpus(); never more than the members.  When the system refuses to
+ * app_host_cpus(); never more than the members.  When the system refuses to
  * start a thread the work is done by those already running (same result).
  * *n_rows: in the row capacity (>= M), out M.
  * Returns EMD_OK, the libemd errors of emd_ens_init_* and of the member
  * functions (EMD_EINVAL, EMD_ESHORT, EMD_ENONFINITE, EMD_ESPACE when *n_rows <
  * M, ...; for a failing member, the status of the lowest such member), or
- * VTC_HOST_ENOMEM.  Nothing but rows and *n_rows is written.
+ * APP_HOST_ENOMEM.  Nothing but rows and *n_rows is written.
  */
-int vtc_ens_decompose_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+int app_ens_decompose_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
                           unsigned threads, double *rows, size_t ld, size_t *n_rows);
-int vtc_ens_decompose_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+int app_ens_decompose_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
                           unsigned threads, float *rows, size_t ld, size_t *n_rows);
 
-#endif /* VTC_ENS_HOST_H */
+#endif /* APP_ENS_HOST_H */

@@ -3,8 +3,8 @@
  * subset of sysexits(3).  <sysexits.h> is used when the system has it; the
  * values below are the BSD ones and never change.
  */
-#ifndef VTC_EXITCODES_H
-#define VTC_EXITCODES_H
+#ifndef APP_EXITCODES_H
+#define APP_EXITCODES_H
 
 #ifdef VTC_HAVE_SYSEXITS_H /* set by apps/CMakeLists.txt (check_include_file) */
 #include <sysexits.h>
@@ -38,4 +38,4 @@
 #define EX_IOERR 74
 #endif
 
-#endif /* VTC_EXITCODES_H */
+#endif /* APP_EXITCODES_H */

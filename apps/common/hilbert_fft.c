@@ -56,7 +56,7 @@ static void dft_free(struct dft *d)
     free(d->a);
 }
 
-/* 0, VTC_HOST_ENOMEM or VTC_HOST_EFFT; *d is always safe to dft_free(). */
+/* 0, APP_HOST_ENOMEM or APP_HOST_EFFT; *d is always safe to dft_free(). */
 static int dft_init(struct dft *d, size_t n)
 {
     size_t j, l = 1;
@@ -65,11 +65,11 @@ static int dft_init(struct dft *d, size_t n)
     if (largest_prime_factor(n) <= SMALL_PRIME) {
         d->wt = gsl_fft_complex_wavetable_alloc(n);
         d->ws = gsl_fft_complex_workspace_alloc(n);
-        return d->wt != NULL && d->ws != NULL ? 0 : VTC_HOST_ENOMEM;
+        return d->wt != NULL && d->ws != NULL ? 0 : APP_HOST_ENOMEM;
     }
     while (l < 2 * n - 1) {
         if (l > ((size_t)-1) / 4 / sizeof(double))
-            return VTC_HOST_ENOMEM;
+            return APP_HOST_ENOMEM;
         l *= 2;
     }
     d->l = l;
@@ -77,7 +77,7 @@ static int dft_init(struct dft *d, size_t n)
     d->bf = calloc(2 * l, sizeof(double));
     d->a = malloc(2 * l * sizeof(double));
     if (d->chirp == NULL || d->bf == NULL || d->a == NULL)
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
     for (j = 0; j < n; j++) {
         /* j^2 mod 2n keeps the angle exact for large j */
         uint64_t q = ((uint64_t)j * (uint64_t)j) % (2u * (uint64_t)n);
@@ -90,7 +90,7 @@ static int dft_init(struct dft *d, size_t n)
         d->bf[2 * j] = d->bf[2 * (l - j)] = d->chirp[2 * j];
         d->bf[2 * j + 1] = d->bf[2 * (l - j) + 1] = -d->chirp[2 * j + 1];
     }
-    return gsl_fft_complex_radix2_forward(d->bf, 1, l) == GSL_SUCCESS ? 0 : VTC_HOST_EFFT;
+    return gsl_fft_complex_radix2_forward(d->bf, 1, l) == GSL_SUCCESS ? 0 : APP_HOST_EFFT;
 }
 
 /* In place: the forward DFT (inverse = 0) or the inverse DFT with the 1/n
@@ -102,7 +102,7 @@ static int dft_run(struct dft *d, double *z, int inverse)
     if (d->wt != NULL) {
         int rc = inverse ? gsl_fft_complex_inverse(z, 1, n, d->wt, d->ws)
                          : gsl_fft_complex_forward(z, 1, n, d->wt, d->ws);
-        return rc == GSL_SUCCESS ? 0 : VTC_HOST_EFFT;
+        return rc == GSL_SUCCESS ? 0 : APP_HOST_EFFT;
     }
     /* the inverse DFT is conj(DFT(conj z)) / n */
     for (j = 0; j < n; j++) {
@@ -113,14 +113,14 @@ static int dft_run(struct dft *d, double *z, int inverse)
     }
     memset(a + 2 * n, 0, 2 * (l - n) * sizeof *a);
     if (gsl_fft_complex_radix2_forward(a, 1, l) != GSL_SUCCESS)
-        return VTC_HOST_EFFT;
+        return APP_HOST_EFFT;
     for (j = 0; j < l; j++) {
         double ar = a[2 * j], ai = a[2 * j + 1], br = d->bf[2 * j], bi = d->bf[2 * j + 1];
         a[2 * j] = ar * br - ai * bi;
         a[2 * j + 1] = ar * bi + ai * br;
     }
     if (gsl_fft_complex_radix2_inverse(a, 1, l) != GSL_SUCCESS)
-        return VTC_HOST_EFFT;
+        return APP_HOST_EFFT;
     for (j = 0; j < n; j++) {
         double ar = a[2 * j], ai = a[2 * j + 1];
         double cr = d->chirp[2 * j], ci = d->chirp[2 * j + 1];
@@ -136,7 +136,7 @@ static int dft_run(struct dft *d, double *z, int inverse)
     return 0;
 }
 
-int vtc_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, double *freq,
+int app_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, double *freq,
                         double *phase)
 {
     struct dft d;
@@ -151,10 +151,10 @@ int vtc_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, doubl
         if (!isfinite(c[i]))
             return EMD_ENONFINITE;
     if (n > ((size_t)-1) / (2 * sizeof *z))
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
     z = malloc(2 * n * sizeof *z);
     if (z == NULL)
-        return VTC_HOST_ENOMEM;
+        return APP_HOST_ENOMEM;
     for (i = 0; i < n; i++) {
         z[2 * i] = c[i];
         z[2 * i + 1] = 0.0;
@@ -208,17 +208,17 @@ out:
     return rc;
 }
 
-double vtc_marginal_nyquist(double dx)
+double app_marginal_nyquist(double dx)
 {
     return 0.5 / dx;
 }
 
-double vtc_marginal_bin_centre(size_t b, size_t bins, double dx)
+double app_marginal_bin_centre(size_t b, size_t bins, double dx)
 {
-    return ((double)b + 0.5) * vtc_marginal_nyquist(dx) / (double)bins;
+    return ((double)b + 0.5) * app_marginal_nyquist(dx) / (double)bins;
 }
 
-int vtc_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t n, size_t ld,
+int app_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t n, size_t ld,
                      double dx, size_t bins, double *h, double *dropped)
 {
     double fn, lost = 0.0;
@@ -227,7 +227,7 @@ int vtc_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t
     if (amp == NULL || freq == NULL || h == NULL || bins == 0 || ld < n || !(dx > 0.0) ||
         !isfinite(dx))
         return EMD_EINVAL;
-    fn = vtc_marginal_nyquist(dx);
+    fn = app_marginal_nyquist(dx);
     for (b = 0; b < bins; b++)
         h[b] = 0.0;
     for (k = 0; k < n_imf; k++) {

@@ -31,25 +31,25 @@
  * restored after it; a call is therefore not safe against another thread
  * changing GSL's handler at the same time.
  */
-#ifndef VTC_HILBERT_FFT_H
-#define VTC_HILBERT_FFT_H
+#ifndef APP_HILBERT_FFT_H
+#define APP_HILBERT_FFT_H
 
 #include <stddef.h>
 
-#include "ens_host.h" /* VTC_HOST_ENOMEM */
+#include "ens_host.h" /* APP_HOST_ENOMEM */
 
 /** Amplitude, frequency and unwrapped phase of c[n] (n >= 2), sample spacing
  *  dx > 0 (finite).  Any output may be NULL.  0 = OK, EMD_EINVAL (c NULL,
- *  n < 2, bad dx), EMD_ENONFINITE (c holds NaN or infinity), VTC_HOST_ENOMEM,
- *  VTC_HOST_EFFT (GSL failed). */
-int vtc_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, double *freq,
+ *  n < 2, bad dx), EMD_ENONFINITE (c holds NaN or infinity), APP_HOST_ENOMEM,
+ *  APP_HOST_EFFT (GSL failed). */
+int app_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, double *freq,
                         double *phase);
 
 /** The Nyquist frequency 1 / (2 dx). */
-double vtc_marginal_nyquist(double dx);
+double app_marginal_nyquist(double dx);
 
 /** Centre of bin b of B bins spanning [0, 1 / (2 dx)]: (b + 0.5) fN / B. */
-double vtc_marginal_bin_centre(size_t b, size_t bins, double dx);
+double app_marginal_bin_centre(size_t b, size_t bins, double dx);
 
 /** Hilbert marginal spectrum h(f) = integral of a(t) delta(f - f(t)) dt of
  *  n_imf components: amp and freq are n_imf rows of n samples, leading
@@ -59,7 +59,7 @@ double vtc_marginal_bin_centre(size_t b, size_t bins, double dx);
  *  ends) are left out and their a dx added to *dropped (if not NULL).  The
  *  bins therefore sum to the integral of the amplitude over the record,
  *  n dx per unit amplitude, less *dropped.  0 = OK, EMD_EINVAL. */
-int vtc_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t n, size_t ld,
+int app_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t n, size_t ld,
                      double dx, size_t bins, double *h, double *dropped);
 
-#endif /* VTC_HILBERT_FFT_H */
+#endif /* APP_HILBERT_FFT_H */

@@ -43,10 +43,10 @@ static void install_handlers(void)
     }
 }
 
-static VTC_NORETURN void die_create(const char *path, int err)
+static APP_NORETURN void die_create(const char *path, int err)
 {
-    vtc_diag("%s: cannot create: %s", path, strerror(err));
-    vtc_die(EX_CANTCREAT);
+    app_diag("%s: cannot create: %s", path, strerror(err));
+    app_die(EX_CANTCREAT);
 }
 
 /* Follow symbolic links from path to the file they name (malloc'd), or
@@ -89,12 +89,12 @@ static char *resolve_links(const char *path)
     return NULL;
 }
 
-FILE *vtc_out(void)
+FILE *app_out(void)
 {
     return O.fp;
 }
 
-void vtc_out_open(const char *path)
+void app_out_open(const char *path)
 {
     const char *slash;
     struct stat sb;
@@ -147,40 +147,40 @@ void vtc_out_open(const char *path)
     O.fp = fdopen(fd, "w");
     if (O.fp == NULL) {
         close(fd);
-        vtc_die_nomem();
+        app_die_nomem();
     }
 }
 
-VTC_NORETURN void vtc_out_write_failed(void)
+APP_NORETURN void app_out_write_failed(void)
 {
     int err = errno;
     if (O.fp == stdout && err == EPIPE)
-        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
-    vtc_diag("%s: write error: %s", O.path != NULL ? O.path : "<stdout>", strerror(err));
+        app_die(EX_OK); /* the reader closed the pipe: a quiet success */
+    app_diag("%s: write error: %s", O.path != NULL ? O.path : "<stdout>", strerror(err));
     if (O.fp != NULL && O.fp != stdout) {
         fclose(O.fp);
         O.fp = NULL;
     }
-    vtc_die(EX_IOERR);
+    app_die(EX_IOERR);
 }
 
-void vtc_out_finish(void)
+void app_out_finish(void)
 {
     if (O.fp == stdout) {
         if (fflush(stdout) == EOF || ferror(stdout))
-            vtc_out_write_failed();
+            app_out_write_failed();
         O.fp = NULL;
         if (fclose(stdout) == EOF) {
             O.fp = stdout;
-            vtc_out_write_failed();
+            app_out_write_failed();
         }
         return;
     }
     if (fflush(O.fp) == EOF || ferror(O.fp))
-        vtc_out_write_failed();
+        app_out_write_failed();
     if (fclose(O.fp) == EOF) {
         O.fp = NULL;
-        vtc_out_write_failed();
+        app_out_write_failed();
     }
     O.fp = NULL;
     if (g_tmp_live) {
@@ -190,7 +190,7 @@ void vtc_out_finish(void)
     }
 }
 
-void vtc_out_cleanup(void)
+void app_out_cleanup(void)
 {
     if (O.fp != NULL && O.fp != stdout)
         fclose(O.fp);

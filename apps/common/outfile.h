@@ -7,8 +7,8 @@
  * and SIGTERM remove the temporary file.  One output per program.  Not
  * installed; not a library API.
  */
-#ifndef VTC_OUTFILE_H
-#define VTC_OUTFILE_H
+#ifndef APP_OUTFILE_H
+#define APP_OUTFILE_H
 
 #include <stdio.h>
 
@@ -16,21 +16,21 @@
 
 /** Open the output: NULL = standard output.  Exits 73 when FILE cannot be
  *  created (one line naming it). */
-void vtc_out_open(const char *path);
+void app_out_open(const char *path);
 
-/** The output stream (NULL before vtc_out_open and after vtc_out_finish). */
-FILE *vtc_out(void);
+/** The output stream (NULL before app_out_open and after app_out_finish). */
+FILE *app_out(void);
 
 /** A write failed: EPIPE on standard output is a quiet success (exit 0),
  *  anything else "prog: FILE: write error: ..." and exit 74. */
-VTC_NORETURN void vtc_out_write_failed(void);
+APP_NORETURN void app_out_write_failed(void);
 
 /** Flush and close the output and rename the temporary file into place;
  *  exits 74 or 73 on failure. */
-void vtc_out_finish(void);
+void app_out_finish(void);
 
 /** Close the output without renaming and remove the temporary file (for
  *  the program's cleanup on an error path).  Safe to call at any time. */
-void vtc_out_cleanup(void);
+void app_out_cleanup(void);
 
-#endif /* VTC_OUTFILE_H */
+#endif /* APP_OUTFILE_H */

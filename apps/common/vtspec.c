@@ -25,10 +25,10 @@ void *vtspec_grow(void *p, size_t *cap, size_t n, size_t sz)
         size_t c = *cap != 0 ? 2 * *cap : 4;
         void *g;
         if (c > SIZE_MAX / sz)
-            vtc_die_nomem();
+            app_die_nomem();
         g = realloc(p, c * sz);
         if (g == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         *cap = c;
         return g;
     }
@@ -158,8 +158,8 @@ struct origin {
     const char *opt;
 };
 
-static VTC_NORETURN void setting_error(const struct origin *o, const char *fmt, ...)
-    VTC_PRINTF(2, 3);
+static APP_NORETURN void setting_error(const struct origin *o, const char *fmt, ...)
+    APP_PRINTF(2, 3);
 static void setting_error(const struct origin *o, const char *fmt, ...)
 {
     char msg[512];
@@ -168,10 +168,10 @@ static void setting_error(const struct origin *o, const char *fmt, ...)
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     if (o->file != NULL) {
-        vtc_diag_at(o->file, o->line, "%s", msg);
-        vtc_die(EX_DATAERR);
+        app_diag_at(o->file, o->line, "%s", msg);
+        app_die(EX_DATAERR);
     }
-    vtc_die_usage("%s%s", o->opt, msg);
+    app_die_usage("%s%s", o->opt, msg);
 }
 
 /* Strict integer syntax: optional sign and decimal digits. */
@@ -212,9 +212,9 @@ static void apply_setting(vtspec_run *r, const char *key, const char *text,
             setting_error(o, "%s = %s: not %s or a number in [%g, %g]", d.key, text, names, d.lo,
                           d.hi);
         if (d.is_integer) {
-            if (!int_syntax(text) || vtc_parse_real(text, &v) != 0)
+            if (!int_syntax(text) || app_parse_real(text, &v) != 0)
                 setting_error(o, "%s = %s: not an integer; range %s", d.key, text, range);
-        } else if (vtc_parse_real(text, &v) != 0) {
+        } else if (app_parse_real(text, &v) != 0) {
             setting_error(o, "%s = %s: not a number", d.key, text);
         }
     }
@@ -250,12 +250,12 @@ static void read_param_file(vtspec *sp, vtspec_run *r, const char *path)
     o.opt = "";
     sp->pf = fopen(path, "r");
     if (sp->pf == NULL) {
-        vtc_diag("%s: cannot open: %s", path, strerror(errno));
-        vtc_die(EX_NOINPUT);
+        app_diag("%s: cannot open: %s", path, strerror(errno));
+        app_die(EX_NOINPUT);
     }
     if (fstat(fileno(sp->pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        vtc_die(EX_NOINPUT);
+        app_diag("%s: cannot open: %s", path, strerror(EISDIR));
+        app_die(EX_NOINPUT);
     }
     for (;;) {
         char *s, *eq, *hash, *key, *val;
@@ -263,12 +263,12 @@ static void read_param_file(vtspec *sp, vtspec_run *r, const char *path)
         len = getline(&sp->line, &sp->line_cap, sp->pf);
         if (len < 0) {
             if (ferror(sp->pf)) {
-                vtc_diag_at(path, o.line + 1, "read error: %s",
+                app_diag_at(path, o.line + 1, "read error: %s",
                             strerror(errno != 0 ? errno : EIO));
-                vtc_die(EX_IOERR);
+                app_die(EX_IOERR);
             }
             if (errno == ENOMEM)
-                vtc_die_nomem();
+                app_die_nomem();
             break;
         }
         o.line++;
@@ -313,11 +313,11 @@ int vtspec_sundials(const vtspec_run *r)
 static void check_integrator(const vtspec *sp, const vtspec_run *r)
 {
     if (!vtc_method_available(r->p.integrator))
-        vtc_die_usage("integrator '%s' is not available in this build (libvtc %s, SUNDIALS %s)",
+        app_die_usage("integrator '%s' is not available in this build (libvtc %s, SUNDIALS %s)",
                       vtspec_method_name(r->p.integrator), vtc_version_string(),
                       vtc_sundials_version_string());
     if (vtspec_sundials(r) && sp->dt_arg != NULL)
-        vtc_die_usage("--dt: the step is Zhai's; integrator '%s' chooses its own steps "
+        app_die_usage("--dt: the step is Zhai's; integrator '%s' chooses its own steps "
                       "(see --rtol, --atol, --max-step)",
                       vtspec_method_name(r->p.integrator));
 }
@@ -340,14 +340,14 @@ void vtspec_apply(vtspec *sp, vtspec_run *r)
         char key[128];
         size_t klen;
         if (eq == NULL || eq == arg)
-            vtc_die_usage("-s: expected KEY=VALUE, found '%s'", arg);
+            app_die_usage("-s: expected KEY=VALUE, found '%s'", arg);
         klen = (size_t)(eq - arg);
         if (klen >= sizeof key)
-            vtc_die_usage("unknown parameter '%.*s' (see vtsim --list-params)", (int)klen, arg);
+            app_die_usage("unknown parameter '%.*s' (see vtsim --list-params)", (int)klen, arg);
         memcpy(key, arg, klen);
         key[klen] = '\0';
         if (eq[1] == '\0')
-            vtc_die_usage("-s: %s: missing value after '='", key);
+            app_die_usage("-s: %s: missing value after '='", key);
         apply_setting(r, key, eq + 1, &o);
     }
     if (sp->speed_arg != NULL)
@@ -388,20 +388,20 @@ static void check_parameters(const vtspec_run *r)
     if (rc == VTC_OK)
         return;
     if (vtc_param_describe(bad, &d) != VTC_OK || vtc_params_get(&r->p, d.key, &v) != VTC_OK) {
-        vtc_diag("the parameters are rejected by libvtc: %s", vtc_strerror(rc));
-        vtc_die(vtspec_lib_exit(rc));
+        app_diag("the parameters are rejected by libvtc: %s", vtc_strerror(rc));
+        app_die(vtspec_lib_exit(rc));
     }
     vtspec_fmt_num(val, v);
     vtspec_fmt_range(&d, range, sizeof range);
     if (!in_range(&d, v))
-        vtc_die_usage("%s = %s: out of range %s", d.key, val, range);
-    vtc_die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
+        app_die_usage("%s = %s: out of range %s", d.key, val, range);
+    app_die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
 }
 
 /* ---------------------------------------------------------------------- */
 /* irregularities */
 
-static VTC_NORETURN void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...) VTC_PRINTF(2, 3);
+static APP_NORETURN void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...) APP_PRINTF(2, 3);
 static void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...)
 {
     char msg[320];
@@ -409,7 +409,7 @@ static void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    vtc_die_usage("-i '%s': %s", r->spec, msg);
+    app_die_usage("-i '%s': %s", r->spec, msg);
 }
 
 static void parse_irreg(struct vtspec_irreg *r, const char *spec)
@@ -471,7 +471,7 @@ static void parse_irreg(struct vtspec_irreg *r, const char *spec)
         seen |= 1u << k;
         vlen = flen - nlen - 1;
         if (vlen >= sizeof num || vlen == 0 ||
-            (memcpy(num, eq + 1, vlen), num[vlen] = '\0', vtc_parse_real(num, &val[k]) != 0))
+            (memcpy(num, eq + 1, vlen), num[vlen] = '\0', app_parse_real(num, &val[k]) != 0))
             bad_spec(r, "%s: not a number: '%.*s'", names[k], (int)vlen, eq + 1);
         if (comma == NULL)
             break;
@@ -498,17 +498,17 @@ static void parse_irreg(struct vtspec_irreg *r, const char *spec)
         bad_spec(r, "from must be below to");
 }
 
-static VTC_NORETURN void die_profile(vtspec *sp, const char *path, int rc)
+static APP_NORETURN void die_profile(vtspec *sp, const char *path, int rc)
 {
     switch (rc) {
-    case VTC_CSV_ENOMEM:
-        vtc_die_nomem();
-    case VTC_CSV_EIO:
-        vtc_diag_at(path, sp->csv.line + 1, "read error: %s", strerror(sp->csv.sys_errno));
-        vtc_die(EX_IOERR);
+    case APP_CSV_ENOMEM:
+        app_die_nomem();
+    case APP_CSV_EIO:
+        app_diag_at(path, sp->csv.line + 1, "read error: %s", strerror(sp->csv.sys_errno));
+        app_die(EX_IOERR);
     default:
-        vtc_diag_at(path, sp->csv.err_line, "%s", sp->csv.msg);
-        vtc_die(EX_DATAERR);
+        app_diag_at(path, sp->csv.err_line, "%s", sp->csv.msg);
+        app_die(EX_DATAERR);
     }
 }
 
@@ -525,36 +525,36 @@ static void load_profile(vtspec *sp, struct vtspec_irreg *r)
     } else {
         sp->pf = fopen(r->path, "r");
         if (sp->pf == NULL) {
-            vtc_diag("%s: cannot open: %s", r->path, strerror(errno));
-            vtc_die(EX_NOINPUT);
+            app_diag("%s: cannot open: %s", r->path, strerror(errno));
+            app_die(EX_NOINPUT);
         }
         if (fstat(fileno(sp->pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-            vtc_diag("%s: cannot open: %s", r->path, strerror(EISDIR));
-            vtc_die(EX_NOINPUT);
+            app_diag("%s: cannot open: %s", r->path, strerror(EISDIR));
+            app_die(EX_NOINPUT);
         }
     }
-    vtc_csv_init(&sp->csv, sp->pf, name);
+    app_csv_init(&sp->csv, sp->pf, name);
     sp->have_csv = 1;
-    if ((rc = vtc_csv_read_header(&sp->csv)) != VTC_CSV_OK)
+    if ((rc = app_csv_read_header(&sp->csv)) != APP_CSV_OK)
         die_profile(sp, name, rc);
-    if ((rc = vtc_csv_find_column(&sp->csv, "x_m", &ix)) != VTC_CSV_OK ||
-        (rc = vtc_csv_find_column(&sp->csv, "z_m", &iz)) != VTC_CSV_OK)
+    if ((rc = app_csv_find_column(&sp->csv, "x_m", &ix)) != APP_CSV_OK ||
+        (rc = app_csv_find_column(&sp->csv, "z_m", &iz)) != APP_CSV_OK)
         die_profile(sp, name, rc);
     for (;;) {
         double x, z;
-        rc = vtc_csv_read_row(&sp->csv);
-        if (rc == VTC_CSV_EOF)
+        rc = app_csv_read_row(&sp->csv);
+        if (rc == APP_CSV_EOF)
             break;
-        if (rc != VTC_CSV_OK)
+        if (rc != APP_CSV_OK)
             die_profile(sp, name, rc);
-        if ((rc = vtc_csv_number(&sp->csv, ix, &x)) != VTC_CSV_OK ||
-            (rc = vtc_csv_number(&sp->csv, iz, &z)) != VTC_CSV_OK)
+        if ((rc = app_csv_number(&sp->csv, ix, &x)) != APP_CSV_OK ||
+            (rc = app_csv_number(&sp->csv, iz, &z)) != APP_CSV_OK)
             die_profile(sp, name, rc);
         if (r->n > 0 && !(x > r->x[r->n - 1])) {
             char a[32], b[32];
-            vtc_csv_fail(&sp->csv, 0, "x_m not increasing (%s after %s)", vtc_fmt_real(a, x),
-                         vtc_fmt_real(b, r->x[r->n - 1]));
-            die_profile(sp, name, VTC_CSV_EDATA);
+            app_csv_fail(&sp->csv, 0, "x_m not increasing (%s after %s)", app_fmt_real(a, x),
+                         app_fmt_real(b, r->x[r->n - 1]));
+            die_profile(sp, name, APP_CSV_EDATA);
         }
         if (r->n == cap) {
             size_t c2 = cap;
@@ -566,11 +566,11 @@ static void load_profile(vtspec *sp, struct vtspec_irreg *r)
         r->n++;
     }
     if (r->n < 2) {
-        vtc_csv_fail(&sp->csv, sp->csv.line + 1, "%zu data row%s, at least 2 needed", r->n,
+        app_csv_fail(&sp->csv, sp->csv.line + 1, "%zu data row%s, at least 2 needed", r->n,
                      r->n == 1 ? "" : "s");
-        die_profile(sp, name, VTC_CSV_EDATA);
+        die_profile(sp, name, APP_CSV_EDATA);
     }
-    vtc_csv_free(&sp->csv);
+    app_csv_free(&sp->csv);
     sp->have_csv = 0;
     if (sp->pf != stdin)
         fclose(sp->pf);
@@ -584,7 +584,7 @@ static void load_profiles(vtspec *sp)
         if (sp->irr[i].kind == VTSPEC_IRR_PROFILE && strcmp(sp->irr[i].path, "-") == 0)
             nstdin++;
     if (nstdin > 1)
-        vtc_die_usage("-i: only one profile can come from the standard input");
+        app_die_usage("-i: only one profile can come from the standard input");
     for (i = 0; i < sp->nirr; i++)
         if (sp->irr[i].kind == VTSPEC_IRR_PROFILE)
             load_profile(sp, &sp->irr[i]);
@@ -656,8 +656,8 @@ static int add_irregularities(const vtspec *sp, vtc_model *m, char *buf, size_t 
 double vtspec_positive_arg(const char *opt, const char *arg, const char *what)
 {
     double v;
-    if (vtc_parse_real(arg, &v) != 0 || !(v > 0.0))
-        vtc_die_usage("%s: bad %s '%s' (want a number > 0)", opt, what, arg);
+    if (app_parse_real(arg, &v) != 0 || !(v > 0.0))
+        app_die_usage("%s: bad %s '%s' (want a number > 0)", opt, what, arg);
     return v;
 }
 
@@ -670,7 +670,7 @@ void vtspec_free(vtspec *sp)
 {
     size_t i;
     if (sp->have_csv)
-        vtc_csv_free(&sp->csv);
+        app_csv_free(&sp->csv);
     sp->have_csv = 0;
     if (sp->pf != NULL && sp->pf != stdin)
         fclose(sp->pf);
@@ -695,7 +695,7 @@ int vtspec_option(vtspec *sp, int ch, const char *arg)
     switch (ch) {
     case 'p':
         if (*arg == '\0')
-            vtc_die_usage("-p: empty file name");
+            app_die_usage("-p: empty file name");
         sp->pfiles = vtspec_grow(sp->pfiles, &sp->cap_pfiles, sp->npfiles, sizeof *sp->pfiles);
         sp->pfiles[sp->npfiles++] = arg;
         return 1;
@@ -723,7 +723,7 @@ int vtspec_option(vtspec *sp, int ch, const char *arg)
     case VTSPEC_OPT_INTEGRATOR:
         if (strcmp(arg, "zhai") != 0 && strcmp(arg, "cvode") != 0 &&
             strcmp(arg, "arkode") != 0 && strcmp(arg, "arkode-dirk") != 0)
-            vtc_die_usage("--integrator: unknown integrator '%s' "
+            app_die_usage("--integrator: unknown integrator '%s' "
                           "(zhai, cvode, arkode, arkode-dirk)",
                           arg);
         sp->integrator_arg = arg;
@@ -795,9 +795,9 @@ int vtspec_model_error(const vtc_model *m, int rc, const char *what, char *buf, 
 void vtspec_die(int code, const char *msg)
 {
     if (code == EX_USAGE)
-        vtc_die_usage("%s", msg);
-    vtc_diag("%s", msg);
-    vtc_die(code);
+        app_die_usage("%s", msg);
+    app_diag("%s", msg);
+    app_die(code);
 }
 
 void vtspec_length(const vtspec *sp, vtspec_run *r)
@@ -814,7 +814,7 @@ void vtspec_length(const vtspec *sp, vtspec_run *r)
         if (isfinite(end)) {
             length = end + 5.0 - r->p.x_start_m;
             if (!(length > 0.0))
-                vtc_die_usage("the irregularities end before wheelset 1 starts "
+                app_die_usage("the irregularities end before wheelset 1 starts "
                               "(x_start_m = %g m): give --length",
                               r->p.x_start_m);
         } else {
@@ -828,9 +828,9 @@ void vtspec_length(const vtspec *sp, vtspec_run *r)
         if (vtc_param_index("run_length_m", &idx) == VTC_OK &&
             vtc_param_describe(idx, &pd) == VTC_OK) {
             vtspec_fmt_range(&pd, range, sizeof range);
-            vtc_die_usage("run length %g m: run_length_m out of range %s", length, range);
+            app_die_usage("run length %g m: run_length_m out of range %s", length, range);
         }
-        vtc_die_usage("run length %g m: %s", length, vtc_strerror(rc));
+        app_die_usage("run length %g m: %s", length, vtc_strerror(rc));
     }
     r->length_m = length;
     check_parameters(r);
@@ -891,7 +891,7 @@ int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta, vtc_model 
             snprintf(msg, msglen,
                      "the step dt_s = %s s does not divide the output interval %s s "
                      "(choose --dt as the interval / N, or --fs, --dx)",
-                     vtc_fmt_real(a, r->p.dt_s), vtc_fmt_real(b, delta));
+                     app_fmt_real(a, r->p.dt_s), app_fmt_real(b, delta));
             code = EX_USAGE;
             goto fail;
         }

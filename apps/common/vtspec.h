@@ -7,12 +7,12 @@
  * messages.
  *
  * Errors in the description (options, files, parameters) end the program
- * through vtc_die() (64, 65, 66, 74 as vtsim(1) documents).  Building the
+ * through app_die() (64, 65, 66, 74 as vtsim(1) documents).  Building the
  * model, vtspec_model(), does not exit: it returns an exit status and a
  * message, so that it can run in a worker thread.  Not installed.
  */
-#ifndef VTC_VTSPEC_H
-#define VTC_VTSPEC_H
+#ifndef APP_VTSPEC_H
+#define APP_VTSPEC_H
 
 #include <getopt.h>
 #include <stddef.h>
@@ -75,7 +75,7 @@ typedef struct vtspec {
     FILE *pf;
     char *line;
     size_t line_cap;
-    vtc_csv csv;
+    app_csv csv;
     int have_csv;
 } vtspec;
 
@@ -120,7 +120,7 @@ int vtspec_sundials(const vtspec_run *r);
 /** Create the model of case r with the irregularities and, for Zhai's
  *  method, the step chosen (or checked) to divide the output interval
  *  delta_s.  Returns 0 with *m set, or an exit status (EX_USAGE for a
- *  usage error, then the message is for vtc_die_usage()) with *m NULL and
+ *  usage error, then the message is for app_die_usage()) with *m NULL and
  *  a one-line message in msg.  Touches no global state. */
 int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta_s, vtc_model **m,
                  char *msg, size_t msglen);
@@ -129,7 +129,7 @@ int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta_s, vtc_mode
  *  an unexpected status. */
 int vtspec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n);
 /** Report vtspec_model()'s failure and exit. */
-VTC_NORETURN void vtspec_die(int code, const char *msg);
+APP_NORETURN void vtspec_die(int code, const char *msg);
 
 /** Exit status for a libvtc status (64 for the user's errors, 1 for a
  *  failed computation, 70 otherwise). */
@@ -152,4 +152,4 @@ double vtspec_positive_arg(const char *opt, const char *arg, const char *what);
 /** ceil(r), ignoring a relative excess of 1e-9; at least 1. */
 double vtspec_ceil_tol(double r);
 
-#endif /* VTC_VTSPEC_H */
+#endif /* APP_VTSPEC_H */

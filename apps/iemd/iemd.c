@@ -289,7 +289,7 @@ struct column {
 
 static struct {
     struct config cfg;
-    vtc_csv csv;
+    app_csv csv;
     int have_csv;
     FILE *in;
     const char *src; /* input name for messages */
@@ -307,10 +307,10 @@ static struct {
 static void cleanup(void)
 {
     size_t i, k;
-    vtc_out_cleanup();
+    app_out_cleanup();
     G.out = NULL;
     if (G.have_csv)
-        vtc_csv_free(&G.csv);
+        app_csv_free(&G.csv);
     G.have_csv = 0;
     if (G.in != NULL && G.in != stdin)
         fclose(G.in);
@@ -373,27 +373,27 @@ static void parse_stop(struct config *cfg, const char *arg)
                 goto badval;
             if (q != NULL)
                 *q = '\0';
-            if (vtc_parse_real(p, &cfg->stop_p[i]) != 0)
+            if (app_parse_real(p, &cfg->stop_p[i]) != 0)
                 goto badval;
             p = q != NULL ? q + 1 : p;
         }
         cfg->stop_nparams = 3;
     } else if (v == EMD_STOP_SD) {
-        if (vtc_parse_real(colon + 1, &cfg->stop_p[0]) != 0)
+        if (app_parse_real(colon + 1, &cfg->stop_p[0]) != 0)
             goto badval;
         cfg->stop_nparams = 1;
     } else {
-        if (vtc_parse_u32(colon + 1, 0, UINT32_MAX, &cfg->stop_u) != 0)
+        if (app_parse_u32(colon + 1, 0, UINT32_MAX, &cfg->stop_u) != 0)
             goto badval;
         cfg->stop_nparams = 1;
     }
     return;
 bad:
-    vtc_die_usage("--stop: unknown rule '%s' (rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], "
+    app_die_usage("--stop: unknown rule '%s' (rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], "
               "fixed[:K])",
               arg);
 badval:
-    vtc_die_usage("--stop: bad parameters in '%s'%s", arg,
+    app_die_usage("--stop: bad parameters in '%s'%s", arg,
               v == EMD_STOP_RILLING ? " (want rilling:T1,T2,ALPHA)"
               : v == EMD_STOP_SD    ? " (want sd:TOL)"
               : v == EMD_STOP_FIXED ? " (want fixed:K)"
@@ -405,15 +405,15 @@ static void parse_ends(struct config *cfg, const char *arg)
     int32_t v;
     cfg->ends_arg = arg;
     if (strncmp(arg, "mirror:", 7) == 0) {
-        if (vtc_parse_u32(arg + 7, 0, UINT32_MAX, &cfg->mirror_n) != 0)
-            vtc_die_usage("--ends: bad count in '%s' (want mirror:N, N = 1..16)", arg);
+        if (app_parse_u32(arg + 7, 0, UINT32_MAX, &cfg->mirror_n) != 0)
+            app_die_usage("--ends: bad count in '%s' (want mirror:N, N = 1..16)", arg);
         cfg->have_ends = 1;
         cfg->ends = EMD_ENDS_MIRROR;
         cfg->have_mirror_n = 1;
         return;
     }
     if (lookup(endses, arg, &v) != 0)
-        vtc_die_usage("--ends: unknown rule '%s' (mirror[:N], wu-huang, endpoints, none)", arg);
+        app_die_usage("--ends: unknown rule '%s' (mirror[:N], wu-huang, endpoints, none)", arg);
     cfg->have_ends = 1;
     cfg->ends = v;
     cfg->have_mirror_n = 0;
@@ -452,25 +452,25 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         switch (ch) {
         case 'x':
             if (*optarg == '\0' || strcmp(optarg, "0") == 0)
-                vtc_die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
+                app_die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
             cfg->axis = optarg;
             break;
         case 'c':
             if (*optarg == '\0' || strspn(optarg, "0") == strlen(optarg))
-                vtc_die_usage("-c: bad column '%s' (a name or a 1-based index)", optarg);
+                app_die_usage("-c: bad column '%s' (a name or a 1-based index)", optarg);
             if (cfg->ncols == cap) {
                 const char **grown;
                 cap = cap != 0 ? 2 * cap : 4;
                 grown = realloc(cfg->cols, cap * sizeof *grown);
                 if (grown == NULL)
-                    vtc_die_nomem();
+                    app_die_nomem();
                 cfg->cols = grown;
             }
             cfg->cols[cfg->ncols++] = optarg;
             break;
         case 'm':
             if (lookup(methods, optarg, &v) != 0)
-                vtc_die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd, eemd, "
+                app_die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd, eemd, "
                               "ceemdan)",
                               optarg);
             cfg->preset = v;
@@ -478,14 +478,14 @@ static void parse_args(int argc, char **argv, struct config *cfg)
                 cfg->ens = ENS_NONE;
             break;
         case 'n':
-            if (vtc_parse_u32(optarg, 0, UINT32_MAX, &cfg->max_imfs) != 0)
-                vtc_die_usage("-n: bad number of IMFs '%s' (want an integer >= 0)", optarg);
+            if (app_parse_u32(optarg, 0, UINT32_MAX, &cfg->max_imfs) != 0)
+                app_die_usage("-n: bad number of IMFs '%s' (want an integer >= 0)", optarg);
             cfg->have_max_imfs = 1;
             cfg->max_imfs_arg = optarg;
             break;
         case 'o':
             if (*optarg == '\0')
-                vtc_die_usage("-o: empty file name");
+                app_die_usage("-o: empty file name");
             cfg->output = optarg;
             break;
         case 'h':
@@ -495,21 +495,21 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             if (fflush(stdout) != 0 || ferror(stdout)) {
                 int err = errno;
                 if (err != EPIPE) {
-                    vtc_diag("<stdout>: write error: %s", strerror(err));
-                    vtc_die(EX_IOERR);
+                    app_diag("<stdout>: write error: %s", strerror(err));
+                    app_die(EX_IOERR);
                 }
             }
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case 'V':
             printf("iemd %s (libemd %s)\n", VTC_VERSION, emd_version_string());
             if (fflush(stdout) != 0 || ferror(stdout)) {
                 int err = errno;
                 if (err != EPIPE) {
-                    vtc_diag("<stdout>: write error: %s", strerror(err));
-                    vtc_die(EX_IOERR);
+                    app_diag("<stdout>: write error: %s", strerror(err));
+                    app_die(EX_IOERR);
                 }
             }
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case OPT_STOP:
             parse_stop(cfg, optarg);
             break;
@@ -518,20 +518,20 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case OPT_SPLINE:
             if (lookup(splines, optarg, &cfg->spline) != 0)
-                vtc_die_usage("--spline: unknown type '%s' (not-a-knot, natural)", optarg);
+                app_die_usage("--spline: unknown type '%s' (not-a-knot, natural)", optarg);
             cfg->have_spline = 1;
             break;
         case OPT_PLATEAU:
             if (lookup(plateaus, optarg, &cfg->plateau) != 0)
-                vtc_die_usage("--plateau: unknown rule '%s' (center, round, drop)", optarg);
+                app_die_usage("--plateau: unknown rule '%s' (center, round, drop)", optarg);
             cfg->have_plateau = 1;
             break;
         case OPT_NO_REFINE:
             cfg->no_refine = 1;
             break;
         case OPT_MAX_SIFTS:
-            if (vtc_parse_u32(optarg, 1, UINT32_MAX, &cfg->max_sifts) != 0)
-                vtc_die_usage("--max-sifts: bad count '%s' (want an integer >= 1)", optarg);
+            if (app_parse_u32(optarg, 1, UINT32_MAX, &cfg->max_sifts) != 0)
+                app_die_usage("--max-sifts: bad count '%s' (want an integer >= 1)", optarg);
             cfg->have_max_sifts = 1;
             cfg->max_sifts_arg = optarg;
             break;
@@ -551,23 +551,23 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             cfg->show_opts = 1;
             break;
         case OPT_ENSEMBLE:
-            if (vtc_parse_u32(optarg, 1, UINT32_MAX, &cfg->members) != 0)
-                vtc_die_usage("--ensemble: bad number of members '%s' (want an integer >= 1)",
+            if (app_parse_u32(optarg, 1, UINT32_MAX, &cfg->members) != 0)
+                app_die_usage("--ensemble: bad number of members '%s' (want an integer >= 1)",
                               optarg);
             cfg->have_members = 1;
             if (cfg->ens_opt == NULL)
                 cfg->ens_opt = "--ensemble";
             break;
         case OPT_NOISE:
-            if (vtc_parse_real(optarg, &cfg->noise) != 0 || !(cfg->noise >= 0.0))
-                vtc_die_usage("--noise: bad amplitude '%s' (want a finite number >= 0)", optarg);
+            if (app_parse_real(optarg, &cfg->noise) != 0 || !(cfg->noise >= 0.0))
+                app_die_usage("--noise: bad amplitude '%s' (want a finite number >= 0)", optarg);
             cfg->have_noise = 1;
             if (cfg->ens_opt == NULL)
                 cfg->ens_opt = "--noise";
             break;
         case OPT_SEED:
             if (parse_u64(optarg, &cfg->seed) != 0)
-                vtc_die_usage("--seed: bad seed '%s' (want an integer 0 .. 18446744073709551615)",
+                app_die_usage("--seed: bad seed '%s' (want an integer 0 .. 18446744073709551615)",
                               optarg);
             cfg->have_seed = 1;
             if (cfg->ens_opt == NULL)
@@ -575,8 +575,8 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case OPT_THREADS: {
             uint32_t t;
-            if (vtc_parse_u32(optarg, 0, MAX_THREADS, &t) != 0)
-                vtc_die_usage("--threads: bad count '%s' (want an integer 0 .. %d, 0 = one per "
+            if (app_parse_u32(optarg, 0, MAX_THREADS, &t) != 0)
+                app_die_usage("--threads: bad count '%s' (want an integer 0 .. %d, 0 = one per "
                               "CPU)",
                               optarg, MAX_THREADS);
             cfg->threads = (unsigned)t;
@@ -587,57 +587,57 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case OPT_HILBERT_METHOD:
             if (lookup(hht_methods, optarg, &cfg->hht_method) != 0)
-                vtc_die_usage("--hilbert-method: unknown method '%s' (fft, nht)", optarg);
+                app_die_usage("--hilbert-method: unknown method '%s' (fft, nht)", optarg);
             break;
         case OPT_MARGINAL:
-            if (vtc_parse_u32(optarg, 1, MAX_BINS, &cfg->bins) != 0)
-                vtc_die_usage("--marginal: bad number of bins '%s' (want an integer 1 .. %d)",
+            if (app_parse_u32(optarg, 1, MAX_BINS, &cfg->bins) != 0)
+                app_die_usage("--marginal: bad number of bins '%s' (want an integer 1 .. %d)",
                               optarg, MAX_BINS);
             cfg->have_marginal = 1;
             break;
         case OPT_LOWPASS:
-            if (vtc_parse_real(optarg, &cfg->lowpass) != 0 || !(cfg->lowpass > 0.0))
-                vtc_die_usage("--lowpass: bad cut-off '%s' (want a number > 0, cycles per "
+            if (app_parse_real(optarg, &cfg->lowpass) != 0 || !(cfg->lowpass > 0.0))
+                app_die_usage("--lowpass: bad cut-off '%s' (want a number > 0, cycles per "
                               "axis unit)", optarg);
             cfg->have_lowpass = 1;
             cfg->lowpass_arg = optarg;
             break;
         case OPT_BLOCK:
-            if (vtc_parse_u32(optarg, EMD_MIN_SAMPLES, UINT32_MAX, &cfg->block) != 0)
-                vtc_die_usage("--block: bad block length '%s' (want an integer >= %d samples)",
+            if (app_parse_u32(optarg, EMD_MIN_SAMPLES, UINT32_MAX, &cfg->block) != 0)
+                app_die_usage("--block: bad block length '%s' (want an integer >= %d samples)",
                               optarg, (int)EMD_MIN_SAMPLES);
             cfg->have_block = 1;
             break;
         case OPT_OVERLAP:
-            if (vtc_parse_u32(optarg, 0, UINT32_MAX, &cfg->overlap) != 0)
-                vtc_die_usage("--overlap: bad overlap '%s' (want an integer >= 0 samples)",
+            if (app_parse_u32(optarg, 0, UINT32_MAX, &cfg->overlap) != 0)
+                app_die_usage("--overlap: bad overlap '%s' (want an integer >= 0 samples)",
                               optarg);
             cfg->have_overlap = 1;
             break;
         case ':':
         default:
-            vtc_die_getopt(ch, argv);
+            app_die_getopt(ch, argv);
         }
     }
     if (argc - optind > 1)
-        vtc_die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
+        app_die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
     if (argc - optind == 1)
         cfg->input = argv[optind];
     if (cfg->ens == ENS_NONE && cfg->ens_opt != NULL)
-        vtc_die_usage("%s: only with an ensemble method (-m eemd, -m ceemdan)", cfg->ens_opt);
+        app_die_usage("%s: only with an ensemble method (-m eemd, -m ceemdan)", cfg->ens_opt);
     if (cfg->have_overlap && !cfg->have_block)
-        vtc_die_usage("--overlap: only with --block");
+        app_die_usage("--overlap: only with --block");
     if (cfg->have_block) {
         if (!cfg->have_overlap)
             cfg->overlap = cfg->block / 4;
         if (cfg->overlap > cfg->block / 2)
-            vtc_die_usage("--overlap: %u samples is more than half the block (%u)",
+            app_die_usage("--overlap: %u samples is more than half the block (%u)",
                           (unsigned)cfg->overlap, (unsigned)cfg->block);
         if (cfg->ens != ENS_NONE)
-            vtc_die_usage("--block: not with an ensemble method (-m eemd, -m ceemdan)");
+            app_die_usage("--block: not with an ensemble method (-m eemd, -m ceemdan)");
     }
     if (cfg->stats && cfg->have_marginal)
-        vtc_die_usage("--stats and --marginal exclude each other (both replace the samples)");
+        app_die_usage("--stats and --marginal exclude each other (both replace the samples)");
 }
 
 /* Preset, then the command-line overrides one by one: emd_opts_check()
@@ -645,13 +645,13 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 static void build_opts(const struct config *cfg, emd_opts *o)
 {
     if (emd_opts_preset(o, cfg->preset) != EMD_OK || emd_opts_check(o) != EMD_OK) {
-        vtc_diag("libemd rejects its own preset %d", (int)cfg->preset);
-        vtc_die(EX_SOFTWARE);
+        app_diag("libemd rejects its own preset %d", (int)cfg->preset);
+        app_die(EX_SOFTWARE);
     }
     if (cfg->have_max_imfs) {
         o->max_imfs = cfg->max_imfs;
         if (emd_opts_check(o) != EMD_OK)
-            vtc_die_usage("-n: value '%s' rejected by libemd", cfg->max_imfs_arg);
+            app_die_usage("-n: value '%s' rejected by libemd", cfg->max_imfs_arg);
     }
     if (cfg->have_stop) {
         o->stop = cfg->stop;
@@ -674,7 +674,7 @@ static void build_opts(const struct config *cfg, emd_opts *o)
             }
         }
         if (emd_opts_check(o) != EMD_OK)
-            vtc_die_usage("--stop: parameters of '%s' rejected by libemd (see iemd(1))",
+            app_die_usage("--stop: parameters of '%s' rejected by libemd (see iemd(1))",
                       cfg->stop_arg);
     }
     if (cfg->have_ends) {
@@ -682,7 +682,7 @@ static void build_opts(const struct config *cfg, emd_opts *o)
         if (cfg->have_mirror_n)
             o->mirror_n = cfg->mirror_n;
         if (emd_opts_check(o) != EMD_OK)
-            vtc_die_usage("--ends: '%s' rejected by libemd (mirror:N needs N = 1..16)",
+            app_die_usage("--ends: '%s' rejected by libemd (mirror:N needs N = 1..16)",
                       cfg->ends_arg);
     }
     if (cfg->have_spline)
@@ -694,14 +694,14 @@ static void build_opts(const struct config *cfg, emd_opts *o)
     if (cfg->have_max_sifts) {
         o->max_sifts = cfg->max_sifts;
         if (emd_opts_check(o) != EMD_OK)
-            vtc_die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
+            app_die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
     }
     if (cfg->strict)
         o->flags |= (uint32_t)EMD_F_STRICT;
     if (cfg->classic)
         o->flags |= (uint32_t)EMD_F_CLASSIC;
     if (emd_opts_check(o) != EMD_OK)
-        vtc_die_usage("libemd rejects this combination of options");
+        app_die_usage("libemd rejects this combination of options");
 }
 
 /* The ensemble options (-m eemd, -m ceemdan). */
@@ -717,11 +717,11 @@ static void build_ens(const struct config *cfg, emd_ens_opts *e)
         e->seed = cfg->seed;
     if (cfg->have_max_imfs && cfg->max_imfs > 0) {
         if (cfg->max_imfs >= UINT32_MAX)
-            vtc_die_usage("-n: value '%s' too large for an ensemble", cfg->max_imfs_arg);
+            app_die_usage("-n: value '%s' too large for an ensemble", cfg->max_imfs_arg);
         e->rows = cfg->max_imfs + 1;
     }
     if (emd_ens_opts_check(e) != EMD_OK)
-        vtc_die_usage("libemd rejects these ensemble options");
+        app_die_usage("libemd rejects these ensemble options");
 }
 
 static void show_kv(const char *k, const char *v)
@@ -737,7 +737,7 @@ static void show_u(const char *k, uint32_t v)
 static void show_r(const char *k, double v)
 {
     char buf[32];
-    printf("%s = %s\n", k, vtc_fmt_real(buf, v));
+    printf("%s = %s\n", k, app_fmt_real(buf, v));
 }
 
 static void show_opts(const emd_opts *o)
@@ -782,9 +782,9 @@ static void show_ens(const emd_ens_opts *e)
 /* ---------------------------------------------------------------------- */
 /* input */
 
-static VTC_NORETURN void die_csv(int rc)
+static APP_NORETURN void die_csv(int rc)
 {
-    vtc_die_csv(&G.csv, rc);
+    app_die_csv(&G.csv, rc);
 }
 
 static void open_input(void)
@@ -799,47 +799,47 @@ static void open_input(void)
     G.src = path;
     G.in = fopen(path, "r");
     if (G.in == NULL) {
-        vtc_diag("%s: cannot open: %s", path, strerror(errno));
-        vtc_die(EX_NOINPUT);
+        app_diag("%s: cannot open: %s", path, strerror(errno));
+        app_die(EX_NOINPUT);
     }
     if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        vtc_die(EX_NOINPUT);
+        app_diag("%s: cannot open: %s", path, strerror(EISDIR));
+        app_die(EX_NOINPUT);
     }
 }
 
 static void select_columns(void)
 {
-    vtc_csv *c = &G.csv;
+    app_csv *c = &G.csv;
     size_t axis = 0, i, j;
     int rc;
     size_t nsel = G.cfg.ncols != 0 ? G.cfg.ncols : 1;
 
-    if (G.cfg.axis != NULL && (rc = vtc_csv_find_column(c, G.cfg.axis, &axis)) != VTC_CSV_OK)
+    if (G.cfg.axis != NULL && (rc = app_csv_find_column(c, G.cfg.axis, &axis)) != APP_CSV_OK)
         die_csv(rc);
-    if (!vtc_colname_valid(c->names[axis])) {
-        vtc_csv_fail(c, c->hdr_line, "axis name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
+    if (!app_colname_valid(c->names[axis])) {
+        app_csv_fail(c, c->hdr_line, "axis name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
                      c->names[axis]);
-        die_csv(VTC_CSV_EDATA);
+        die_csv(APP_CSV_EDATA);
     }
     G.col = calloc(nsel, sizeof *G.col);
     if (G.col == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     G.ncol = nsel;
     for (i = 0; i < nsel; i++) {
         const char *spec = G.cfg.ncols != 0 ? G.cfg.cols[i] : "2";
         size_t idx;
-        if ((rc = vtc_csv_find_column(c, spec, &idx)) != VTC_CSV_OK)
+        if ((rc = app_csv_find_column(c, spec, &idx)) != APP_CSV_OK)
             die_csv(rc);
-        if (!vtc_colname_valid(c->names[idx])) {
-            vtc_csv_fail(c, c->hdr_line,
+        if (!app_colname_valid(c->names[idx])) {
+            app_csv_fail(c, c->hdr_line,
                          "column name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
                          c->names[idx]);
-            die_csv(VTC_CSV_EDATA);
+            die_csv(APP_CSV_EDATA);
         }
         for (j = 0; j < i; j++)
             if (G.col[j].idx == idx)
-                vtc_die_usage("-c: column '%s' is selected twice", c->names[idx]);
+                app_die_usage("-c: column '%s' is selected twice", c->names[idx]);
         G.col[i].idx = idx;
         G.col[i].name = c->names[idx];
     }
@@ -848,34 +848,34 @@ static void select_columns(void)
 
 static void read_rows(void)
 {
-    vtc_csv *c = &G.csv;
+    app_csv *c = &G.csv;
     size_t i;
     int rc;
     const double fmax = (double)FLT_MAX;
 
     for (;;) {
         double t;
-        rc = vtc_csv_read_row(c);
-        if (rc == VTC_CSV_EOF)
+        rc = app_csv_read_row(c);
+        if (rc == APP_CSV_EOF)
             break;
-        if (rc != VTC_CSV_OK)
+        if (rc != APP_CSV_OK)
             die_csv(rc);
-        rc = vtc_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
-        if (rc != VTC_CSV_OK)
+        rc = app_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
+        if (rc != APP_CSV_OK)
             die_csv(rc);
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
             double *grown;
             if (cap > SIZE_MAX / sizeof(double))
-                vtc_die_nomem();
+                app_die_nomem();
             grown = realloc(G.axis, cap * sizeof *grown);
             if (grown == NULL)
-                vtc_die_nomem();
+                app_die_nomem();
             G.axis = grown;
             for (i = 0; i < G.ncol; i++) {
                 grown = realloc(G.col[i].x, cap * sizeof *grown);
                 if (grown == NULL)
-                    vtc_die_nomem();
+                    app_die_nomem();
                 G.col[i].x = grown;
             }
             G.cap = cap;
@@ -883,40 +883,40 @@ static void read_rows(void)
         G.axis[G.n] = t;
         for (i = 0; i < G.ncol; i++) {
             double v;
-            if ((rc = vtc_csv_number(c, G.col[i].idx, &v)) != VTC_CSV_OK)
+            if ((rc = app_csv_number(c, G.col[i].idx, &v)) != APP_CSV_OK)
                 die_csv(rc);
             if (G.cfg.use_float && fabs(v) > fmax) {
-                vtc_csv_fail(c, 0, "column '%s': out of range for --float: \"%s\"",
+                app_csv_fail(c, 0, "column '%s': out of range for --float: \"%s\"",
                              G.col[i].name, c->fields[G.col[i].idx]);
-                die_csv(VTC_CSV_EDATA);
+                die_csv(APP_CSV_EDATA);
             }
             G.col[i].x[G.n] = v;
         }
         G.n++;
     }
     if (G.n == 0) {
-        vtc_csv_fail(c, c->line + 1, "no data rows after the header");
-        die_csv(VTC_CSV_EDATA);
+        app_csv_fail(c, c->line + 1, "no data rows after the header");
+        die_csv(APP_CSV_EDATA);
     }
     if (G.n < (size_t)EMD_MIN_SAMPLES) {
-        vtc_csv_fail(c, c->line + 1, "%zu data row%s, at least %d needed", G.n,
+        app_csv_fail(c, c->line + 1, "%zu data row%s, at least %d needed", G.n,
                      G.n == 1 ? "" : "s", (int)EMD_MIN_SAMPLES);
-        die_csv(VTC_CSV_EDATA);
+        die_csv(APP_CSV_EDATA);
     }
 }
 
 /* ---------------------------------------------------------------------- */
 /* decomposition */
 
-static VTC_NORETURN void die_lib(const struct column *col, const char *fn, int rc)
+static APP_NORETURN void die_lib(const struct column *col, const char *fn, int rc)
 {
     if (rc == EMD_EMAXSIFT) {
-        vtc_diag("%s: column '%s': IMF %zu reached the sift cap (--max-sifts) with --strict",
+        app_diag("%s: column '%s': IMF %zu reached the sift cap (--max-sifts) with --strict",
                  G.src, col->name, col->n_imf + 1);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
-    vtc_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn, emd_strerror(rc), rc);
-    vtc_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
+    app_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn, emd_strerror(rc), rc);
+    app_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
 }
 
 static void *alloc_workspace(size_t bytes)
@@ -939,18 +939,18 @@ static double *new_component(struct column *col)
         double **gc = realloc(col->comp, cap * sizeof *gc);
         emd_imf_info *gi;
         if (gc == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         memset(gc + col->cap, 0, (cap - col->cap) * sizeof *gc);
         col->comp = gc;
         gi = realloc(col->info, cap * sizeof *gi);
         if (gi == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         col->info = gi;
         col->cap = cap;
     }
     p = malloc(G.n * sizeof *p);
     if (p == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     col->comp[col->n_imf] = p;
     return p;
 }
@@ -970,13 +970,13 @@ static void decompose_f64(struct column *col, const emd_opts *o)
     int rc;
 
     if (bytes == 0) {
-        vtc_diag("%s: column '%s': libemd cannot decompose %zu samples in double precision "
+        app_diag("%s: column '%s': libemd cannot decompose %zu samples in double precision "
                  "(emd_workspace_size_f64 returned 0)",
                  G.src, col->name, n);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
     if (mem == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     if ((rc = emd_init_f64(&st, mem, bytes, n, o)) != EMD_OK) {
         free(mem);
         die_lib(col, "emd_init_f64", rc);
@@ -1000,9 +1000,9 @@ static void decompose_f64(struct column *col, const emd_opts *o)
         col->n_imf++;
         if (col->n_imf > imf_limit(o)) {
             free(mem);
-            vtc_diag("%s: column '%s': emd_next_f64 returned more than %zu IMFs", G.src,
+            app_diag("%s: column '%s': emd_next_f64 returned more than %zu IMFs", G.src,
                      col->name, imf_limit(o));
-            vtc_die(EX_SOFTWARE);
+            app_die(EX_SOFTWARE);
         }
     }
     /* the last buffer from new_component() holds the residue */
@@ -1024,19 +1024,19 @@ static void decompose_f32(struct column *col, const emd_opts *o)
     int rc;
 
     if (bytes == 0) {
-        vtc_diag("%s: column '%s': libemd cannot decompose %zu samples in single precision "
+        app_diag("%s: column '%s': libemd cannot decompose %zu samples in single precision "
                  "(emd_workspace_size_f32 returned 0)",
                  G.src, col->name, n);
         free(mem);
         free(xf);
         free(buf);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
     if (mem == NULL || xf == NULL || buf == NULL) {
         free(mem);
         free(xf);
         free(buf);
-        vtc_die_nomem();
+        app_die_nomem();
     }
     for (i = 0; i < n; i++)
         xf[i] = (float)col->x[i];
@@ -1058,12 +1058,12 @@ static void decompose_f32(struct column *col, const emd_opts *o)
             imf[i] = (double)buf[i];
         col->n_imf++;
         if (col->n_imf > imf_limit(o)) {
-            vtc_diag("%s: column '%s': emd_next_f32 returned more than %zu IMFs", G.src,
+            app_diag("%s: column '%s': emd_next_f32 returned more than %zu IMFs", G.src,
                      col->name, imf_limit(o));
             free(mem);
             free(xf);
             free(buf);
-            vtc_die(EX_SOFTWARE);
+            app_die(EX_SOFTWARE);
         }
     }
     if (rc == EMD_DONE || rc == EMD_TRUNCATED) {
@@ -1105,10 +1105,10 @@ static void decompose_block(struct column *col, const emd_opts *o)
     int rc;
 
     if (bytes == 0) {
-        vtc_diag("%s: column '%s': libemd cannot process blocks of %zu samples with overlap "
+        app_diag("%s: column '%s': libemd cannot process blocks of %zu samples with overlap "
                  "%zu and %zu rows (emd_block_size returned 0)",
                  G.src, col->name, N, M, rows);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
     mem = alloc_workspace(bytes);
     out = malloc(rows * N * elem);
@@ -1118,7 +1118,7 @@ static void decompose_block(struct column *col, const emd_opts *o)
         free(mem);
         free(out);
         free(xf);
-        vtc_die_nomem();
+        app_die_nomem();
     }
     for (k = 0; k < rows; k++) {
         double *c = new_component(col);
@@ -1182,9 +1182,9 @@ static void decompose_block(struct column *col, const emd_opts *o)
     free(out);
     free(xf);
     if (done != n) {
-        vtc_diag("%s: column '%s': block processing wrote %zu of %zu samples", G.src, col->name,
+        app_diag("%s: column '%s': block processing wrote %zu of %zu samples", G.src, col->name,
                  done, n);
-        vtc_die(EX_SOFTWARE);
+        app_die(EX_SOFTWARE);
     }
     /* IMF rows that no block reached (zero everywhere) are dropped from the end */
     while (col->n_imf > 0) {
@@ -1208,14 +1208,14 @@ static void check_finite(const struct column *col)
         for (i = 0; i < G.n; i++) {
             if (!isfinite(c[i])) {
                 if (k < col->n_imf)
-                    vtc_diag("%s: column '%s': IMF %zu is not finite at %s = %.17g "
+                    app_diag("%s: column '%s': IMF %zu is not finite at %s = %.17g "
                              "(try another --ends rule)",
                              G.src, col->name, k + 1, G.csv.names[G.axis_idx], G.axis[i]);
                 else
-                    vtc_diag("%s: column '%s': the residue is not finite at %s = %.17g "
+                    app_diag("%s: column '%s': the residue is not finite at %s = %.17g "
                              "(try another --ends rule)",
                              G.src, col->name, G.csv.names[G.axis_idx], G.axis[i]);
-                vtc_die(EX_DATAERR);
+                app_die(EX_DATAERR);
             }
         }
     }
@@ -1234,7 +1234,7 @@ static void check_uniform(void)
     double d0;
     size_t i;
 
-    vtc_colname_split(G.csv.names[G.axis_idx], &unit);
+    app_colname_split(G.csv.names[G.axis_idx], &unit);
     if (strcmp(unit, "s") == 0) {
         G.funit = "Hz";
     } else if (strcmp(unit, "m") == 0) {
@@ -1249,12 +1249,12 @@ static void check_uniform(void)
         double d = G.axis[i] - G.axis[i - 1];
         if (fabs(d - d0) > 1e-6 * d0) {
             char a[32], b[32], c[32];
-            vtc_diag_at(G.src, G.csv.hdr_line + 1 + (unsigned long)i,
+            app_diag_at(G.src, G.csv.hdr_line + 1 + (unsigned long)i,
                         "axis '%s' is not uniform: step %s from %s, the first step is %s "
                         "(the Hilbert analysis needs equally spaced samples; resample first)",
-                        G.csv.names[G.axis_idx], vtc_fmt_real(a, d),
-                        vtc_fmt_real(b, G.axis[i - 1]), vtc_fmt_real(c, d0));
-            vtc_die(EX_DATAERR);
+                        G.csv.names[G.axis_idx], app_fmt_real(a, d),
+                        app_fmt_real(b, G.axis[i - 1]), app_fmt_real(c, d0));
+            app_die(EX_DATAERR);
         }
     }
     G.dx = (G.axis[G.n - 1] - G.axis[0]) / (double)(G.n - 1);
@@ -1268,34 +1268,34 @@ static void lowpass(void)
     double r = G.cfg.lowpass * G.dx;
     if (!(r < 0.5)) {
         char a[32];
-        vtc_die_usage("--lowpass %s: not below the Nyquist frequency %s of axis '%s'",
-                      G.cfg.lowpass_arg, vtc_fmt_real(a, 0.5 / G.dx), G.csv.names[G.axis_idx]);
+        app_die_usage("--lowpass %s: not below the Nyquist frequency %s of axis '%s'",
+                      G.cfg.lowpass_arg, app_fmt_real(a, 0.5 / G.dx), G.csv.names[G.axis_idx]);
     }
-    double *w = malloc(vtc_butter_work(G.n, r) * sizeof *w);
+    double *w = malloc(app_butter_work(G.n, r) * sizeof *w);
     if (!w)
-        vtc_die_nomem();
+        app_die_nomem();
     for (size_t j = 0; j < G.ncol; j++)
-        if (vtc_butter_lowpass(G.col[j].x, G.n, r, w) != 0) {
+        if (app_butter_lowpass(G.col[j].x, G.n, r, w) != 0) {
             free(w);
-            vtc_diag("--lowpass: fewer than 2 samples");
-            vtc_die(EX_DATAERR);
+            app_diag("--lowpass: fewer than 2 samples");
+            app_die(EX_DATAERR);
         }
     free(w);
 }
 
-static VTC_NORETURN void die_ens(const struct column *col, const char *fn, int rc)
+static APP_NORETURN void die_ens(const struct column *col, const char *fn, int rc)
 {
-    if (rc == VTC_HOST_ENOMEM)
-        vtc_die_nomem();
+    if (rc == APP_HOST_ENOMEM)
+        app_die_nomem();
     if (rc == EMD_EMAXSIFT) {
-        vtc_diag("%s: column '%s': an IMF of an ensemble member reached the sift cap "
+        app_diag("%s: column '%s': an IMF of an ensemble member reached the sift cap "
                  "(--max-sifts) with --strict",
                  G.src, col->name);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
-    vtc_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn,
-             vtc_host_strerror(rc), rc);
-    vtc_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
+    app_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn,
+             app_host_strerror(rc), rc);
+    app_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
 }
 
 /* EEMD or CEEMDAN of one column with the host's threads: M - 1 IMF rows
@@ -1309,37 +1309,37 @@ static void decompose_ens(struct column *col, const emd_opts *o, const emd_ens_o
     int rc;
 
     if (m < 2) {
-        vtc_diag("%s: column '%s': libemd cannot decompose %zu samples with this ensemble "
+        app_diag("%s: column '%s': libemd cannot decompose %zu samples with this ensemble "
                  "(emd_ens_rows returned %zu)",
                  G.src, col->name, n, m);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
     if (m > SIZE_MAX / sizeof(double) / n)
-        vtc_die_nomem();
+        app_die_nomem();
     if (G.cfg.use_float) {
         xf = malloc(n * sizeof *xf);
         rf = malloc(m * n * sizeof *rf);
         if (xf == NULL || rf == NULL) {
             free(xf);
             free(rf);
-            vtc_die_nomem();
+            app_die_nomem();
         }
         for (i = 0; i < n; i++)
             xf[i] = (float)col->x[i];
-        rc = vtc_ens_decompose_f32(xf, n, o, e, G.cfg.threads, rf, n, &got);
+        rc = app_ens_decompose_f32(xf, n, o, e, G.cfg.threads, rf, n, &got);
         free(xf);
         if (rc != EMD_OK) {
             free(rf);
-            die_ens(col, "vtc_ens_decompose_f32", rc);
+            die_ens(col, "app_ens_decompose_f32", rc);
         }
     } else {
         rows = malloc(m * n * sizeof *rows);
         if (rows == NULL)
-            vtc_die_nomem();
-        rc = vtc_ens_decompose_f64(col->x, n, o, e, G.cfg.threads, rows, n, &got);
+            app_die_nomem();
+        rc = app_ens_decompose_f64(col->x, n, o, e, G.cfg.threads, rows, n, &got);
         if (rc != EMD_OK) {
             free(rows);
-            die_ens(col, "vtc_ens_decompose_f64", rc);
+            die_ens(col, "app_ens_decompose_f64", rc);
         }
     }
     /* the members' IMFs got exactly fixed_sifts sifts under a fixed rule; the
@@ -1387,11 +1387,11 @@ static void hilbert(struct column *col)
     if (kn == 0)
         return;
     if (kn > SIZE_MAX / sizeof(double) / n)
-        vtc_die_nomem();
+        app_die_nomem();
     col->amp = malloc(kn * n * sizeof *col->amp);
     col->freq = malloc(kn * n * sizeof *col->freq);
     if (col->amp == NULL || col->freq == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     emd_hht_opts_init(&h);
     h.dx = G.dx;
     if (G.cfg.hht_method == HHT_NHT) {
@@ -1399,9 +1399,9 @@ static void hilbert(struct column *col)
         bytes = emd_hht_workspace_size_f64(n);
         mem = alloc_workspace(bytes);
         if (mem == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
     } else {
-        fn = "vtc_hilbert_fft_f64";
+        fn = "app_hilbert_fft_f64";
     }
     for (k = 0; k < kn; k++) {
         double *a = col->amp + k * n, *f = col->freq + k * n;
@@ -1415,23 +1415,23 @@ static void hilbert(struct column *col)
         if (mem != NULL)
             rc = emd_hht_f64(&h, mem, bytes, col->comp[k], n, a, f, NULL);
         else
-            rc = vtc_hilbert_fft_f64(col->comp[k], n, G.dx, a, f, NULL);
+            rc = app_hilbert_fft_f64(col->comp[k], n, G.dx, a, f, NULL);
         if (rc != EMD_OK) {
             free(mem);
-            if (rc == VTC_HOST_ENOMEM)
-                vtc_die_nomem();
-            vtc_diag("%s: column '%s': IMF %zu: %s: %s (status %d)", G.src, col->name, k + 1,
-                     fn, vtc_host_strerror(rc), rc);
-            vtc_die(EX_SOFTWARE);
+            if (rc == APP_HOST_ENOMEM)
+                app_die_nomem();
+            app_diag("%s: column '%s': IMF %zu: %s: %s (status %d)", G.src, col->name, k + 1,
+                     fn, app_host_strerror(rc), rc);
+            app_die(EX_SOFTWARE);
         }
         for (i = 0; i < n; i++) {
             if (!isfinite(a[i]) || !isfinite(f[i])) {
                 free(mem);
-                vtc_diag("%s: column '%s': the instantaneous %s of IMF %zu is not finite at "
+                app_diag("%s: column '%s': the instantaneous %s of IMF %zu is not finite at "
                          "%s = %.17g",
                          G.src, col->name, isfinite(a[i]) ? "frequency" : "amplitude", k + 1,
                          G.csv.names[G.axis_idx], G.axis[i]);
-                vtc_die(EX_DATAERR);
+                app_die(EX_DATAERR);
             }
         }
     }
@@ -1441,9 +1441,9 @@ static void hilbert(struct column *col)
 /* ---------------------------------------------------------------------- */
 /* output */
 
-static VTC_NORETURN void write_failed(void)
+static APP_NORETURN void write_failed(void)
 {
-    vtc_out_write_failed();
+    app_out_write_failed();
 }
 
 #define PUT(expr)                                                                            \
@@ -1455,13 +1455,13 @@ static VTC_NORETURN void write_failed(void)
 /* -o FILE through a temporary file renamed into place (apps/common/outfile) */
 static void create_output(void)
 {
-    vtc_out_open(G.cfg.output);
-    G.out = vtc_out();
+    app_out_open(G.cfg.output);
+    G.out = app_out();
 }
 
 static void finish_output(void)
 {
-    vtc_out_finish();
+    app_out_finish();
     G.out = NULL;
 }
 
@@ -1471,11 +1471,11 @@ static void write_samples(void)
     size_t i, j, k;
     char tag[32];
 
-    PUT(vtc_csv_put_text(G.out, G.csv.names[G.axis_idx], 1));
+    PUT(app_csv_put_text(G.out, G.csv.names[G.axis_idx], 1));
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
         const char *unit;
-        size_t base = vtc_colname_split(c->name, &unit);
+        size_t base = app_colname_split(c->name, &unit);
         for (k = 0; k <= c->n_imf; k++) {
             char *name;
             int rc;
@@ -1483,10 +1483,10 @@ static void write_samples(void)
                 snprintf(tag, sizeof tag, "imf%zu", k + 1);
             else
                 strcpy(tag, "res");
-            name = vtc_colname_make(c->name, base, tag, unit);
+            name = app_colname_make(c->name, base, tag, unit);
             if (name == NULL)
-                vtc_die_nomem();
-            rc = vtc_csv_put_text(G.out, name, 0);
+                app_die_nomem();
+            rc = app_csv_put_text(G.out, name, 0);
             free(name);
             PUT(rc);
         }
@@ -1495,34 +1495,34 @@ static void write_samples(void)
             char *name;
             int rc;
             snprintf(tag, sizeof tag, "imf%zu_amp", k + 1);
-            name = vtc_colname_make(c->name, base, tag, unit);
+            name = app_colname_make(c->name, base, tag, unit);
             if (name == NULL)
-                vtc_die_nomem();
-            rc = vtc_csv_put_text(G.out, name, 0);
+                app_die_nomem();
+            rc = app_csv_put_text(G.out, name, 0);
             free(name);
             PUT(rc);
             snprintf(tag, sizeof tag, "imf%zu_freq", k + 1);
-            name = vtc_colname_make(c->name, base, tag, G.funit);
+            name = app_colname_make(c->name, base, tag, G.funit);
             if (name == NULL)
-                vtc_die_nomem();
-            rc = vtc_csv_put_text(G.out, name, 0);
+                app_die_nomem();
+            rc = app_csv_put_text(G.out, name, 0);
             free(name);
             PUT(rc);
         }
     }
-    PUT(vtc_csv_end_row(G.out));
+    PUT(app_csv_end_row(G.out));
     for (i = 0; i < G.n; i++) {
-        PUT(vtc_csv_put_number(G.out, G.axis[i], 17, 1));
+        PUT(app_csv_put_number(G.out, G.axis[i], 17, 1));
         for (j = 0; j < G.ncol; j++) {
             const struct column *c = &G.col[j];
             for (k = 0; k <= c->n_imf; k++)
-                PUT(vtc_csv_put_number(G.out, c->comp[k][i], digits, 0));
+                PUT(app_csv_put_number(G.out, c->comp[k][i], digits, 0));
             for (k = 0; G.cfg.hilbert && k < c->n_imf; k++) {
-                PUT(vtc_csv_put_number(G.out, c->amp[k * G.n + i], digits, 0));
-                PUT(vtc_csv_put_number(G.out, c->freq[k * G.n + i], digits, 0));
+                PUT(app_csv_put_number(G.out, c->amp[k * G.n + i], digits, 0));
+                PUT(app_csv_put_number(G.out, c->freq[k * G.n + i], digits, 0));
             }
         }
-        PUT(vtc_csv_end_row(G.out));
+        PUT(app_csv_end_row(G.out));
     }
 }
 
@@ -1589,23 +1589,23 @@ static void write_stats(void)
         fname = "zc_freq_1"; /* cycles per sample */
         span = (double)(G.n - 1);
     }
-    PUT(vtc_csv_put_text(G.out, "column_1", 1));
-    PUT(vtc_csv_put_text(G.out, "component_1", 0));
-    PUT(vtc_csv_put_text(G.out, "energy_pct_1", 0));
-    PUT(vtc_csv_put_text(G.out, "sifts_1", 0));
-    PUT(vtc_csv_put_text(G.out, "segments_1", 0));
-    PUT(vtc_csv_put_text(G.out, "merged_1", 0));
-    PUT(vtc_csv_put_text(G.out, "max_sift_hit_1", 0));
-    PUT(vtc_csv_put_text(G.out, fname, 0));
-    PUT(vtc_csv_put_text(G.out, "orthogonality_1", 0));
+    PUT(app_csv_put_text(G.out, "column_1", 1));
+    PUT(app_csv_put_text(G.out, "component_1", 0));
+    PUT(app_csv_put_text(G.out, "energy_pct_1", 0));
+    PUT(app_csv_put_text(G.out, "sifts_1", 0));
+    PUT(app_csv_put_text(G.out, "segments_1", 0));
+    PUT(app_csv_put_text(G.out, "merged_1", 0));
+    PUT(app_csv_put_text(G.out, "max_sift_hit_1", 0));
+    PUT(app_csv_put_text(G.out, fname, 0));
+    PUT(app_csv_put_text(G.out, "orthogonality_1", 0));
     for (k = 0; k < 3; k++) {
         snprintf(hname, sizeof hname, "freq_%s_%s", fstat[k], G.funit);
-        PUT(vtc_csv_put_text(G.out, hname, 0));
+        PUT(app_csv_put_text(G.out, hname, 0));
     }
-    PUT(vtc_csv_put_text(G.out, "end_ratio_start_1", 0));
-    PUT(vtc_csv_put_text(G.out, "end_ratio_end_1", 0));
-    PUT(vtc_csv_put_text(G.out, "orthogonality_emd_1", 0));
-    PUT(vtc_csv_end_row(G.out));
+    PUT(app_csv_put_text(G.out, "end_ratio_start_1", 0));
+    PUT(app_csv_put_text(G.out, "end_ratio_end_1", 0));
+    PUT(app_csv_put_text(G.out, "orthogonality_emd_1", 0));
+    PUT(app_csv_end_row(G.out));
 
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
@@ -1618,7 +1618,7 @@ static void write_stats(void)
         if (pct == NULL || rows == NULL) {
             free(pct);
             free(rows);
-            vtc_die_nomem();
+            app_die_nomem();
         }
         for (k = 0; k < m; k++)
             memcpy(rows + k * G.n, c->comp[k], G.n * sizeof *rows);
@@ -1628,9 +1628,9 @@ static void write_stats(void)
         free(rows);
         if (rc != EMD_OK) {
             free(pct);
-            vtc_diag("%s: column '%s': IMF metrics: %s (status %d)", G.src, c->name,
+            app_diag("%s: column '%s': IMF metrics: %s (status %d)", G.src, c->name,
                      emd_strerror(rc), rc);
-            vtc_die(EX_SOFTWARE);
+            app_die(EX_SOFTWARE);
         }
         /* Huang et al. (1998): sum_t sum_{j != k} c_j c_k / sum_t x^2, signed */
         for (i = 0; i < G.n; i++) {
@@ -1655,38 +1655,38 @@ static void write_stats(void)
                 rc = emd_end_effect_f64(c->comp[k], G.n, ends);
                 if (rc != EMD_OK && rc != EMD_DONE) {
                     free(pct);
-                    vtc_diag("%s: column '%s': IMF %zu: emd_end_effect_f64: %s (status %d)",
+                    app_diag("%s: column '%s': IMF %zu: emd_end_effect_f64: %s (status %d)",
                              G.src, c->name, k + 1, emd_strerror(rc), rc);
-                    vtc_die(EX_SOFTWARE);
+                    app_die(EX_SOFTWARE);
                 }
             }
-            rc = vtc_csv_put_text(G.out, c->name, 1);
+            rc = app_csv_put_text(G.out, c->name, 1);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)(k + 1), 17, 0);
+                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)(k + 1), 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, pct[k], 17, 0);
+                rc = app_csv_put_number(G.out, pct[k], 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->sifts, 17, 0);
+                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->sifts, 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_segments, 17, 0);
+                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_segments, 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_merged, 17, 0);
+                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_merged, 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, is_res ? 0.0 : (double)inf->max_sift_hit, 17, 0);
+                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->max_sift_hit, 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, zc, 17, 0);
+                rc = app_csv_put_number(G.out, zc, 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, io, 17, 0);
+                rc = app_csv_put_number(G.out, io, 17, 0);
             for (q = 0; q < 3 && rc != EOF; q++)
-                rc = vtc_csv_put_number(G.out, fs[q], 17, 0);
+                rc = app_csv_put_number(G.out, fs[q], 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, ends[0], 17, 0);
+                rc = app_csv_put_number(G.out, ends[0], 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, ends[1], 17, 0);
+                rc = app_csv_put_number(G.out, ends[1], 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_put_number(G.out, io_emd, 17, 0);
+                rc = app_csv_put_number(G.out, io_emd, 17, 0);
             if (rc != EOF)
-                rc = vtc_csv_end_row(G.out);
+                rc = app_csv_end_row(G.out);
             if (rc == EOF) {
                 free(pct);
                 write_failed();
@@ -1705,43 +1705,43 @@ static void write_marginal(void)
     char name[32];
 
     if (h == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
         if (c->n_imf > 0 &&
-            vtc_marginal_f64(c->amp, c->freq, c->n_imf, G.n, G.n, G.dx, bins, h + j * bins,
+            app_marginal_f64(c->amp, c->freq, c->n_imf, G.n, G.n, G.dx, bins, h + j * bins,
                              NULL) != EMD_OK) {
             free(h);
-            vtc_diag("%s: column '%s': vtc_marginal_f64 failed", G.src, c->name);
-            vtc_die(EX_SOFTWARE);
+            app_diag("%s: column '%s': app_marginal_f64 failed", G.src, c->name);
+            app_die(EX_SOFTWARE);
         }
     }
     snprintf(name, sizeof name, "freq_%s", G.funit);
-    if (vtc_csv_put_text(G.out, name, 1) == EOF)
+    if (app_csv_put_text(G.out, name, 1) == EOF)
         goto fail;
     for (j = 0; j < G.ncol; j++) {
         const char *unit;
-        size_t base = vtc_colname_split(G.col[j].name, &unit);
-        char *cn = vtc_colname_make(G.col[j].name, base, "marginal", unit);
+        size_t base = app_colname_split(G.col[j].name, &unit);
+        char *cn = app_colname_make(G.col[j].name, base, "marginal", unit);
         int rc;
         if (cn == NULL) {
             free(h);
-            vtc_die_nomem();
+            app_die_nomem();
         }
-        rc = vtc_csv_put_text(G.out, cn, 0);
+        rc = app_csv_put_text(G.out, cn, 0);
         free(cn);
         if (rc == EOF)
             goto fail;
     }
-    if (vtc_csv_end_row(G.out) == EOF)
+    if (app_csv_end_row(G.out) == EOF)
         goto fail;
     for (b = 0; b < bins; b++) {
-        if (vtc_csv_put_number(G.out, vtc_marginal_bin_centre(b, bins, G.dx), 17, 1) == EOF)
+        if (app_csv_put_number(G.out, app_marginal_bin_centre(b, bins, G.dx), 17, 1) == EOF)
             goto fail;
         for (j = 0; j < G.ncol; j++)
-            if (vtc_csv_put_number(G.out, h[j * bins + b], digits, 0) == EOF)
+            if (app_csv_put_number(G.out, h[j * bins + b], digits, 0) == EOF)
                 goto fail;
-        if (vtc_csv_end_row(G.out) == EOF)
+        if (app_csv_end_row(G.out) == EOF)
             goto fail;
     }
     free(h);
@@ -1761,8 +1761,8 @@ int main(int argc, char **argv)
     int rc, need_hht;
 
     memset(&e, 0, sizeof e);
-    vtc_cli_init("iemd", usage_line);
-    vtc_cli_atexit(cleanup);
+    app_cli_init("iemd", usage_line);
+    app_cli_atexit(cleanup);
     G.cfg.preset = EMD_PRESET_IEMD_EFM;
     G.cfg.ens = ENS_NONE;
     G.cfg.hht_method = HHT_FFT;
@@ -1773,8 +1773,8 @@ int main(int argc, char **argv)
     if (G.cfg.ens != ENS_NONE)
         build_ens(&G.cfg, &e);
     if (G.cfg.show_opts) {
-        vtc_out_open(NULL);
-        G.out = vtc_out();
+        app_out_open(NULL);
+        G.out = app_out();
         show_opts(&o);
         if (G.cfg.ens != ENS_NONE)
             show_ens(&e);
@@ -1792,9 +1792,9 @@ int main(int argc, char **argv)
 
     open_input();
     create_output();
-    vtc_csv_init(&G.csv, G.in, G.src);
+    app_csv_init(&G.csv, G.in, G.src);
     G.have_csv = 1;
-    if ((rc = vtc_csv_read_header(&G.csv)) != VTC_CSV_OK)
+    if ((rc = app_csv_read_header(&G.csv)) != APP_CSV_OK)
         die_csv(rc);
     select_columns();
     read_rows();

@@ -38,7 +38,7 @@ const char *vtplot_unit(const char *name, size_t *baselen)
 {
     const char *unit;
     size_t n = strlen(name), i;
-    *baselen = vtc_colname_split(name, &unit);
+    *baselen = app_colname_split(name, &unit);
     for (i = 0; extra_units[i] != NULL; i++) {
         size_t u = strlen(extra_units[i]);
         if (u > strlen(unit) && n >= u + 2 && name[n - u - 1] == '_' &&
@@ -392,7 +392,7 @@ static void legend(FILE *f, const struct box *bx, const struct plot *p, const st
                 x + 5.0, yy - 4.0, x + 25.0, yy - 4.0, palette[i % 10], x + 30.0, yy);
         b = malloc(base + 1);
         if (b == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         memcpy(b, name, base);
         b[base] = '\0';
         put_text(f, b);
@@ -516,14 +516,14 @@ static int spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const s
         size_t m = 0;
         double *all = malloc((rw.hi - rw.lo) * pn->nk * sizeof *all + 1);
         if (all == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         for (k = 0; k < pn->nk; k++)
             for (i = rw.lo; i < rw.hi; i++)
                 if (p->data[pn->freq[k]][i] > 0.0)
                     all[m++] = p->data[pn->freq[k]][i];
         if (m == 0) {
             free(all);
-            vtc_diag_at(p->src, p->hdr_line,
+            app_diag_at(p->src, p->hdr_line,
                         "--spectrum '%s': no positive frequencies to draw", pn->prefix);
             return EX_DATAERR;
         }
@@ -536,7 +536,7 @@ static int spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const s
     if (grid == NULL || count == NULL) {
         free(grid);
         free(count);
-        vtc_die_nomem();
+        app_die_nomem();
     }
     for (i = rw.lo; i < rw.hi; i++) {
         double u = (p->axis[i] - bx->x0) / (bx->x1 - bx->x0);
@@ -678,10 +678,10 @@ int vtplot_draw(FILE *f, const struct plot *p)
     if (rw.hi == rw.lo || !(x0 <= x1)) {
         char a[32], b[32];
         if (p->have_xmin && p->have_xmax)
-            vtc_diag("%s: no rows with '%s' in [%s, %s]", p->src, p->names[p->axis_idx],
+            app_diag("%s: no rows with '%s' in [%s, %s]", p->src, p->names[p->axis_idx],
                      fmt_num(a, x0), fmt_num(b, x1));
         else
-            vtc_diag("%s: no rows with '%s' %s %s", p->src, p->names[p->axis_idx],
+            app_diag("%s: no rows with '%s' %s %s", p->src, p->names[p->axis_idx],
                      p->have_xmin ? ">=" : "<=", fmt_num(a, p->have_xmin ? x0 : x1));
         return EX_DATAERR;
     }
@@ -703,7 +703,7 @@ int vtplot_draw(FILE *f, const struct plot *p)
         height = p->height;
         cell_h = (height - title_h - TOP_PAD - XLABEL_H) / (double)rows;
         if (cell_h < 60.0) {
-            vtc_usage_msg("--height: %u px is too small for %zu panel row%s (at least %.0f)",
+            app_usage_msg("--height: %u px is too small for %zu panel row%s (at least %.0f)",
                           p->height, rows, rows == 1 ? "" : "s",
                           ceil(title_h + TOP_PAD + XLABEL_H + 60.0 * (double)rows));
             return EX_USAGE;

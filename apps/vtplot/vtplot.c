@@ -123,7 +123,7 @@ static struct {
 } C;
 
 static struct {
-    vtc_csv csv;
+    app_csv csv;
     int have_csv;
     FILE *in;
     const char *src;
@@ -143,13 +143,13 @@ static struct {
 static void cleanup(void)
 {
     size_t i;
-    vtc_out_cleanup();
+    app_out_cleanup();
     G.out = NULL;
     if (G.have_csv) {
         if (G.data != NULL)
             for (i = 0; i < G.nfields; i++)
                 free(G.data[i]);
-        vtc_csv_free(&G.csv);
+        app_csv_free(&G.csv);
     }
     G.have_csv = 0;
     free(G.data);
@@ -184,7 +184,7 @@ static void add_request(int kind, const char *arg)
         C.capreq = C.capreq != 0 ? 2 * C.capreq : 8;
         grown = realloc(C.req, C.capreq * sizeof *grown);
         if (grown == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         C.req = grown;
     }
     C.req[C.nreq].kind = kind;
@@ -197,18 +197,18 @@ static void flush_stdout_and_exit(void)
     if (fflush(stdout) != 0 || ferror(stdout)) {
         int err = errno;
         if (err != EPIPE) {
-            vtc_diag("<stdout>: write error: %s", strerror(err));
-            vtc_die(EX_IOERR);
+            app_diag("<stdout>: write error: %s", strerror(err));
+            app_die(EX_IOERR);
         }
     }
-    vtc_die(EX_OK);
+    app_die(EX_OK);
 }
 
 static unsigned parse_px(const char *opt, const char *arg, uint32_t lo, uint32_t hi)
 {
     uint32_t v;
-    if (vtc_parse_u32(arg, lo, hi, &v) != 0)
-        vtc_die_usage("%s: bad size '%s' (want an integer %u .. %u)", opt, arg, (unsigned)lo,
+    if (app_parse_u32(arg, lo, hi, &v) != 0)
+        app_die_usage("%s: bad size '%s' (want an integer %u .. %u)", opt, arg, (unsigned)lo,
                       (unsigned)hi);
     return (unsigned)v;
 }
@@ -220,7 +220,7 @@ static void check_list(const char *arg)
         const char *e = strchr(p, ',');
         size_t len = e != NULL ? (size_t)(e - p) : strlen(p);
         if (len == 0 || strspn(p, "0") >= len)
-            vtc_die_usage("-c: bad column list '%s' (names or 1-based indices, separated by "
+            app_die_usage("-c: bad column list '%s' (names or 1-based indices, separated by "
                           "commas)",
                           arg);
         if (e == NULL)
@@ -237,7 +237,7 @@ static void parse_args(int argc, char **argv)
         switch (ch) {
         case 'x':
             if (*optarg == '\0' || strspn(optarg, "0") == strlen(optarg))
-                vtc_die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
+                app_die_usage("-x: bad axis '%s' (a name or a 1-based index)", optarg);
             C.axis = optarg;
             break;
         case 'c':
@@ -246,7 +246,7 @@ static void parse_args(int argc, char **argv)
             break;
         case 'o':
             if (*optarg == '\0')
-                vtc_die_usage("-o: empty file name");
+                app_die_usage("-o: empty file name");
             C.output = optarg;
             break;
         case 'h':
@@ -261,12 +261,12 @@ static void parse_args(int argc, char **argv)
             break;
         case OPT_EACH:
             if (*optarg == '\0')
-                vtc_die_usage("--each: empty pattern");
+                app_die_usage("--each: empty pattern");
             add_request(REQ_EACH, optarg);
             break;
         case OPT_SPECTRUM:
             if (*optarg == '\0')
-                vtc_die_usage("--spectrum: empty prefix");
+                app_die_usage("--spectrum: empty prefix");
             add_request(REQ_SPECTRUM, optarg);
             break;
         case OPT_GAP:
@@ -274,7 +274,7 @@ static void parse_args(int argc, char **argv)
             break;
         case OPT_COLUMNS:
             if (strcmp(optarg, "1") != 0 && strcmp(optarg, "2") != 0)
-                vtc_die_usage("--columns: bad number '%s' (1 or 2)", optarg);
+                app_die_usage("--columns: bad number '%s' (1 or 2)", optarg);
             C.columns = (unsigned)(optarg[0] - '0');
             break;
         case OPT_TITLE:
@@ -287,53 +287,53 @@ static void parse_args(int argc, char **argv)
             C.height = parse_px("--height", optarg, 100, 20000);
             break;
         case OPT_XMIN:
-            if (vtc_parse_real(optarg, &C.xmin) != 0)
-                vtc_die_usage("--xmin: bad number '%s'", optarg);
+            if (app_parse_real(optarg, &C.xmin) != 0)
+                app_die_usage("--xmin: bad number '%s'", optarg);
             C.have_xmin = 1;
             break;
         case OPT_XMAX:
-            if (vtc_parse_real(optarg, &C.xmax) != 0)
-                vtc_die_usage("--xmax: bad number '%s'", optarg);
+            if (app_parse_real(optarg, &C.xmax) != 0)
+                app_die_usage("--xmax: bad number '%s'", optarg);
             C.have_xmax = 1;
             break;
         case OPT_FMAX:
-            if (vtc_parse_real(optarg, &C.fmax) != 0 || !(C.fmax > 0.0))
-                vtc_die_usage("--fmax: bad frequency '%s' (want a finite number > 0)", optarg);
+            if (app_parse_real(optarg, &C.fmax) != 0 || !(C.fmax > 0.0))
+                app_die_usage("--fmax: bad frequency '%s' (want a finite number > 0)", optarg);
             C.have_fmax = 1;
             break;
         case OPT_BINS: {
             uint32_t v;
-            if (vtc_parse_u32(optarg, 1, 2000, &v) != 0)
-                vtc_die_usage("--bins: bad number of bins '%s' (want an integer 1 .. 2000)",
+            if (app_parse_u32(optarg, 1, 2000, &v) != 0)
+                app_die_usage("--bins: bad number of bins '%s' (want an integer 1 .. 2000)",
                               optarg);
             C.bins = (unsigned)v;
             break;
         }
         case ':':
         default:
-            vtc_die_getopt(ch, argv);
+            app_die_getopt(ch, argv);
         }
     }
     if (argc - optind > 1)
-        vtc_die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
+        app_die_usage("too many operands: '%s' (one input file at most)", argv[optind + 1]);
     if (argc - optind == 1)
         C.input = argv[optind];
     if (C.have_xmin && C.have_xmax && !(C.xmin < C.xmax))
-        vtc_die_usage("--xmin must be less than --xmax");
+        app_die_usage("--xmin must be less than --xmax");
 }
 
 /* ---------------------------------------------------------------------- */
 /* input */
 
-static VTC_NORETURN void die_csv(int rc)
+static APP_NORETURN void die_csv(int rc)
 {
-    vtc_die_csv(&G.csv, rc);
+    app_die_csv(&G.csv, rc);
 }
 
-static VTC_NORETURN void die_header(const char *fmt, const char *a, const char *b)
+static APP_NORETURN void die_header(const char *fmt, const char *a, const char *b)
 {
-    vtc_csv_fail(&G.csv, G.csv.hdr_line, fmt, a, b);
-    die_csv(VTC_CSV_EDATA);
+    app_csv_fail(&G.csv, G.csv.hdr_line, fmt, a, b);
+    die_csv(APP_CSV_EDATA);
 }
 
 static void open_input(void)
@@ -348,12 +348,12 @@ static void open_input(void)
     G.src = path;
     G.in = fopen(path, "r");
     if (G.in == NULL) {
-        vtc_diag("%s: cannot open: %s", path, strerror(errno));
-        vtc_die(EX_NOINPUT);
+        app_diag("%s: cannot open: %s", path, strerror(errno));
+        app_die(EX_NOINPUT);
     }
     if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        vtc_die(EX_NOINPUT);
+        app_diag("%s: cannot open: %s", path, strerror(EISDIR));
+        app_die(EX_NOINPUT);
     }
 }
 
@@ -362,7 +362,7 @@ static struct panel *new_panel(int kind)
     struct panel *p;
     struct panel *grown = realloc(G.panels, (G.npanels + 1) * sizeof *grown);
     if (grown == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     G.panels = grown;
     p = &G.panels[G.npanels++];
     memset(p, 0, sizeof *p);
@@ -374,7 +374,7 @@ static size_t *grow_idx(size_t *a, size_t n)
 {
     size_t *grown = realloc(a, (n + 1) * sizeof *grown);
     if (grown == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     return grown;
 }
 
@@ -390,12 +390,12 @@ static void panel_list(const char *list)
         size_t len = e != NULL ? (size_t)(e - s) : strlen(s);
         size_t idx;
         if (len >= sizeof spec) {
-            vtc_csv_fail(&G.csv, G.csv.hdr_line, "no column '%.*s'", (int)len, s);
-            die_csv(VTC_CSV_EDATA);
+            app_csv_fail(&G.csv, G.csv.hdr_line, "no column '%.*s'", (int)len, s);
+            die_csv(APP_CSV_EDATA);
         }
         memcpy(spec, s, len);
         spec[len] = '\0';
-        if ((rc = vtc_csv_find_column(&G.csv, spec, &idx)) != VTC_CSV_OK)
+        if ((rc = app_csv_find_column(&G.csv, spec, &idx)) != APP_CSV_OK)
             die_csv(rc);
         p->cols = grow_idx(p->cols, p->ncols);
         p->cols[p->ncols++] = idx;
@@ -408,11 +408,11 @@ static void panel_list(const char *list)
         const char *u0 = vtplot_unit(G.csv.names[p->cols[0]], &b0);
         const char *u1 = vtplot_unit(G.csv.names[p->cols[i]], &b1);
         if (strcmp(u0, u1) != 0) {
-            vtc_csv_fail(&G.csv, G.csv.hdr_line,
+            app_csv_fail(&G.csv, G.csv.hdr_line,
                          "-c %s: columns '%s' and '%s' have different units (one panel "
                          "shares one unit)",
                          list, G.csv.names[p->cols[0]], G.csv.names[p->cols[i]]);
-            die_csv(VTC_CSV_EDATA);
+            die_csv(APP_CSV_EDATA);
         }
     }
 }
@@ -501,7 +501,7 @@ static void select_panels(void)
     size_t i;
     int rc;
     G.axis_idx = 0;
-    if (C.axis != NULL && (rc = vtc_csv_find_column(&G.csv, C.axis, &G.axis_idx)) != VTC_CSV_OK)
+    if (C.axis != NULL && (rc = app_csv_find_column(&G.csv, C.axis, &G.axis_idx)) != APP_CSV_OK)
         die_csv(rc);
     for (i = 0; i < C.nreq; i++) {
         switch (C.req[i].kind) {
@@ -529,7 +529,7 @@ static void select_panels(void)
         if (G.panels[i].kind != PANEL_GAP)
             break;
     if (i == G.npanels)
-        vtc_die_usage("--gap: nothing but gaps to draw");
+        app_die_usage("--gap: nothing but gaps to draw");
 }
 
 static void need_column(size_t idx)
@@ -537,20 +537,20 @@ static void need_column(size_t idx)
     if (G.data[idx] == NULL) {
         G.data[idx] = malloc(1); /* a marker; grown with the rows */
         if (G.data[idx] == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
     }
 }
 
 static void read_rows(void)
 {
-    vtc_csv *c = &G.csv;
+    app_csv *c = &G.csv;
     size_t i, j;
     int rc;
 
     G.nfields = c->nfields;
     G.data = calloc(c->nfields, sizeof *G.data);
     if (G.data == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     for (i = 0; i < G.npanels; i++) {
         for (j = 0; j < G.panels[i].ncols; j++)
             need_column(G.panels[i].cols[j]);
@@ -561,29 +561,29 @@ static void read_rows(void)
     }
     for (;;) {
         double t;
-        rc = vtc_csv_read_row(c);
-        if (rc == VTC_CSV_EOF)
+        rc = app_csv_read_row(c);
+        if (rc == APP_CSV_EOF)
             break;
-        if (rc != VTC_CSV_OK)
+        if (rc != APP_CSV_OK)
             die_csv(rc);
-        rc = vtc_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
-        if (rc != VTC_CSV_OK)
+        rc = app_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
+        if (rc != APP_CSV_OK)
             die_csv(rc);
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
             double *grown;
             if (cap > SIZE_MAX / sizeof(double))
-                vtc_die_nomem();
+                app_die_nomem();
             grown = realloc(G.axis, cap * sizeof *grown);
             if (grown == NULL)
-                vtc_die_nomem();
+                app_die_nomem();
             G.axis = grown;
             for (i = 0; i < c->nfields; i++) {
                 if (G.data[i] == NULL)
                     continue;
                 grown = realloc(G.data[i], cap * sizeof *grown);
                 if (grown == NULL)
-                    vtc_die_nomem();
+                    app_die_nomem();
                 G.data[i] = grown;
             }
             G.cap = cap;
@@ -592,35 +592,35 @@ static void read_rows(void)
         for (i = 0; i < c->nfields; i++) {
             if (G.data[i] == NULL)
                 continue;
-            if ((rc = vtc_csv_number(c, i, &G.data[i][G.n])) != VTC_CSV_OK)
+            if ((rc = app_csv_number(c, i, &G.data[i][G.n])) != APP_CSV_OK)
                 die_csv(rc);
         }
         G.n++;
     }
     if (G.n == 0) {
-        vtc_csv_fail(c, c->line + 1, "no data rows after the header");
-        die_csv(VTC_CSV_EDATA);
+        app_csv_fail(c, c->line + 1, "no data rows after the header");
+        die_csv(APP_CSV_EDATA);
     }
 }
 
 /* ---------------------------------------------------------------------- */
 /* output */
 
-static VTC_NORETURN void write_failed(void)
+static APP_NORETURN void write_failed(void)
 {
-    vtc_out_write_failed();
+    app_out_write_failed();
 }
 
 /* -o FILE through a temporary file renamed into place (apps/common/outfile) */
 static void create_output(void)
 {
-    vtc_out_open(C.output);
-    G.out = vtc_out();
+    app_out_open(C.output);
+    G.out = app_out();
 }
 
 static void finish_output(void)
 {
-    vtc_out_finish();
+    app_out_finish();
     G.out = NULL;
 }
 
@@ -630,8 +630,8 @@ int main(int argc, char **argv)
     FILE *mem;
     int rc;
 
-    vtc_cli_init("vtplot", usage_line);
-    vtc_cli_atexit(cleanup);
+    app_cli_init("vtplot", usage_line);
+    app_cli_atexit(cleanup);
     C.columns = 1;
     C.width = 800;
     C.bins = 100;
@@ -639,9 +639,9 @@ int main(int argc, char **argv)
 
     open_input();
     create_output();
-    vtc_csv_init(&G.csv, G.in, G.src);
+    app_csv_init(&G.csv, G.in, G.src);
     G.have_csv = 1;
-    if ((rc = vtc_csv_read_header(&G.csv)) != VTC_CSV_OK)
+    if ((rc = app_csv_read_header(&G.csv)) != APP_CSV_OK)
         die_csv(rc);
     select_panels();
     read_rows();
@@ -670,16 +670,16 @@ int main(int argc, char **argv)
 
     mem = open_memstream(&G.svg, &G.svglen);
     if (mem == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     rc = vtplot_draw(mem, &p);
     if (ferror(mem)) {
         fclose(mem);
-        vtc_die_nomem();
+        app_die_nomem();
     }
     if (fclose(mem) != 0)
-        vtc_die_nomem();
+        app_die_nomem();
     if (rc != 0)
-        vtc_die(rc);
+        app_die(rc);
     if (fwrite(G.svg, 1, G.svglen, G.out) != G.svglen)
         write_failed();
     finish_output();

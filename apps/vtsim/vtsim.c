@@ -158,13 +158,13 @@ static const char *out_name(void)
     return G.cfg.output != NULL ? G.cfg.output : "<stdout>";
 }
 
-static VTC_NORETURN void write_failed(void)
+static APP_NORETURN void write_failed(void)
 {
     int err = errno;
     if (G.out == stdout && err == EPIPE)
-        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
-    vtc_diag("%s: write error: %s", out_name(), strerror(err));
-    vtc_die(EX_IOERR);
+        app_die(EX_OK); /* the reader closed the pipe: a quiet success */
+    app_diag("%s: write error: %s", out_name(), strerror(err));
+    app_die(EX_IOERR);
 }
 
 #define PUT(expr)                                                                            \
@@ -196,13 +196,13 @@ static void create_output(void)
         return;
     }
     if (stat(G.cfg.output, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot create: %s", G.cfg.output, strerror(EISDIR));
-        vtc_die(EX_CANTCREAT);
+        app_diag("%s: cannot create: %s", G.cfg.output, strerror(EISDIR));
+        app_die(EX_CANTCREAT);
     }
     G.out = fopen(G.cfg.output, "w");
     if (G.out == NULL) {
-        vtc_diag("%s: cannot create: %s", G.cfg.output, strerror(errno));
-        vtc_die(EX_CANTCREAT);
+        app_diag("%s: cannot create: %s", G.cfg.output, strerror(errno));
+        app_die(EX_CANTCREAT);
     }
 }
 
@@ -234,7 +234,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
         switch (ch) {
         case 'o':
             if (*optarg == '\0')
-                vtc_die_usage("-o: empty file name");
+                app_die_usage("-o: empty file name");
             cfg->output = optarg;
             break;
         case 'h':
@@ -242,10 +242,10 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             fputs("\n", stdout);
             fputs(help_text, stdout);
             finish_stdout();
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case 'V':
             print_version();
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case OPT_DX:
             cfg->dx = vtspec_positive_arg("--dx", optarg, "distance");
             cfg->dx_arg = optarg;
@@ -265,20 +265,20 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case ':':
         default:
-            vtc_die_getopt(ch, argv);
+            app_die_getopt(ch, argv);
         }
     }
     if (optind < argc)
-        vtc_die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
+        app_die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
                   argv[optind]);
     if (cfg->dx_arg != NULL && cfg->fs_arg != NULL)
-        vtc_die_usage("--dx and --fs exclude each other");
+        app_die_usage("--dx and --fs exclude each other");
 }
 
 /* ---------------------------------------------------------------------- */
 /* model and simulation */
 
-static VTC_NORETURN void die_model(int rc, const char *what)
+static APP_NORETURN void die_model(int rc, const char *what)
 {
     char msg[512];
     vtspec_die(vtspec_model_error(G.m, rc, what, msg, sizeof msg), msg);
@@ -301,7 +301,7 @@ static void run_setup(void)
     else
         g_delta = 1e-4;
     if (!(g_delta > 0.0) || !isfinite(g_delta))
-        vtc_die_usage("bad output interval");
+        app_die_usage("bad output interval");
     code = vtspec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
     if (code != 0)
         vtspec_die(code, msg);
@@ -413,10 +413,10 @@ static void list_params(void)
                vtspec_method_name(G.run.p.integrator), vtspec_fmt_num(a, G.run.p.rtol), vtspec_fmt_num(b, G.run.p.atol_m),
                vtspec_fmt_num(c, G.run.p.atol_m_s),
                G.run.p.max_step_s > 0.0 ? strcat(vtspec_fmt_num(e, G.run.p.max_step_s), " s") : "none",
-               vtc_fmt_real(f, g_delta));
+               app_fmt_real(f, g_delta));
     } else {
-        printf("  dt = %s s  step used (output interval %s s)\n", vtc_fmt_real(a, d.dt_s),
-               vtc_fmt_real(b, g_delta));
+        printf("  dt = %s s  step used (output interval %s s)\n", app_fmt_real(a, d.dt_s),
+               app_fmt_real(b, g_delta));
     }
     printf("  run = %s m  distance wheelset 1 travels\n", vtspec_fmt_num(a, G.run.length_m));
 }
@@ -466,7 +466,7 @@ static const char *unit_text(const char *name)
                  {"1", "1"},         {NULL, NULL}};
     const char *u;
     size_t i;
-    vtc_colname_split(name, &u);
+    app_colname_split(name, &u);
     for (i = 0; units[i].suffix != NULL; i++)
         if (strcmp(units[i].suffix, u) == 0)
             return units[i].text;
@@ -505,7 +505,7 @@ static void select_channels(void)
     if (G.cfg.channels == NULL) {
         G.sel = malloc((n != 0 ? n : 1) * sizeof *G.sel);
         if (G.sel == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         for (i = 0; i < n; i++)
             G.sel[i] = i;
         G.nsel = n;
@@ -514,7 +514,7 @@ static void select_channels(void)
     G.chan_copy = malloc(strlen(G.cfg.channels) + 1);
     G.sel = malloc((strlen(G.cfg.channels) / 2 + 1) * sizeof *G.sel);
     if (G.chan_copy == NULL || G.sel == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     strcpy(G.chan_copy, G.cfg.channels);
     p = G.chan_copy;
     for (;;) {
@@ -523,15 +523,15 @@ static void select_channels(void)
             *comma = '\0';
         tok = p;
         if (*tok == '\0')
-            vtc_die_usage("--channels: empty channel name in '%s'", G.cfg.channels);
+            app_die_usage("--channels: empty channel name in '%s'", G.cfg.channels);
         for (i = 0; i < n; i++)
             if (strcmp(vtc_sim_probe_name(G.s, i), tok) == 0)
                 break;
         if (i == n)
-            vtc_die_usage("--channels: unknown channel '%s' (see --list-channels)", tok);
+            app_die_usage("--channels: unknown channel '%s' (see --list-channels)", tok);
         for (j = 0; j < G.nsel; j++)
             if (G.sel[j] == i)
-                vtc_die_usage("--channels: channel '%s' is selected twice", tok);
+                app_die_usage("--channels: channel '%s' is selected twice", tok);
         G.sel[G.nsel++] = i;
         if (comma == NULL)
             break;
@@ -539,7 +539,7 @@ static void select_channels(void)
     }
 }
 
-static VTC_NORETURN void run_failed(int rc)
+static APP_NORETURN void run_failed(int rc)
 {
     const char *msg = vtc_sim_errmsg(G.s);
     if (msg == NULL || *msg == '\0')
@@ -547,13 +547,13 @@ static VTC_NORETURN void run_failed(int rc)
     /* the rows written so far are complete: hand them over */
     if (G.out != NULL && (fflush(G.out) == EOF || ferror(G.out))) {
         if (!(G.out == stdout && errno == EPIPE))
-            vtc_diag("%s: write error: %s", out_name(), strerror(errno));
+            app_diag("%s: write error: %s", out_name(), strerror(errno));
     }
     if (vtspec_lib_exit(rc) == EX_SOFTWARE)
-        vtc_diag("vtc_sim_advance: %s (status %d)", msg, rc);
+        app_diag("vtc_sim_advance: %s (status %d)", msg, rc);
     else
-        vtc_diag("%s", msg);
-    vtc_die(vtspec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : vtspec_lib_exit(rc));
+        app_diag("%s", msg);
+    app_die(vtspec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : vtspec_lib_exit(rc));
 }
 
 static void run(void)
@@ -564,11 +564,11 @@ static void run(void)
 
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
     if (G.row == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     create_output();
     for (j = 0; j < G.nsel; j++)
-        PUT(vtc_csv_put_text(G.out, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
-    PUT(vtc_csv_end_row(G.out));
+        PUT(app_csv_put_text(G.out, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
+    PUT(app_csv_end_row(G.out));
     for (k = 0.0; k <= kmax; k += 1.0) {
         rc = vtc_sim_advance(G.s, k * g_delta);
         if (rc < 0)
@@ -580,14 +580,14 @@ static void run(void)
             if (!isfinite(G.row[G.sel[j]])) {
                 if (fflush(G.out) == EOF)
                     write_failed();
-                vtc_diag("t = %.6g s: channel '%s' is not finite", k * g_delta,
+                app_diag("t = %.6g s: channel '%s' is not finite", k * g_delta,
                          vtc_sim_probe_name(G.s, G.sel[j]));
-                vtc_die(EX_FAIL);
+                app_die(EX_FAIL);
             }
         }
         for (j = 0; j < G.nsel; j++)
-            PUT(vtc_csv_put_number(G.out, G.row[G.sel[j]], 17, j == 0));
-        PUT(vtc_csv_end_row(G.out));
+            PUT(app_csv_put_number(G.out, G.row[G.sel[j]], 17, j == 0));
+        PUT(app_csv_end_row(G.out));
     }
     finish_output();
 }
@@ -598,8 +598,8 @@ int main(int argc, char **argv)
 {
     int rc;
 
-    vtc_cli_init("vtsim", usage_line);
-    vtc_cli_atexit(cleanup);
+    app_cli_init("vtsim", usage_line);
+    app_cli_atexit(cleanup);
     vtspec_init(&G.cfg.spec);
     parse_args(argc, argv, &G.cfg);
     vtspec_apply(&G.cfg.spec, &G.run);

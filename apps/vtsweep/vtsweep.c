@@ -167,7 +167,7 @@ static struct {
 
     FILE *out, *fout, *in;
     const char *out_name, *fout_name;
-    vtc_csv csv;
+    app_csv csv;
     int have_csv;
     double *fx, *fy; /* the data of the fit */
     const char **fnames;
@@ -228,7 +228,7 @@ static void cleanup(void)
         fclose(G.fout);
     G.fout = NULL;
     if (G.have_csv)
-        vtc_csv_free(&G.csv);
+        app_csv_free(&G.csv);
     G.have_csv = 0;
     if (G.in != NULL && G.in != stdin)
         fclose(G.in);
@@ -267,24 +267,24 @@ static void *xmalloc(size_t n, size_t sz)
     if (n == 0)
         n = 1;
     if (n > SIZE_MAX / sz)
-        vtc_die_nomem();
+        app_die_nomem();
     p = calloc(n, sz);
     if (p == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     return p;
 }
 
 /* ---------------------------------------------------------------------- */
 /* output */
 
-static VTC_NORETURN void write_failed_name(int is_stdout, const char *name)
+static APP_NORETURN void write_failed_name(int is_stdout, const char *name)
 {
     int err = errno;
     if (is_stdout && err == EPIPE)
-        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
+        app_die(EX_OK); /* the reader closed the pipe: a quiet success */
     progress_clear();
-    vtc_diag("%s: write error: %s", name, strerror(err));
-    vtc_die(EX_IOERR);
+    app_diag("%s: write error: %s", name, strerror(err));
+    app_die(EX_IOERR);
 }
 
 static const char *file_name(FILE *f)
@@ -294,7 +294,7 @@ static const char *file_name(FILE *f)
     return f == G.fout ? G.fout_name : G.out_name;
 }
 
-static VTC_NORETURN void write_failed(FILE *f)
+static APP_NORETURN void write_failed(FILE *f)
 {
     write_failed_name(f == stdout, file_name(f));
 }
@@ -315,13 +315,13 @@ static FILE *create_file(const char *path, const char **name)
         return stdout;
     *name = path;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot create: %s", path, strerror(EISDIR));
-        vtc_die(EX_CANTCREAT);
+        app_diag("%s: cannot create: %s", path, strerror(EISDIR));
+        app_die(EX_CANTCREAT);
     }
     f = fopen(path, "w");
     if (f == NULL) {
-        vtc_diag("%s: cannot create: %s", path, strerror(errno));
-        vtc_die(EX_CANTCREAT);
+        app_diag("%s: cannot create: %s", path, strerror(errno));
+        app_die(EX_CANTCREAT);
     }
     return f;
 }
@@ -356,7 +356,7 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
     const char *whole = list;
     size_t cap = 0;
     if (*list == '\0')
-        vtc_die_usage("%s: empty list", opt);
+        app_die_usage("%s: empty list", opt);
     if (colon != NULL) {
         char a[64], b[64], st[64];
         const char *c2 = strchr(colon + 1, ':');
@@ -364,20 +364,20 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
         size_t i, n;
         if (c2 == NULL || strchr(c2 + 1, ':') != NULL || (size_t)(colon - list) >= sizeof a ||
             (size_t)(c2 - colon - 1) >= sizeof b || strlen(c2 + 1) >= sizeof st)
-            vtc_die_usage("%s: bad range '%s' (want A:B:STEP)", opt, list);
+            app_die_usage("%s: bad range '%s' (want A:B:STEP)", opt, list);
         memcpy(a, list, (size_t)(colon - list));
         a[colon - list] = '\0';
         memcpy(b, colon + 1, (size_t)(c2 - colon - 1));
         b[c2 - colon - 1] = '\0';
         strcpy(st, c2 + 1);
-        if (vtc_parse_real(a, &A) != 0 || vtc_parse_real(b, &B) != 0 ||
-            vtc_parse_real(st, &S) != 0)
-            vtc_die_usage("%s: bad range '%s' (want numbers A:B:STEP)", opt, list);
+        if (app_parse_real(a, &A) != 0 || app_parse_real(b, &B) != 0 ||
+            app_parse_real(st, &S) != 0)
+            app_die_usage("%s: bad range '%s' (want numbers A:B:STEP)", opt, list);
         if (!(S > 0.0) || !(B >= A))
-            vtc_die_usage("%s: bad range '%s' (want A <= B and STEP > 0)", opt, list);
+            app_die_usage("%s: bad range '%s' (want A <= B and STEP > 0)", opt, list);
         count = floor((B - A) / S * (1.0 + 1e-12) + 1e-9) + 1.0;
         if (count > 100000.0)
-            vtc_die_usage("%s: range '%s' has more than 100000 values", opt, list);
+            app_die_usage("%s: range '%s' has more than 100000 values", opt, list);
         n = (size_t)count;
         G.cases = xmalloc(n, sizeof *G.cases);
         for (i = 0; i < n; i++) {
@@ -396,14 +396,14 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
         c = &G.cases[G.ncases++];
         memset(c, 0, sizeof *c);
         if (len == 0)
-            vtc_die_usage("%s: empty value in '%s'", opt, whole);
+            app_die_usage("%s: empty value in '%s'", opt, whole);
         if (len >= sizeof c->text)
-            vtc_die_usage("%s: value too long: '%.*s'", opt, (int)len, list);
+            app_die_usage("%s: value too long: '%.*s'", opt, (int)len, list);
         memcpy(c->text, list, len);
         c->text[len] = '\0';
-        if (vtc_parse_real(c->text, &c->value) != 0) {
+        if (app_parse_real(c->text, &c->value) != 0) {
             if (numeric_only)
-                vtc_die_usage("%s: not a number: '%s'", opt, c->text);
+                app_die_usage("%s: not a number: '%s'", opt, c->text);
             c->value = NAN; /* a name (rail_model=element): set below */
         }
         if (comma == NULL)
@@ -439,7 +439,7 @@ static void parse_args(int argc, char **argv)
         switch (ch) {
         case 'o':
             if (*optarg == '\0')
-                vtc_die_usage("-o: empty file name");
+                app_die_usage("-o: empty file name");
             G.output = optarg;
             break;
         case 'h':
@@ -448,10 +448,10 @@ static void parse_args(int argc, char **argv)
             fputs(help_text, stdout);
             G.out = stdout;
             finish_file(&G.out);
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case 'V':
             print_version();
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case 'x':
             G.axis = optarg;
             break;
@@ -469,33 +469,33 @@ static void parse_args(int argc, char **argv)
             G.channels = optarg;
             break;
         case OPT_FROM:
-            if (vtc_parse_real(optarg, &G.from) != 0)
-                vtc_die_usage("--from: not a number: '%s'", optarg);
+            if (app_parse_real(optarg, &G.from) != 0)
+                app_die_usage("--from: not a number: '%s'", optarg);
             G.from_arg = optarg;
             break;
         case OPT_TO:
-            if (vtc_parse_real(optarg, &G.to) != 0)
-                vtc_die_usage("--to: not a number: '%s'", optarg);
+            if (app_parse_real(optarg, &G.to) != 0)
+                app_die_usage("--to: not a number: '%s'", optarg);
             G.to_arg = optarg;
             break;
         case OPT_FIT:
             if (strcmp(optarg, "power") != 0)
-                vtc_die_usage("--fit: unknown model '%s' (power)", optarg);
+                app_die_usage("--fit: unknown model '%s' (power)", optarg);
             G.fit = 1;
             break;
         case OPT_FIT_OUTPUT:
             if (*optarg == '\0')
-                vtc_die_usage("--fit-output: empty file name");
+                app_die_usage("--fit-output: empty file name");
             G.fit_output = optarg;
             break;
         case OPT_JOBS:
-            if (vtc_parse_u32(optarg, 1, 256, &v) != 0)
-                vtc_die_usage("--jobs: bad number '%s' (want 1 to 256)", optarg);
+            if (app_parse_u32(optarg, 1, 256, &v) != 0)
+                app_die_usage("--jobs: bad number '%s' (want 1 to 256)", optarg);
             G.jobs = v;
             break;
         case ':':
         default:
-            vtc_die_getopt(ch, argv);
+            app_die_getopt(ch, argv);
         }
         if (ch == OPT_SPEEDS || ch == OPT_PARAM || ch == OPT_CHANNELS || ch == OPT_FROM ||
             ch == OPT_TO || ch == OPT_JOBS) {
@@ -506,7 +506,7 @@ static void parse_args(int argc, char **argv)
     if (optind < argc)
         G.input = argv[optind++];
     if (optind < argc)
-        vtc_die_usage("unexpected operand '%s' (one input file at most)", argv[optind]);
+        app_die_usage("unexpected operand '%s' (one input file at most)", argv[optind]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -519,11 +519,11 @@ static const char *common_unit(const char *const *names, size_t n)
     const char *unit = NULL, *u;
     size_t i;
     for (i = 0; i < n; i++) {
-        vtc_colname_split(names[i], &u);
+        app_colname_split(names[i], &u);
         if (unit == NULL)
             unit = u;
         else if (strcmp(unit, u) != 0)
-            vtc_die_usage("--fit: the fitted columns have different units ('%s', '%s'): fit "
+            app_die_usage("--fit: the fitted columns have different units ('%s', '%s'): fit "
                           "them separately",
                           names[0], names[i]);
     }
@@ -534,22 +534,22 @@ static void put_name(FILE *f, const char *base, const char *unit, int first)
 {
     char buf[160];
     snprintf(buf, sizeof buf, "%s%s%s", base, unit[0] != '\0' ? "_" : "", unit);
-    PUT(f, vtc_csv_put_text(f, buf, first));
+    PUT(f, app_csv_put_text(f, buf, first));
 }
 
 static void fit_header(FILE *f, const char *unit)
 {
-    PUT(f, vtc_csv_put_text(f, "column_1", 1));
-    PUT(f, vtc_csv_put_text(f, "n_1", 0));
-    PUT(f, vtc_csv_put_text(f, "c_1", 0));
-    PUT(f, vtc_csv_put_text(f, "c_se_1", 0));
-    PUT(f, vtc_csv_put_text(f, "b_1", 0));
-    PUT(f, vtc_csv_put_text(f, "b_se_1", 0));
+    PUT(f, app_csv_put_text(f, "column_1", 1));
+    PUT(f, app_csv_put_text(f, "n_1", 0));
+    PUT(f, app_csv_put_text(f, "c_1", 0));
+    PUT(f, app_csv_put_text(f, "c_se_1", 0));
+    PUT(f, app_csv_put_text(f, "b_1", 0));
+    PUT(f, app_csv_put_text(f, "b_se_1", 0));
     put_name(f, "d", unit, 0);
     put_name(f, "d_se", unit, 0);
     put_name(f, "rms_resid", unit, 0);
-    PUT(f, vtc_csv_put_text(f, "r2_1", 0));
-    PUT(f, vtc_csv_end_row(f));
+    PUT(f, app_csv_put_text(f, "r2_1", 0));
+    PUT(f, app_csv_end_row(f));
 }
 
 /* Fit column name (data x, y, n); exit 1 on failure (nothing written). */
@@ -559,11 +559,11 @@ static void fit_one(const char *name, const char *xname, const double *x, const 
     char msg[256];
     int rc = vts_fit_power(x, y, n, r, msg, sizeof msg);
     if (rc == VTS_FIT_ENOMEM)
-        vtc_die_nomem();
+        app_die_nomem();
     if (rc != VTS_FIT_OK) {
         progress_clear();
-        vtc_diag("--fit power: %s against %s: %s", name, xname, msg);
-        vtc_die(EX_FAIL);
+        app_diag("--fit power: %s against %s: %s", name, xname, msg);
+        app_die(EX_FAIL);
     }
 }
 
@@ -571,17 +571,17 @@ static void fit_row(FILE *f, const char *name, const vts_fit *r)
 {
     char nb[32];
     snprintf(nb, sizeof nb, "%zu", r->n);
-    PUT(f, vtc_csv_put_text(f, name, 1));
-    PUT(f, vtc_csv_put_text(f, nb, 0));
-    PUT(f, vtc_csv_put_number(f, r->c, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->c_se, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->b, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->b_se, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->d, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->d_se, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->rms_resid, 17, 0));
-    PUT(f, vtc_csv_put_number(f, r->r2, 17, 0));
-    PUT(f, vtc_csv_end_row(f));
+    PUT(f, app_csv_put_text(f, name, 1));
+    PUT(f, app_csv_put_text(f, nb, 0));
+    PUT(f, app_csv_put_number(f, r->c, 17, 0));
+    PUT(f, app_csv_put_number(f, r->c_se, 17, 0));
+    PUT(f, app_csv_put_number(f, r->b, 17, 0));
+    PUT(f, app_csv_put_number(f, r->b_se, 17, 0));
+    PUT(f, app_csv_put_number(f, r->d, 17, 0));
+    PUT(f, app_csv_put_number(f, r->d_se, 17, 0));
+    PUT(f, app_csv_put_number(f, r->rms_resid, 17, 0));
+    PUT(f, app_csv_put_number(f, r->r2, 17, 0));
+    PUT(f, app_csv_end_row(f));
 }
 
 /* Fit every column (ny columns of n values, one after the other in y),
@@ -607,9 +607,9 @@ static void fit_precheck(void)
     size_t i, j, distinct = 0;
     for (i = 0; i < G.ncases; i++) {
         if (!(G.cases[i].value > 0.0)) {
-            vtc_diag("--fit power: %s = %s: the power law needs values > 0", G.first_col,
+            app_diag("--fit power: %s = %s: the power law needs values > 0", G.first_col,
                      G.cases[i].text);
-            vtc_die(EX_FAIL);
+            app_die(EX_FAIL);
         }
         for (j = 0; j < i; j++)
             if (G.cases[j].value == G.cases[i].value)
@@ -618,18 +618,18 @@ static void fit_precheck(void)
             distinct++;
     }
     if (distinct < 4) {
-        vtc_diag("--fit power: %zu distinct value%s of %s, at least 4 needed for c, b and d",
+        app_diag("--fit power: %zu distinct value%s of %s, at least 4 needed for c, b and d",
                  distinct, distinct == 1 ? "" : "s", G.first_col);
-        vtc_die(EX_FAIL);
+        app_die(EX_FAIL);
     }
 }
 
 /* ---------------------------------------------------------------------- */
 /* fit-only mode */
 
-static VTC_NORETURN void die_csv(int rc)
+static APP_NORETURN void die_csv(int rc)
 {
-    vtc_die_csv(&G.csv, rc);
+    app_die_csv(&G.csv, rc);
 }
 
 static void fit_only(void)
@@ -643,41 +643,41 @@ static void fit_only(void)
     int rc;
 
     if (!G.fit)
-        vtc_die_usage("-x, -c and an input file go with --fit power");
+        app_die_usage("-x, -c and an input file go with --fit power");
     if (G.sweep_opt != NULL)
-        vtc_die_usage("option '%s' is for a sweep, not for fit-only mode (-x, -c, FILE)",
+        app_die_usage("option '%s' is for a sweep, not for fit-only mode (-x, -c, FILE)",
                       G.sweep_opt);
     if (G.output != NULL && G.fit_output != NULL)
-        vtc_die_usage("-o and --fit-output both name the fit table");
+        app_die_usage("-o and --fit-output both name the fit table");
     if (use_stdin) {
         G.in = stdin;
     } else {
         G.in = fopen(G.input, "r");
         if (G.in == NULL) {
-            vtc_diag("%s: cannot open: %s", G.input, strerror(errno));
-            vtc_die(EX_NOINPUT);
+            app_diag("%s: cannot open: %s", G.input, strerror(errno));
+            app_die(EX_NOINPUT);
         }
         if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-            vtc_diag("%s: cannot open: %s", G.input, strerror(EISDIR));
-            vtc_die(EX_NOINPUT);
+            app_diag("%s: cannot open: %s", G.input, strerror(EISDIR));
+            app_die(EX_NOINPUT);
         }
     }
-    vtc_csv_init(&G.csv, G.in, name);
+    app_csv_init(&G.csv, G.in, name);
     G.have_csv = 1;
-    if ((rc = vtc_csv_read_header(&G.csv)) != VTC_CSV_OK)
+    if ((rc = app_csv_read_header(&G.csv)) != APP_CSV_OK)
         die_csv(rc);
-    if ((rc = vtc_csv_find_column(&G.csv, G.axis != NULL ? G.axis : "1", &ix)) != VTC_CSV_OK)
+    if ((rc = app_csv_find_column(&G.csv, G.axis != NULL ? G.axis : "1", &ix)) != APP_CSV_OK)
         die_csv(rc);
     iy = xmalloc(G.csv.nfields, sizeof *iy);
     G.probe = iy; /* freed by cleanup */
     ny = 0;
     if (G.ncolumns > 0) {
         for (i = 0; i < G.ncolumns; i++) {
-            if ((rc = vtc_csv_find_column(&G.csv, G.columns[i], &iy[ny])) != VTC_CSV_OK)
+            if ((rc = app_csv_find_column(&G.csv, G.columns[i], &iy[ny])) != APP_CSV_OK)
                 die_csv(rc);
             for (j = 0; j < ny; j++)
                 if (iy[j] == iy[ny])
-                    vtc_die_usage("-c: column '%s' is given twice", G.columns[i]);
+                    app_die_usage("-c: column '%s' is given twice", G.columns[i]);
             ny++;
         }
     } else {
@@ -685,45 +685,45 @@ static void fit_only(void)
             if (i != ix && strstr(G.csv.names[i], "_max_") != NULL)
                 iy[ny++] = i;
         if (ny == 0) {
-            vtc_csv_fail(&G.csv, G.csv.hdr_line, "no column named *_max_*: name one with -c");
-            die_csv(VTC_CSV_EDATA);
+            app_csv_fail(&G.csv, G.csv.hdr_line, "no column named *_max_*: name one with -c");
+            die_csv(APP_CSV_EDATA);
         }
     }
     ynames = xmalloc(ny, sizeof *ynames);
     G.chan = ynames; /* freed by cleanup */
     for (j = 0; j < ny; j++) {
         ynames[j] = G.csv.names[iy[j]];
-        if (!vtc_colname_valid(ynames[j])) {
-            vtc_csv_fail(&G.csv, G.csv.hdr_line, "column name '%s' is not [A-Za-z][A-Za-z0-9_]*",
+        if (!app_colname_valid(ynames[j])) {
+            app_csv_fail(&G.csv, G.csv.hdr_line, "column name '%s' is not [A-Za-z][A-Za-z0-9_]*",
                          ynames[j]);
-            die_csv(VTC_CSV_EDATA);
+            die_csv(APP_CSV_EDATA);
         }
     }
     for (;;) {
-        rc = vtc_csv_read_row(&G.csv);
-        if (rc == VTC_CSV_EOF)
+        rc = app_csv_read_row(&G.csv);
+        if (rc == APP_CSV_EOF)
             break;
-        if (rc != VTC_CSV_OK)
+        if (rc != APP_CSV_OK)
             die_csv(rc);
         if (n == cap) {
             size_t nc = cap != 0 ? 2 * cap : 64;
             double *p;
             if (nc > SIZE_MAX / sizeof *p / ny)
-                vtc_die_nomem();
+                app_die_nomem();
             p = realloc(G.fx, nc * sizeof *p);
             if (p == NULL)
-                vtc_die_nomem();
+                app_die_nomem();
             G.fx = p;
             p = realloc(G.fy, nc * ny * sizeof *p);
             if (p == NULL)
-                vtc_die_nomem();
+                app_die_nomem();
             G.fy = p;
             cap = nc;
         }
-        if ((rc = vtc_csv_number(&G.csv, ix, &G.fx[n])) != VTC_CSV_OK)
+        if ((rc = app_csv_number(&G.csv, ix, &G.fx[n])) != APP_CSV_OK)
             die_csv(rc);
         for (j = 0; j < ny; j++)
-            if ((rc = vtc_csv_number(&G.csv, iy[j], &G.fy[n * ny + j])) != VTC_CSV_OK)
+            if ((rc = app_csv_number(&G.csv, iy[j], &G.fy[n * ny + j])) != APP_CSV_OK)
                 die_csv(rc);
         n++;
     }
@@ -746,11 +746,11 @@ static void make_cases(void)
 {
     size_t i;
     if (G.speeds != NULL && G.param != NULL)
-        vtc_die_usage("--speeds and --param exclude each other");
+        app_die_usage("--speeds and --param exclude each other");
     if (G.speeds != NULL && G.spec.speed_arg != NULL)
-        vtc_die_usage("--speed and --speeds exclude each other (--speed goes with --param)");
+        app_die_usage("--speed and --speeds exclude each other (--speed goes with --param)");
     if (G.from_arg != NULL && G.to_arg != NULL && !(G.from < G.to))
-        vtc_die_usage("--from %s --to %s: want X0 < X1", G.from_arg, G.to_arg);
+        app_die_usage("--from %s --to %s: want X0 < X1", G.from_arg, G.to_arg);
 
     vtspec_apply(&G.spec, &G.base);
     vtspec_irregularities(&G.spec);
@@ -760,15 +760,15 @@ static void make_cases(void)
         size_t klen, idx;
         vtc_param_desc d;
         if (eq == NULL || eq == G.param)
-            vtc_die_usage("--param: expected KEY=LIST, found '%s'", G.param);
+            app_die_usage("--param: expected KEY=LIST, found '%s'", G.param);
         klen = (size_t)(eq - G.param);
         if (klen >= sizeof G.param_key)
-            vtc_die_usage("--param: unknown parameter '%.*s'", (int)klen, G.param);
+            app_die_usage("--param: unknown parameter '%.*s'", (int)klen, G.param);
         memcpy(G.param_key, G.param, klen);
         G.param_key[klen] = '\0';
         if (vtc_param_index(G.param_key, &idx) != VTC_OK ||
             vtc_param_describe(idx, &d) != VTC_OK)
-            vtc_die_usage("--param: unknown parameter '%s' (see vtsim --list-params)",
+            app_die_usage("--param: unknown parameter '%s' (see vtsim --list-params)",
                           G.param_key);
         snprintf(G.param_key, sizeof G.param_key, "%s", d.key);
         G.first_col = G.param_key;
@@ -780,7 +780,7 @@ static void make_cases(void)
             snprintf(opt, sizeof opt, "--param %s: ", G.param_key);
             vtspec_set(&c->run, G.param_key, c->text, opt);
             if (vtc_params_get(&c->run.p, G.param_key, &c->value) != VTC_OK)
-                vtc_die(EX_SOFTWARE);
+                app_die(EX_SOFTWARE);
         }
     } else if (G.speeds != NULL) {
         G.first_col = "V_km_h";
@@ -788,7 +788,7 @@ static void make_cases(void)
         for (i = 0; i < G.ncases; i++) {
             struct sweep_case *c = &G.cases[i];
             if (!(c->value > 0.0))
-                vtc_die_usage("--speeds: bad speed '%s' (want a number > 0)", c->text);
+                app_die_usage("--speeds: bad speed '%s' (want a number > 0)", c->text);
             c->run = G.base;
             vtspec_set_speed(&c->run, c->value, c->text);
         }
@@ -815,7 +815,7 @@ static void make_cases(void)
         x0 = c->run.p.x_start_m;
         x1 = x0 + c->run.length_m;
         if ((G.from_arg != NULL && G.from > x1) || (G.to_arg != NULL && G.to < x0))
-            vtc_die_usage("the window [%s, %s] m misses the run of wheelset 1, x_m from %g to "
+            app_die_usage("the window [%s, %s] m misses the run of wheelset 1, x_m from %g to "
                           "%g m",
                           G.from_arg != NULL ? G.from_arg : "-inf",
                           G.to_arg != NULL ? G.to_arg : "inf", x0, x1);
@@ -859,7 +859,7 @@ static void select_channels(void)
         if (*p == '\0') {
             vtc_sim_free(s);
             vtc_model_free(m);
-            vtc_die_usage("--channels: empty channel name in '%s'", G.channels);
+            app_die_usage("--channels: empty channel name in '%s'", G.channels);
         }
         for (i = 0; i < n; i++)
             if (strcmp(vtc_sim_probe_name(s, i), p) == 0)
@@ -871,8 +871,8 @@ static void select_channels(void)
             vtc_sim_free(s);
             vtc_model_free(m);
             if (i == n)
-                vtc_die_usage("--channels: unknown channel '%s' (see vtsim --list-channels)", p);
-            vtc_die_usage("--channels: channel '%s' is selected twice", p);
+                app_die_usage("--channels: unknown channel '%s' (see vtsim --list-channels)", p);
+            app_die_usage("--channels: channel '%s' is selected twice", p);
         }
         G.chan[G.nch] = p;
         G.probe[G.nch++] = i;
@@ -883,20 +883,20 @@ static void select_channels(void)
     vtc_sim_free(s);
     vtc_model_free(m);
     if (G.probe_x == n)
-        vtc_die(EX_SOFTWARE);
+        app_die(EX_SOFTWARE);
 
     G.colnames = xmalloc(1 + 3 * G.nch, sizeof *G.colnames);
     for (k = 0; k < G.nch; k++) {
         const char *unit;
-        size_t bl = vtc_colname_split(G.chan[k], &unit);
-        char *a = vtc_colname_make(G.chan[k], bl, "max", unit);
-        char *b = vtc_colname_make(G.chan[k], bl, "xmax", "m");
-        char *c = vtc_colname_make(G.chan[k], bl, "rms", unit);
+        size_t bl = app_colname_split(G.chan[k], &unit);
+        char *a = app_colname_make(G.chan[k], bl, "max", unit);
+        char *b = app_colname_make(G.chan[k], bl, "xmax", "m");
+        char *c = app_colname_make(G.chan[k], bl, "rms", unit);
         G.colnames[G.ncolnames++] = a;
         G.colnames[G.ncolnames++] = b;
         G.colnames[G.ncolnames++] = c;
         if (a == NULL || b == NULL || c == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
     }
     G.res = xmalloc(G.ncases * 3 * G.nch, sizeof *G.res);
     for (i = 0; i < G.ncases; i++) {
@@ -1034,10 +1034,10 @@ static void start_workers(void)
     if (n <= 1)
         return;
     if (pthread_mutex_init(&G.mu, NULL) != 0)
-        vtc_die(EX_OSERR);
+        app_die(EX_OSERR);
     if (pthread_cond_init(&G.cv, NULL) != 0) {
         pthread_mutex_destroy(&G.mu);
-        vtc_die(EX_OSERR);
+        app_die(EX_OSERR);
     }
     G.have_sync = 1;
     G.threaded = 1; /* before any worker reads it */
@@ -1045,8 +1045,8 @@ static void start_workers(void)
     for (i = 0; i < n; i++) {
         int e = pthread_create(&G.threads[i], NULL, worker, NULL);
         if (e != 0) {
-            vtc_diag("cannot start a thread: %s", strerror(e));
-            vtc_die(EX_OSERR);
+            app_diag("cannot start a thread: %s", strerror(e));
+            app_die(EX_OSERR);
         }
         G.nthreads++;
     }
@@ -1085,27 +1085,27 @@ static void sweep(void)
     select_channels();
     if (G.fit) {
         if (G.fit_output == NULL && G.output == NULL)
-            vtc_die_usage("--fit: the case table and the fit table would both go to the "
+            app_die_usage("--fit: the case table and the fit table would both go to the "
                           "standard output: give -o FILE or --fit-output FILE (fit-only mode: -x, -c "
                           "or FILE)");
         if (G.fit_output != NULL && strcmp(G.fit_output, "-") == 0 && G.output == NULL)
-            vtc_die_usage("--fit-output -: the case table goes there too: give -o FILE");
+            app_die_usage("--fit-output -: the case table goes there too: give -o FILE");
         if (G.fit_output != NULL && G.output != NULL && strcmp(G.fit_output, G.output) == 0)
-            vtc_die_usage("-o and --fit-output name the same file");
+            app_die_usage("-o and --fit-output name the same file");
         (void)common_unit(G.chan, G.nch);
         fit_precheck();
     } else if (G.fit_output != NULL) {
-        vtc_die_usage("--fit-output goes with --fit power");
+        app_die_usage("--fit-output goes with --fit power");
     }
     G.out = create_file(G.output, &G.out_name);
     if (G.fit)
         G.fout = create_file(G.fit_output, &G.fout_name);
     G.progress = isatty(2);
 
-    PUT(G.out, vtc_csv_put_text(G.out, G.first_col, 1));
+    PUT(G.out, app_csv_put_text(G.out, G.first_col, 1));
     for (j = 0; j < G.ncolnames; j++)
-        PUT(G.out, vtc_csv_put_text(G.out, G.colnames[j], 0));
-    PUT(G.out, vtc_csv_end_row(G.out));
+        PUT(G.out, app_csv_put_text(G.out, G.colnames[j], 0));
+    PUT(G.out, app_csv_end_row(G.out));
     if (fflush(G.out) == EOF)
         write_failed(G.out);
 
@@ -1117,21 +1117,21 @@ static void sweep(void)
         if (c->code != 0) {
             if (fflush(G.out) == EOF || ferror(G.out)) {
                 if (!(G.out == stdout && errno == EPIPE))
-                    vtc_diag("%s: write error: %s", G.output ? G.output : "<stdout>",
+                    app_diag("%s: write error: %s", G.output ? G.output : "<stdout>",
                              strerror(errno));
             }
             stop_workers();
             progress_clear();
-            vtc_diag("%s", c->msg);
-            vtc_die(c->code);
+            app_diag("%s", c->msg);
+            app_die(c->code);
         }
-        PUT(G.out, vtc_csv_put_number(G.out, c->value, 17, 1));
+        PUT(G.out, app_csv_put_number(G.out, c->value, 17, 1));
         for (j = 0; j < G.nch; j++) {
-            PUT(G.out, vtc_csv_put_number(G.out, c->max[j], 17, 0));
-            PUT(G.out, vtc_csv_put_number(G.out, c->xmax[j], 17, 0));
-            PUT(G.out, vtc_csv_put_number(G.out, c->rms[j], 17, 0));
+            PUT(G.out, app_csv_put_number(G.out, c->max[j], 17, 0));
+            PUT(G.out, app_csv_put_number(G.out, c->xmax[j], 17, 0));
+            PUT(G.out, app_csv_put_number(G.out, c->rms[j], 17, 0));
         }
-        PUT(G.out, vtc_csv_end_row(G.out));
+        PUT(G.out, app_csv_end_row(G.out));
         if (fflush(G.out) == EOF) /* streamed: each row as its case completes */
             write_failed(G.out);
     }
@@ -1160,8 +1160,8 @@ static void sweep(void)
 
 int main(int argc, char **argv)
 {
-    vtc_cli_init("vtsweep", usage_line);
-    vtc_cli_atexit(cleanup);
+    app_cli_init("vtsweep", usage_line);
+    app_cli_atexit(cleanup);
     vtspec_init(&G.spec);
     parse_args(argc, argv);
     if (G.axis != NULL || G.ncolumns > 0 || G.input != NULL)

@@ -1,13 +1,13 @@
 /* Suite host: the host layer of the programs (apps/common).
- *   ens      vtc_ens_decompose_*: EEMD and CEEMDAN bitwise identical for 1, 2
+ *   ens      app_ens_decompose_*: EEMD and CEEMDAN bitwise identical for 1, 2
  *            and 4 threads and equal to emd_ens_decompose_* (f64 and f32);
  *            one member without noise is EMD; CEEMDAN reconstructs x
- *   fft      vtc_hilbert_fft_f64: the instantaneous frequency of a pure tone
+ *   fft      app_hilbert_fft_f64: the instantaneous frequency of a pure tone
  *            and of a linear chirp within 0.5 % in the interior, the amplitude
  *            of an AM tone within 1 %, the end behaviour quoted in iemd(1)
- *   marginal vtc_marginal_f64: a pure tone peaks in its bin and integrates
+ *   marginal app_marginal_f64: a pure tone peaks in its bin and integrates
  *            to amplitude x duration within 1 %
- *   butter   vtc_butter_lowpass (iemd --lowpass): the gain on sines equals the
+ *   butter   app_butter_lowpass (iemd --lowpass): the gain on sines equals the
  *            analytic zero-phase Butterworth response within 2e-4 of the
  *            amplitude, zero phase, DC and a ramp pass, bad arguments refused
  *   errors   every error status of the two modules */
@@ -115,7 +115,7 @@ static void check_threads_f64(int32_t method, size_t n, uint32_t members)
     for (k = 0; k < sizeof threads / sizeof threads[0]; k++) {
         size_t got = m + 2, r;
         memset(rows, 0xA5, m * ld * sizeof *rows);
-        ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, threads[k], rows, ld, &got),
+        ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, threads[k], rows, ld, &got),
                          EMD_OK);
         ck_assert_uint_eq(got, m);
         for (r = 0; r < m; r++)
@@ -171,7 +171,7 @@ START_TEST(test_f32_threads_bitwise)
         lib_ens_f32(x, n, &o, &e, ref);
         for (t = 1; t <= 4; t *= 2) {
             got = m;
-            ck_assert_int_eq(vtc_ens_decompose_f32(x, n, &o, &e, t, rows, n, &got), EMD_OK);
+            ck_assert_int_eq(app_ens_decompose_f32(x, n, &o, &e, t, rows, n, &got), EMD_OK);
             ck_assert_uint_eq(got, m);
             ck_assert_msg(memcmp(rows, ref, m * n * sizeof *rows) == 0,
                           "f32 method %d, %u threads differs from emd_ens_decompose_f32",
@@ -200,7 +200,7 @@ START_TEST(test_one_member_no_noise_is_emd)
     m = emd_ens_rows(n, &e);
     rows = malloc(m * n * sizeof *rows);
     got = m;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_OK);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_OK);
     /* EMD with at most M - 1 IMFs */
     o.max_imfs = (uint32_t)(m - 1);
     bytes = emd_workspace_size_f64(n, &o);
@@ -229,7 +229,7 @@ START_TEST(test_ceemdan_reconstructs)
     double *x = signal_f64(n), err = 0.0, peak = 0.0;
     size_t m = emd_ens_rows(n, &e), got = m, i, k;
     double *rows = malloc(m * n * sizeof *rows);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 3, rows, n, &got), EMD_OK);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 3, rows, n, &got), EMD_OK);
     for (i = 0; i < n; i++) {
         double s = 0.0;
         for (k = 0; k < m; k++)
@@ -300,7 +300,7 @@ START_TEST(test_fft_tone)
         h.fw[i] = f0;
         h.aw[i] = 1.7;
     }
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, h.p), 0);
+    ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, h.p), 0);
     ef = max_rel(h.f, h.fw, lo, hi);
     ea = max_rel(h.a, h.aw, lo, hi);
     ck_assert_msg(ef < 0.005, "tone: frequency error %g in the interior", ef);
@@ -324,7 +324,7 @@ START_TEST(test_fft_tone_whole_cycles_exact)
         h.fw[i] = f0;
         h.aw[i] = 1.0;
     }
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
+    ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
     ck_assert_double_lt(max_rel(h.f, h.fw, 0, n), 1e-9);
     ck_assert_double_lt(max_rel(h.a, h.aw, 0, n), 1e-9);
     hfree(&h);
@@ -345,7 +345,7 @@ START_TEST(test_fft_chirp)
         h.fw[i] = fa + k * x;
         h.aw[i] = 1.0;
     }
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
+    ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
     ef = max_rel(h.f, h.fw, lo, hi);
     ea = max_rel(h.a, h.aw, lo, hi);
     ck_assert_msg(ef < 0.005, "chirp: frequency error %g in the interior", ef);
@@ -368,7 +368,7 @@ START_TEST(test_fft_am_tone)
         h.c[i] = h.aw[i] * cos(2 * PI * 2.07 * x + 1.0);
         h.fw[i] = 2.07;
     }
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
+    ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
     ea = max_rel(h.a, h.aw, lo, hi);
     ef = max_rel(h.f, h.fw, lo, hi);
     ck_assert_msg(ea < 0.01, "AM tone: amplitude error %g in the interior", ea);
@@ -393,7 +393,7 @@ START_TEST(test_fft_end_behaviour)
         h.fw[i] = f0;
         h.aw[i] = 1.0;
     }
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
+    ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
     e0 = max_rel(h.a, h.aw, 0, n);
     e1 = max_rel(h.a, h.aw, p1, n - p1);
     e3 = max_rel(h.a, h.aw, p3, n - p3);
@@ -425,7 +425,7 @@ START_TEST(test_fft_any_length)
             h.fw[i] = f0;
             h.aw[i] = 0.7;
         }
-        ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, h.p), 0);
+        ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, h.p), 0);
         ck_assert_msg(max_rel(h.f, h.fw, 0, n) < 1e-8, "n = %zu: frequency error %g", n,
                       max_rel(h.f, h.fw, 0, n));
         ck_assert_msg(max_rel(h.a, h.aw, 0, n) < 1e-8, "n = %zu: amplitude error %g", n,
@@ -446,16 +446,16 @@ START_TEST(test_marginal_tone)
     size_t i, b, peak = 0;
     for (i = 0; i < n; i++)
         h.c[i] = amp * sin(2 * PI * f0 * (double)i * dx + 0.7);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
-    ck_assert_int_eq(vtc_marginal_f64(h.a, h.f, 1, n, n, dx, bins, hist, &dropped), EMD_OK);
+    ck_assert_int_eq(app_hilbert_fft_f64(h.c, n, dx, h.a, h.f, NULL), 0);
+    ck_assert_int_eq(app_marginal_f64(h.a, h.f, 1, n, n, dx, bins, hist, &dropped), EMD_OK);
     for (b = 0; b < bins; b++) {
         total += hist[b];
         if (hist[b] > hist[peak])
             peak = b;
     }
     ck_assert_uint_eq(peak, 15);
-    ck_assert_double_eq_tol(vtc_marginal_bin_centre(peak, bins, dx), 3.1, 1e-12);
-    ck_assert_double_eq_tol(vtc_marginal_nyquist(dx), 10.0, 1e-12);
+    ck_assert_double_eq_tol(app_marginal_bin_centre(peak, bins, dx), 3.1, 1e-12);
+    ck_assert_double_eq_tol(app_marginal_nyquist(dx), 10.0, 1e-12);
     ck_assert_double_ge(dropped, 0.0);
     ck_assert_msg(fabs(total - amp * (double)n * dx) <= 0.01 * amp * (double)n * dx,
                   "marginal integral %g, expected %g", total, amp * (double)n * dx);
@@ -471,7 +471,7 @@ START_TEST(test_marginal_binning)
     const double amp[2 * 5] = {1, 2, 3, 4, 5, -9, 10, 20, 30, 40};
     const double freq[2 * 5] = {0.0, 0.5, 0.49999, -0.1, 0.2, 99, 0.25, 0.5000001, 0.1, 0.0};
     double h[4], dropped;
-    ck_assert_int_eq(vtc_marginal_f64(amp, freq, 2, 4, 6, 1.0, 4, h, &dropped), EMD_OK);
+    ck_assert_int_eq(app_marginal_f64(amp, freq, 2, 4, 6, 1.0, 4, h, &dropped), EMD_OK);
     /* dx = 1: fN = 0.5, bins of 0.125 */
     ck_assert_double_eq_tol(h[0], 1.0 + 30.0 + 40.0, 1e-15);
     ck_assert_double_eq_tol(h[1], 0.0, 1e-15);
@@ -479,7 +479,7 @@ START_TEST(test_marginal_binning)
     ck_assert_double_eq_tol(h[3], 2.0 + 3.0, 1e-15);
     ck_assert_double_eq_tol(dropped, 4.0 + 20.0, 1e-15);
     /* dx scales the contributions and the frequency range */
-    ck_assert_int_eq(vtc_marginal_f64(amp, freq, 1, 4, 4, 0.5, 4, h, NULL), EMD_OK);
+    ck_assert_int_eq(app_marginal_f64(amp, freq, 1, 4, 4, 0.5, 4, h, NULL), EMD_OK);
     ck_assert_double_eq_tol(h[0], 0.5 * 1.0, 1e-15);      /* fN = 1: bins of 0.25 */
     ck_assert_double_eq_tol(h[1], 0.5 * 3.0, 1e-15);      /* 0.49999 */
     ck_assert_double_eq_tol(h[2], 0.5 * 2.0, 1e-15);      /* 0.5 */
@@ -512,14 +512,14 @@ START_TEST(test_butter_gain)
 {
     const size_t n = 6000;
     const double r = 0.02, qs[] = {0.002, 0.01, 0.016, 0.02, 0.024, 0.03, 0.05};
-    double *x = malloc(n * sizeof *x), *w = malloc(vtc_butter_work(n, r) * sizeof *w);
+    double *x = malloc(n * sizeof *x), *w = malloc(app_butter_work(n, r) * sizeof *w);
     ck_assert_ptr_nonnull(x);
     ck_assert_ptr_nonnull(w);
     for (size_t k = 0; k < sizeof qs / sizeof qs[0]; k++) {
         for (size_t i = 0; i < n; i++)
             x[i] = cos(2 * PI * qs[k] * (double)i);
-        ck_assert_int_eq(vtc_butter_lowpass(x, n, r, w), 0);
-        double amp, ph, g = vtc_butter_gain(qs[k], r);
+        ck_assert_int_eq(app_butter_lowpass(x, n, r, w), 0);
+        double amp, ph, g = app_butter_gain(qs[k], r);
         tone_fit(x, 1500, 4500, qs[k], &amp, &ph);
         if (getenv("VTC_TEST_VERBOSE"))
             printf("butter: q/r = %.2f gain %.6f analytic %.6f phase %.2e\n", qs[k] / r, amp, g, ph);
@@ -528,23 +528,23 @@ START_TEST(test_butter_gain)
             ck_assert_double_eq_tol(ph, 0.0, 1e-3);
     }
     /* the analytic response itself: -3 dB twice (zero-phase) at the cut-off */
-    ck_assert_double_eq_tol(vtc_butter_gain(r, r), 0.5, 1e-15);
+    ck_assert_double_eq_tol(app_butter_gain(r, r), 0.5, 1e-15);
     /* DC passes exactly; a ramp passes (odd reflection continues it) */
     for (size_t i = 0; i < n; i++)
         x[i] = 3.25;
-    ck_assert_int_eq(vtc_butter_lowpass(x, n, r, w), 0);
+    ck_assert_int_eq(app_butter_lowpass(x, n, r, w), 0);
     for (size_t i = 0; i < n; i++)
         ck_assert_double_eq_tol(x[i], 3.25, 1e-12);
     for (size_t i = 0; i < n; i++)
         x[i] = 0.5 + 1e-3 * (double)i;
-    ck_assert_int_eq(vtc_butter_lowpass(x, n, r, w), 0);
+    ck_assert_int_eq(app_butter_lowpass(x, n, r, w), 0);
     for (size_t i = 0; i < n; i++)
         ck_assert_double_eq_tol(x[i], 0.5 + 1e-3 * (double)i, 1e-9);
     /* bad arguments */
-    ck_assert_int_eq(vtc_butter_lowpass(x, n, 0.5, w), -1);
-    ck_assert_int_eq(vtc_butter_lowpass(x, n, 0.0, w), -1);
-    ck_assert_int_eq(vtc_butter_lowpass(x, 1, r, w), -1);
-    ck_assert_int_eq(vtc_butter_lowpass(NULL, n, r, w), -1);
+    ck_assert_int_eq(app_butter_lowpass(x, n, 0.5, w), -1);
+    ck_assert_int_eq(app_butter_lowpass(x, n, 0.0, w), -1);
+    ck_assert_int_eq(app_butter_lowpass(x, 1, r, w), -1);
+    ck_assert_int_eq(app_butter_lowpass(NULL, n, r, w), -1);
     free(x);
     free(w);
 }
@@ -560,41 +560,41 @@ START_TEST(test_ens_errors)
     double *rows = malloc(m * n * sizeof *rows);
 
     got = m;
-    ck_assert_int_eq(vtc_ens_decompose_f64(NULL, n, &o, &e, 1, rows, n, &got), EMD_EINVAL);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, NULL, &e, 1, rows, n, &got), EMD_EINVAL);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, NULL, 1, rows, n, &got), EMD_EINVAL);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 1, NULL, n, &got), EMD_EINVAL);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 1, rows, n, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 1, rows, n - 1, &got), EMD_EINVAL);
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, 3, &o, &e, 1, rows, n, &got), EMD_ESHORT);
+    ck_assert_int_eq(app_ens_decompose_f64(NULL, n, &o, &e, 1, rows, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, NULL, &e, 1, rows, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, NULL, 1, rows, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 1, NULL, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 1, rows, n, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 1, rows, n - 1, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, 3, &o, &e, 1, rows, n, &got), EMD_ESHORT);
     got = m - 1;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_ESPACE);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_ESPACE);
     ck_assert_uint_eq(got, m - 1);
     got = m;
     e.members = 0;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_EINVAL);
     e.members = 4;
     e.noise = -1.0;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_EINVAL);
     e.noise = 0.2;
     o.max_sifts = 0;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_EINVAL);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_EINVAL);
     o = inner();
     x[100] = NAN;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_ENONFINITE);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_ENONFINITE);
     e.method = EMD_ENS_CEEMDAN;
-    ck_assert_int_eq(vtc_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_ENONFINITE);
+    ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, 2, rows, n, &got), EMD_ENONFINITE);
     {
         float xf[8] = {1, 2, 3, 4, 5, 6, 7, 8}, rf[8];
         size_t g = 1;
-        ck_assert_int_eq(vtc_ens_decompose_f32(xf, 3, &o, &e, 1, rf, 8, &g), EMD_ESHORT);
+        ck_assert_int_eq(app_ens_decompose_f32(xf, 3, &o, &e, 1, rf, 8, &g), EMD_ESHORT);
         xf[2] = INFINITY;
-        ck_assert_int_eq(vtc_ens_decompose_f32(NULL, 8, &o, &e, 1, rf, 8, &g), EMD_EINVAL);
+        ck_assert_int_eq(app_ens_decompose_f32(NULL, 8, &o, &e, 1, rf, 8, &g), EMD_EINVAL);
     }
-    ck_assert_str_eq(vtc_host_strerror(VTC_HOST_ENOMEM), "out of memory");
-    ck_assert_str_eq(vtc_host_strerror(VTC_HOST_EFFT), "the FFT failed");
-    ck_assert_str_eq(vtc_host_strerror(EMD_ESPACE), emd_strerror(EMD_ESPACE));
-    ck_assert_uint_ge(vtc_host_cpus(), 1);
+    ck_assert_str_eq(app_host_strerror(APP_HOST_ENOMEM), "out of memory");
+    ck_assert_str_eq(app_host_strerror(APP_HOST_EFFT), "the FFT failed");
+    ck_assert_str_eq(app_host_strerror(EMD_ESPACE), emd_strerror(EMD_ESPACE));
+    ck_assert_uint_ge(app_host_cpus(), 1);
     free(x);
     free(rows);
 }
@@ -603,26 +603,26 @@ END_TEST
 START_TEST(test_fft_errors)
 {
     double c[8] = {1, 0, -1, 0, 1, 0, -1, 0}, a[8], h[4], f[8];
-    ck_assert_int_eq(vtc_hilbert_fft_f64(NULL, 8, 1.0, a, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 1, 1.0, a, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, 0.0, a, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, -1.0, a, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, NAN, a, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, INFINITY, a, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, 1.0, NULL, NULL, NULL), 0); /* all outputs NULL */
+    ck_assert_int_eq(app_hilbert_fft_f64(NULL, 8, 1.0, a, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 1, 1.0, a, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, 0.0, a, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, -1.0, a, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, NAN, a, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, INFINITY, a, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, 1.0, NULL, NULL, NULL), 0); /* all outputs NULL */
     c[3] = NAN;
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, 1.0, a, NULL, NULL), EMD_ENONFINITE);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, 1.0, a, NULL, NULL), EMD_ENONFINITE);
     c[3] = 0.0;
-    ck_assert_int_eq(vtc_hilbert_fft_f64(c, 8, 0.25, a, f, NULL), 0);
+    ck_assert_int_eq(app_hilbert_fft_f64(c, 8, 0.25, a, f, NULL), 0);
     ck_assert_double_eq_tol(f[4], 1.0, 1e-12); /* a quarter of the sampling rate, dx = 0.25 */
     ck_assert_double_eq_tol(a[5], 1.0, 1e-12);
-    ck_assert_int_eq(vtc_marginal_f64(NULL, f, 1, 8, 8, 1.0, 4, h, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_marginal_f64(a, NULL, 1, 8, 8, 1.0, 4, h, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_marginal_f64(a, f, 1, 8, 8, 1.0, 4, NULL, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_marginal_f64(a, f, 1, 8, 8, 1.0, 0, h, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_marginal_f64(a, f, 1, 8, 7, 1.0, 4, h, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_marginal_f64(a, f, 1, 8, 8, 0.0, 4, h, NULL), EMD_EINVAL);
-    ck_assert_int_eq(vtc_marginal_f64(a, f, 0, 8, 8, 1.0, 4, h, NULL), EMD_OK); /* no IMF */
+    ck_assert_int_eq(app_marginal_f64(NULL, f, 1, 8, 8, 1.0, 4, h, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_marginal_f64(a, NULL, 1, 8, 8, 1.0, 4, h, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_marginal_f64(a, f, 1, 8, 8, 1.0, 4, NULL, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_marginal_f64(a, f, 1, 8, 8, 1.0, 0, h, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_marginal_f64(a, f, 1, 8, 7, 1.0, 4, h, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_marginal_f64(a, f, 1, 8, 8, 0.0, 4, h, NULL), EMD_EINVAL);
+    ck_assert_int_eq(app_marginal_f64(a, f, 0, 8, 8, 1.0, 4, h, NULL), EMD_OK); /* no IMF */
     ck_assert_double_eq(h[0] + h[1] + h[2] + h[3], 0.0);
 }
 END_TEST

@@ -190,7 +190,7 @@ START_TEST(unit_km_h)
                  {"a_w1_max_m_s2", "m_s2", 8}, {"b_1", "1", 1}};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         const char *u;
-        size_t b = vtc_colname_split(cases[i].name, &u);
+        size_t b = app_colname_split(cases[i].name, &u);
         ck_assert_msg(strcmp(u, cases[i].unit) == 0 && b == cases[i].base, "%s: '%s' %zu",
                       cases[i].name, u, b);
     }
