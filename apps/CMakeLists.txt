@@ -15,7 +15,8 @@ add_library(vtc_appcommon STATIC
   common/vtspec.c
   common/ens_host.c
   common/hilbert_fft.c
-  common/outfile.c)
+  common/outfile.c
+  common/util.c)
 target_include_directories(vtc_appcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 # vtspec.c (vtsim, vtsweep) uses libvtc's header; the programs that use it
 # link vtc themselves, so iemd and vtplot do not depend on libvtc

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "csv.h"
+#include "util.h"
 
 #include <errno.h>
 #include <unistd.h>
@@ -89,42 +90,6 @@ void app_usage_msg(const char *fmt, ...)
     va_start(ap, fmt);
     app_usage_vmsg(fmt, ap);
     va_end(ap);
-}
-
-int app_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
-{
-    uint64_t v = 0;
-    const char *p;
-    if (s == NULL || *s == '\0')
-        return -1;
-    for (p = s; *p != '\0'; p++) {
-        if (*p < '0' || *p > '9')
-            return -1;
-        v = v * 10u + (uint64_t)(*p - '0');
-        if (v > UINT32_MAX)
-            return -1;
-    }
-    if (v < lo || v > hi)
-        return -1;
-    *out = (uint32_t)v;
-    return 0;
-}
-
-int app_parse_real(const char *s, double *out)
-{
-    return app_csv_parse_number(s, out) == APP_NUM_OK ? 0 : -1;
-}
-
-char *app_fmt_real(char *buf, double v)
-{
-    int prec;
-    for (prec = 1; prec < 17; prec++) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            return buf;
-    }
-    snprintf(buf, 32, "%.17g", v);
-    return buf;
 }
 
 void app_die_csv(const struct app_csv *c, int rc)

@@ -58,14 +58,4 @@ int app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t
  *  an argument given to an option that takes none): the usage error. */
 APP_NORETURN void app_die_getopt(int ch, char *const argv[]);
 
-/** Strict unsigned integer: decimal digits only, whole string, lo..hi.
- *  0 on success, -1 otherwise. */
-int app_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out);
-/** Strict finite decimal number (vtc-csv(5) number syntax).  0 or -1. */
-int app_parse_real(const char *s, double *out);
-
-/** Shortest "%.Ng" text (N = 1..17) of v that reads back as v exactly;
- *  buf must hold 32 bytes.  Returns buf.  For diagnostics and listings. */
-char *app_fmt_real(char *buf, double v);
-
 #endif /* APP_CLI_H */

@@ -1,6 +1,7 @@
 /* ens_host: threaded EEMD / CEEMDAN with an ordered reduction; see ens_host.h. */
 #define _POSIX_C_SOURCE 200809L
 #include "ens_host.h"
+#include "util.h"
 
 #include <pthread.h>
 #include <stdint.h>
@@ -177,17 +178,6 @@ static void free_workers(struct worker *w, unsigned nw)
     free(w);
 }
 
-static void *alloc_aligned(size_t bytes)
-{
-    void *mem = NULL;
-    size_t align = (size_t)EMD_ALIGN;
-    if (align < sizeof(void *))
-        align = sizeof(void *);
-    if (bytes == 0 || posix_memalign(&mem, align, bytes) != 0)
-        return NULL;
-    return mem;
-}
-
 static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
                      unsigned threads, void *rows, size_t ld, size_t *n_rows)
 {
@@ -234,7 +224,7 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
     if (w == NULL)
         return APP_HOST_ENOMEM;
     for (i = 0; i < nw; i++) {
-        w[i].mem = alloc_aligned(bytes);
+        w[i].mem = app_alloc_aligned(bytes, (size_t)EMD_ALIGN);
         w[i].buf = malloc(buf_elems * rsz);
         if (w[i].mem == NULL || w[i].buf == NULL) {
             free_workers(w, nw);

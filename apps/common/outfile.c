@@ -1,4 +1,4 @@
-/* outfile -- see outfile.h.  Moved here from iemd, shared with vtplot. */
+/* outfile -- see outfile.h. */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L
 #endif
@@ -12,19 +12,16 @@
 #include <sys/types.h>
 #include <unistd.h>
 
-static struct {
-    FILE *fp;
-    const char *path; /* as given, for messages; NULL = standard output */
-    char *target;     /* -o through a symbolic link: the file it names */
-} O;
-
-static char g_tmp[4096];
-static volatile sig_atomic_t g_tmp_live;
+/* The temporary files of the atomic outputs, for the signal handler. */
+static char g_tmp[APP_OUT_MAX][4096];
+static volatile sig_atomic_t g_tmp_live[APP_OUT_MAX];
 
 static void on_signal(int sig)
 {
-    if (g_tmp_live)
-        unlink(g_tmp);
+    int i;
+    for (i = 0; i < APP_OUT_MAX; i++)
+        if (g_tmp_live[i])
+            unlink(g_tmp[i]);
     signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -32,7 +29,11 @@ static void on_signal(int sig)
 static void install_handlers(void)
 {
     static const int sigs[] = {SIGHUP, SIGINT, SIGTERM};
+    static int installed;
     size_t i;
+    if (installed)
+        return;
+    installed = 1;
     for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
         struct sigaction sa, old;
         memset(&sa, 0, sizeof sa);
@@ -89,54 +90,70 @@ static char *resolve_links(const char *path)
     return NULL;
 }
 
-FILE *app_out(void)
+const char *app_out_name(const app_out *o)
 {
-    return O.fp;
+    return o->path != NULL ? o->path : "<stdout>";
 }
 
-void app_out_open(const char *path)
+/* A stream: FILE created or truncated now, written as the rows come. */
+static void open_stream(app_out *o, const char *path)
+{
+    struct stat sb;
+    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+        die_create(path, EISDIR);
+    o->fp = fopen(path, "w");
+    if (o->fp == NULL)
+        die_create(path, errno);
+}
+
+/* Whole: a temporary file beside FILE, renamed over it by finish. */
+static void open_atomic(app_out *o, const char *path)
 {
     const char *slash;
     struct stat sb;
     size_t dirlen;
     mode_t mask;
-    int fd;
+    char *tmp;
+    int fd, slot;
 
-    O.path = path;
-    if (path == NULL) {
-        O.fp = stdout;
-        return;
-    }
     if (stat(path, &sb) == 0) {
         struct stat lsb;
         if (S_ISDIR(sb.st_mode))
             die_create(path, EISDIR);
         if (!S_ISREG(sb.st_mode)) {
             /* a device or a FIFO: write to it directly */
-            O.fp = fopen(path, "w");
-            if (O.fp == NULL)
+            o->fp = fopen(path, "w");
+            if (o->fp == NULL)
                 die_create(path, errno);
             return;
         }
         if (lstat(path, &lsb) == 0 && S_ISLNK(lsb.st_mode)) {
             /* replace the file the link names, not the link */
-            O.target = resolve_links(path);
-            if (O.target == NULL)
+            o->target = resolve_links(path);
+            if (o->target == NULL)
                 die_create(path, errno);
-            path = O.target;
+            path = o->target;
         }
     }
+    for (slot = 0; slot < APP_OUT_MAX && g_tmp_live[slot]; slot++)
+        ;
+    if (slot == APP_OUT_MAX) {
+        app_diag("%s: more than %d outputs at a time", path, (int)APP_OUT_MAX);
+        app_die(EX_SOFTWARE);
+    }
+    tmp = g_tmp[slot];
     slash = strrchr(path, '/');
     dirlen = slash != NULL ? (size_t)(slash - path) + 1 : 0;
-    if (strlen(path) + 16 >= sizeof g_tmp)
+    if (strlen(path) + 16 >= sizeof g_tmp[slot])
         die_create(path, ENAMETOOLONG);
-    memcpy(g_tmp, path, dirlen);
-    snprintf(g_tmp + dirlen, sizeof g_tmp - dirlen, ".%s.XXXXXX", path + dirlen);
+    memcpy(tmp, path, dirlen);
+    snprintf(tmp + dirlen, sizeof g_tmp[slot] - dirlen, ".%s.XXXXXX", path + dirlen);
     install_handlers();
-    fd = mkstemp(g_tmp);
+    fd = mkstemp(tmp);
     if (fd < 0)
         die_create(path, errno);
-    g_tmp_live = 1;
+    g_tmp_live[slot] = 1;
+    o->slot = slot + 1;
     mask = umask(0);
     umask(mask);
     if (fchmod(fd, (mode_t)0666 & ~mask) != 0) {
@@ -144,61 +161,83 @@ void app_out_open(const char *path)
         close(fd);
         die_create(path, err);
     }
-    O.fp = fdopen(fd, "w");
-    if (O.fp == NULL) {
+    o->fp = fdopen(fd, "w");
+    if (o->fp == NULL) {
         close(fd);
         app_die_nomem();
     }
 }
 
-APP_NORETURN void app_out_write_failed(void)
+void app_out_open(app_out *o, const char *path, int mode)
+{
+    o->fp = NULL;
+    o->path = path;
+    o->target = NULL;
+    o->slot = 0;
+    if (path == NULL)
+        o->fp = stdout;
+    else if (mode == APP_OUT_STREAM)
+        open_stream(o, path);
+    else
+        open_atomic(o, path);
+}
+
+APP_NORETURN void app_out_write_failed(app_out *o)
 {
     int err = errno;
-    if (O.fp == stdout && err == EPIPE)
+    if (o->fp == stdout && err == EPIPE)
         app_die(EX_OK); /* the reader closed the pipe: a quiet success */
-    app_diag("%s: write error: %s", O.path != NULL ? O.path : "<stdout>", strerror(err));
-    if (O.fp != NULL && O.fp != stdout) {
-        fclose(O.fp);
-        O.fp = NULL;
+    app_diag("%s: write error: %s", app_out_name(o), strerror(err));
+    if (o->fp != NULL && o->fp != stdout) {
+        fclose(o->fp);
+        o->fp = NULL;
     }
     app_die(EX_IOERR);
 }
 
-void app_out_finish(void)
+void app_out_flush(app_out *o)
 {
-    if (O.fp == stdout) {
-        if (fflush(stdout) == EOF || ferror(stdout))
-            app_out_write_failed();
-        O.fp = NULL;
-        if (fclose(stdout) == EOF) {
-            O.fp = stdout;
-            app_out_write_failed();
-        }
+    if (fflush(o->fp) == EOF)
+        app_out_write_failed(o);
+}
+
+void app_out_finish(app_out *o)
+{
+    FILE *f = o->fp;
+    if (f == NULL)
         return;
+    if (fflush(f) == EOF || ferror(f))
+        app_out_write_failed(o);
+    o->fp = NULL;
+    if (fclose(f) == EOF) {
+        o->fp = f == stdout ? stdout : NULL;
+        app_out_write_failed(o);
     }
-    if (fflush(O.fp) == EOF || ferror(O.fp))
-        app_out_write_failed();
-    if (fclose(O.fp) == EOF) {
-        O.fp = NULL;
-        app_out_write_failed();
-    }
-    O.fp = NULL;
-    if (g_tmp_live) {
-        if (rename(g_tmp, O.target != NULL ? O.target : O.path) != 0)
-            die_create(O.path, errno);
-        g_tmp_live = 0;
+    if (o->slot > 0) {
+        if (rename(g_tmp[o->slot - 1], o->target != NULL ? o->target : o->path) != 0)
+            die_create(o->path, errno);
+        g_tmp_live[o->slot - 1] = 0;
+        o->slot = 0;
     }
 }
 
-void app_out_cleanup(void)
+void app_out_cleanup(app_out *o)
 {
-    if (O.fp != NULL && O.fp != stdout)
-        fclose(O.fp);
-    O.fp = NULL;
-    if (g_tmp_live) {
-        g_tmp_live = 0;
-        unlink(g_tmp);
+    if (o->fp != NULL && o->fp != stdout)
+        fclose(o->fp);
+    o->fp = NULL;
+    if (o->slot > 0 && g_tmp_live[o->slot - 1]) {
+        g_tmp_live[o->slot - 1] = 0;
+        unlink(g_tmp[o->slot - 1]);
     }
-    free(O.target);
-    O.target = NULL;
+    o->slot = 0;
+    free(o->target);
+    o->target = NULL;
+}
+
+void app_finish_stdout(void)
+{
+    app_out o;
+    app_out_open(&o, NULL, APP_OUT_STREAM);
+    app_out_finish(&o);
 }

@@ -1,11 +1,21 @@
 /*
- * outfile -- the output stream of the programs (style.md B10): standard
- * output, or `-o FILE` written to a temporary file in FILE's directory and
- * renamed over FILE only when the program finishes well, so a failed run
- * never leaves a truncated file.  A symbolic link is followed (the file it
- * names is replaced); a device or FIFO is written directly.  SIGHUP, SIGINT
- * and SIGTERM remove the temporary file.  One output per program.  Not
- * installed; not a library API.
+ * outfile -- an output of a program (style.md B10): standard output, or a
+ * file named by -o (or --fit-output), in one of two modes.
+ *
+ * APP_OUT_ATOMIC, for an output that is written whole at the end: the
+ * data go to a temporary file in FILE's directory, renamed over FILE only
+ * when the program finishes well, so a failed run never leaves a truncated
+ * file and FILE keeps its old contents.  A symbolic link is followed (the
+ * file it names is replaced); a device or FIFO is written directly.
+ * SIGHUP, SIGINT and SIGTERM remove the temporary files.
+ *
+ * APP_OUT_STREAM, for an output that is a stream of rows: FILE is created
+ * (or truncated) when opened and the rows go to it as they are written, so
+ * a reader can follow them and a failed run leaves the complete rows
+ * written before the failure.
+ *
+ * At most APP_OUT_MAX outputs are open at a time.  Not installed; not a
+ * library API.
  */
 #ifndef APP_OUTFILE_H
 #define APP_OUTFILE_H
@@ -14,23 +24,42 @@
 
 #include "cli.h"
 
-/** Open the output: NULL = standard output.  Exits 73 when FILE cannot be
+enum { APP_OUT_ATOMIC = 0, APP_OUT_STREAM = 1 };
+enum { APP_OUT_MAX = 4 };
+
+typedef struct app_out {
+    FILE *fp;         /* NULL before app_out_open and after finish/cleanup */
+    const char *path; /* as given, for messages; NULL = standard output */
+    char *target;     /* ATOMIC through a symbolic link: the file it names */
+    int slot;         /* ATOMIC: 1 + slot of the temporary file, 0 = none */
+} app_out;
+
+/** Open o: path NULL = standard output.  Exits 73 when FILE cannot be
  *  created (one line naming it). */
-void app_out_open(const char *path);
+void app_out_open(app_out *o, const char *path, int mode);
 
-/** The output stream (NULL before app_out_open and after app_out_finish). */
-FILE *app_out(void);
+/** "<stdout>" or the path, for messages. */
+const char *app_out_name(const app_out *o);
 
-/** A write failed: EPIPE on standard output is a quiet success (exit 0),
- *  anything else "prog: FILE: write error: ..." and exit 74. */
-APP_NORETURN void app_out_write_failed(void);
+/** A write to o failed: EPIPE on standard output is a quiet success
+ *  (exit 0), anything else "prog: FILE: write error: ..." and exit 74. */
+APP_NORETURN void app_out_write_failed(app_out *o);
 
-/** Flush and close the output and rename the temporary file into place;
- *  exits 74 or 73 on failure. */
-void app_out_finish(void);
+/** Flush o (a streamed row is handed over); exits as
+ *  app_out_write_failed() on failure. */
+void app_out_flush(app_out *o);
 
-/** Close the output without renaming and remove the temporary file (for
- *  the program's cleanup on an error path).  Safe to call at any time. */
-void app_out_cleanup(void);
+/** Flush and close o, and rename an atomic output's temporary file into
+ *  place; exits 74 or 73 on failure.  Nothing happens when o is not open. */
+void app_out_finish(app_out *o);
+
+/** Close o without renaming and remove an atomic output's temporary file
+ *  (for the program's cleanup on an error path).  Safe at any time, also
+ *  on a zeroed app_out never opened. */
+void app_out_cleanup(app_out *o);
+
+/** The end of --help, --version and the listings: flush and close the
+ *  standard output, exiting as app_out_write_failed() on failure. */
+void app_finish_stdout(void);
 
 #endif /* APP_OUTFILE_H */

@@ -13,27 +13,11 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/types.h>
 
 #include "cli.h"
 #include "csv.h"
-
-void *vtspec_grow(void *p, size_t *cap, size_t n, size_t sz)
-{
-    if (n == *cap) {
-        size_t c = *cap != 0 ? 2 * *cap : 4;
-        void *g;
-        if (c > SIZE_MAX / sz)
-            app_die_nomem();
-        g = realloc(p, c * sz);
-        if (g == NULL)
-            app_die_nomem();
-        *cap = c;
-        return g;
-    }
-    return p;
-}
+#include "util.h"
 
 /* Exit status for a libvtc failure that is not the user's fault. */
 int vtspec_lib_exit(int rc)
@@ -101,20 +85,6 @@ static void enum_list(const char *key, char *buf, size_t n)
     }
 }
 
-/* Shortest %g text that reads back exactly, with at least 6 significant
- * digits of room so that 52000 is not written 5.2e+04. */
-char *vtspec_fmt_num(char *buf, double v)
-{
-    int prec;
-    for (prec = 6; prec < 17; prec++) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v)
-            return buf;
-    }
-    snprintf(buf, 32, "%.17g", v);
-    return buf;
-}
-
 static int has_unit(const char *unit)
 {
     return unit[0] != '\0' && strcmp(unit, "1") != 0 && strcmp(unit, "enum") != 0;
@@ -125,8 +95,8 @@ void vtspec_fmt_range(const vtc_param_desc *d, char *buf, size_t n)
 {
     char lo[32], hi[32], names[64];
     int len;
-    vtspec_fmt_num(lo, d->lo);
-    vtspec_fmt_num(hi, d->hi);
+    app_fmt_g(lo, d->lo, 6);
+    app_fmt_g(hi, d->hi, 6);
     len = snprintf(buf, n, "%c%s, %s]", d->lo_open ? '(' : '[', lo, hi);
     if (len < 0 || (size_t)len >= n)
         return;
@@ -243,20 +213,11 @@ static char *trim(char *s)
 static void read_param_file(vtspec *sp, vtspec_run *r, const char *path)
 {
     struct origin o;
-    struct stat sb;
     ssize_t len;
     o.file = path;
     o.line = 0;
     o.opt = "";
-    sp->pf = fopen(path, "r");
-    if (sp->pf == NULL) {
-        app_diag("%s: cannot open: %s", path, strerror(errno));
-        app_die(EX_NOINPUT);
-    }
-    if (fstat(fileno(sp->pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        app_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        app_die(EX_NOINPUT);
-    }
+    sp->pf = app_open_input(path, 0, NULL);
     for (;;) {
         char *s, *eq, *hash, *key, *val;
         errno = 0;
@@ -391,7 +352,7 @@ static void check_parameters(const vtspec_run *r)
         app_diag("the parameters are rejected by libvtc: %s", vtc_strerror(rc));
         app_die(vtspec_lib_exit(rc));
     }
-    vtspec_fmt_num(val, v);
+    app_fmt_g(val, v, 6);
     vtspec_fmt_range(&d, range, sizeof range);
     if (!in_range(&d, v))
         app_die_usage("%s = %s: out of range %s", d.key, val, range);
@@ -514,25 +475,11 @@ static APP_NORETURN void die_profile(vtspec *sp, const char *path, int rc)
 
 static void load_profile(vtspec *sp, struct vtspec_irreg *r)
 {
-    const int use_stdin = strcmp(r->path, "-") == 0;
-    const char *name = use_stdin ? "<stdin>" : r->path;
+    const char *name;
     size_t ix, iz, cap = 0;
-    struct stat sb;
     int rc;
 
-    if (use_stdin) {
-        sp->pf = stdin;
-    } else {
-        sp->pf = fopen(r->path, "r");
-        if (sp->pf == NULL) {
-            app_diag("%s: cannot open: %s", r->path, strerror(errno));
-            app_die(EX_NOINPUT);
-        }
-        if (fstat(fileno(sp->pf), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-            app_diag("%s: cannot open: %s", r->path, strerror(EISDIR));
-            app_die(EX_NOINPUT);
-        }
-    }
+    sp->pf = app_open_input(r->path, 1, &name);
     app_csv_init(&sp->csv, sp->pf, name);
     sp->have_csv = 1;
     if ((rc = app_csv_read_header(&sp->csv)) != APP_CSV_OK)
@@ -558,8 +505,8 @@ static void load_profile(vtspec *sp, struct vtspec_irreg *r)
         }
         if (r->n == cap) {
             size_t c2 = cap;
-            r->x = vtspec_grow(r->x, &c2, r->n, sizeof *r->x);
-            r->z = vtspec_grow(r->z, &cap, r->n, sizeof *r->z);
+            r->x = app_grow(r->x, &c2, r->n, sizeof *r->x);
+            r->z = app_grow(r->z, &cap, r->n, sizeof *r->z);
         }
         r->x[r->n] = x;
         r->z[r->n] = z;
@@ -594,7 +541,7 @@ static void load_profiles(vtspec *sp)
 static void default_irreg(vtspec *sp)
 {
     struct vtspec_irreg *r;
-    sp->irr = vtspec_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
+    sp->irr = app_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
     r = &sp->irr[sp->nirr++];
     memset(r, 0, sizeof *r);
     r->kind = VTSPEC_IRR_HARMONIC;
@@ -696,15 +643,15 @@ int vtspec_option(vtspec *sp, int ch, const char *arg)
     case 'p':
         if (*arg == '\0')
             app_die_usage("-p: empty file name");
-        sp->pfiles = vtspec_grow(sp->pfiles, &sp->cap_pfiles, sp->npfiles, sizeof *sp->pfiles);
+        sp->pfiles = app_grow(sp->pfiles, &sp->cap_pfiles, sp->npfiles, sizeof *sp->pfiles);
         sp->pfiles[sp->npfiles++] = arg;
         return 1;
     case 's':
-        sp->sets = vtspec_grow(sp->sets, &sp->cap_sets, sp->nsets, sizeof *sp->sets);
+        sp->sets = app_grow(sp->sets, &sp->cap_sets, sp->nsets, sizeof *sp->sets);
         sp->sets[sp->nsets++] = arg;
         return 1;
     case 'i':
-        sp->irr = vtspec_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
+        sp->irr = app_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
         parse_irreg(&sp->irr[sp->nirr], arg);
         sp->nirr++;
         return 1;
@@ -759,7 +706,7 @@ void vtspec_set_speed(vtspec_run *r, double kmh, const char *arg)
     o.line = 0;
     snprintf(opt, sizeof opt, "--speed %s: ", arg);
     o.opt = opt;
-    vtspec_fmt_num(buf, kmh / 3.6);
+    app_fmt_g(buf, kmh / 3.6, 6);
     apply_setting(r, "speed_m_s", buf, &o);
 }
 

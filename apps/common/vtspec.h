@@ -136,11 +136,6 @@ APP_NORETURN void vtspec_die(int code, const char *msg);
 int vtspec_lib_exit(int rc);
 
 /* ---- helpers for listings and messages ---- */
-/** Room for element n of p (elements of size sz, capacity *cap); exits
- *  when out of memory. */
-void *vtspec_grow(void *p, size_t *cap, size_t n, size_t sz);
-/** Shortest %g text that reads back exactly, at least 6 digits; buf of 32. */
-char *vtspec_fmt_num(char *buf, double v);
 /** "(0, 10000] kg or 0 (auto)" */
 void vtspec_fmt_range(const vtc_param_desc *d, char *buf, size_t n);
 /** Name of an enumerated value ("modal") or NULL. */

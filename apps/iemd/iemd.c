@@ -8,7 +8,6 @@
 
 #include <emd/emd.h>
 
-#include <errno.h>
 #include <float.h>
 #include <getopt.h>
 #include <math.h>
@@ -29,6 +28,7 @@
 #include "butter.h"
 #include "ens_host.h"
 #include "hilbert_fft.h"
+#include "util.h"
 
 #ifndef VTC_VERSION
 #define VTC_VERSION "0.0.0"
@@ -293,7 +293,7 @@ static struct {
     int have_csv;
     FILE *in;
     const char *src; /* input name for messages */
-    FILE *out;
+    app_out out;
     double *axis;
     struct column *col;
     size_t ncol;
@@ -307,8 +307,7 @@ static struct {
 static void cleanup(void)
 {
     size_t i, k;
-    app_out_cleanup();
-    G.out = NULL;
+    app_out_cleanup(&G.out);
     if (G.have_csv)
         app_csv_free(&G.csv);
     G.have_csv = 0;
@@ -421,26 +420,6 @@ static void parse_ends(struct config *cfg, const char *arg)
 
 enum { MAX_THREADS = 1024, MAX_BINS = 1000000 };
 
-/* Strict unsigned 64-bit decimal: digits only, the whole string. */
-static int parse_u64(const char *s, uint64_t *out)
-{
-    uint64_t v = 0;
-    const char *p;
-    if (s == NULL || *s == '\0')
-        return -1;
-    for (p = s; *p != '\0'; p++) {
-        unsigned d;
-        if (*p < '0' || *p > '9')
-            return -1;
-        d = (unsigned)(*p - '0');
-        if (v > (UINT64_MAX - d) / 10u)
-            return -1;
-        v = v * 10u + d;
-    }
-    *out = v;
-    return 0;
-}
-
 static void parse_args(int argc, char **argv, struct config *cfg)
 {
     int ch;
@@ -492,23 +471,11 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             fputs(usage_line, stdout);
             fputs("\n", stdout);
             fputs(help_text, stdout);
-            if (fflush(stdout) != 0 || ferror(stdout)) {
-                int err = errno;
-                if (err != EPIPE) {
-                    app_diag("<stdout>: write error: %s", strerror(err));
-                    app_die(EX_IOERR);
-                }
-            }
+            app_finish_stdout();
             app_die(EX_OK);
         case 'V':
             printf("iemd %s (libemd %s)\n", VTC_VERSION, emd_version_string());
-            if (fflush(stdout) != 0 || ferror(stdout)) {
-                int err = errno;
-                if (err != EPIPE) {
-                    app_diag("<stdout>: write error: %s", strerror(err));
-                    app_die(EX_IOERR);
-                }
-            }
+            app_finish_stdout();
             app_die(EX_OK);
         case OPT_STOP:
             parse_stop(cfg, optarg);
@@ -566,7 +533,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
                 cfg->ens_opt = "--noise";
             break;
         case OPT_SEED:
-            if (parse_u64(optarg, &cfg->seed) != 0)
+            if (app_parse_u64(optarg, &cfg->seed) != 0)
                 app_die_usage("--seed: bad seed '%s' (want an integer 0 .. 18446744073709551615)",
                               optarg);
             cfg->have_seed = 1;
@@ -789,23 +756,7 @@ static APP_NORETURN void die_csv(int rc)
 
 static void open_input(void)
 {
-    const char *path = G.cfg.input;
-    struct stat sb;
-    if (path == NULL || strcmp(path, "-") == 0) {
-        G.in = stdin;
-        G.src = "<stdin>";
-        return;
-    }
-    G.src = path;
-    G.in = fopen(path, "r");
-    if (G.in == NULL) {
-        app_diag("%s: cannot open: %s", path, strerror(errno));
-        app_die(EX_NOINPUT);
-    }
-    if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        app_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        app_die(EX_NOINPUT);
-    }
+    G.in = app_open_input(G.cfg.input, 1, &G.src);
 }
 
 static void select_columns(void)
@@ -921,13 +872,7 @@ static APP_NORETURN void die_lib(const struct column *col, const char *fn, int r
 
 static void *alloc_workspace(size_t bytes)
 {
-    void *mem = NULL;
-    size_t align = (size_t)EMD_ALIGN;
-    if (align < sizeof(void *))
-        align = sizeof(void *);
-    if (bytes == 0 || posix_memalign(&mem, align, bytes) != 0)
-        return NULL;
-    return mem;
+    return app_alloc_aligned(bytes, (size_t)EMD_ALIGN);
 }
 
 /* Make room for one more component (an IMF or the residue) of col. */
@@ -1443,7 +1388,7 @@ static void hilbert(struct column *col)
 
 static APP_NORETURN void write_failed(void)
 {
-    app_out_write_failed();
+    app_out_write_failed(&G.out);
 }
 
 #define PUT(expr)                                                                            \
@@ -1452,26 +1397,13 @@ static APP_NORETURN void write_failed(void)
             write_failed();                                                                  \
     } while (0)
 
-/* -o FILE through a temporary file renamed into place (apps/common/outfile) */
-static void create_output(void)
-{
-    app_out_open(G.cfg.output);
-    G.out = app_out();
-}
-
-static void finish_output(void)
-{
-    app_out_finish();
-    G.out = NULL;
-}
-
 static void write_samples(void)
 {
     const int digits = G.cfg.use_float ? 9 : 17;
     size_t i, j, k;
     char tag[32];
 
-    PUT(app_csv_put_text(G.out, G.csv.names[G.axis_idx], 1));
+    PUT(app_csv_put_text(G.out.fp, G.csv.names[G.axis_idx], 1));
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
         const char *unit;
@@ -1486,7 +1418,7 @@ static void write_samples(void)
             name = app_colname_make(c->name, base, tag, unit);
             if (name == NULL)
                 app_die_nomem();
-            rc = app_csv_put_text(G.out, name, 0);
+            rc = app_csv_put_text(G.out.fp, name, 0);
             free(name);
             PUT(rc);
         }
@@ -1498,31 +1430,31 @@ static void write_samples(void)
             name = app_colname_make(c->name, base, tag, unit);
             if (name == NULL)
                 app_die_nomem();
-            rc = app_csv_put_text(G.out, name, 0);
+            rc = app_csv_put_text(G.out.fp, name, 0);
             free(name);
             PUT(rc);
             snprintf(tag, sizeof tag, "imf%zu_freq", k + 1);
             name = app_colname_make(c->name, base, tag, G.funit);
             if (name == NULL)
                 app_die_nomem();
-            rc = app_csv_put_text(G.out, name, 0);
+            rc = app_csv_put_text(G.out.fp, name, 0);
             free(name);
             PUT(rc);
         }
     }
-    PUT(app_csv_end_row(G.out));
+    PUT(app_csv_end_row(G.out.fp));
     for (i = 0; i < G.n; i++) {
-        PUT(app_csv_put_number(G.out, G.axis[i], 17, 1));
+        PUT(app_csv_put_number(G.out.fp, G.axis[i], 17, 1));
         for (j = 0; j < G.ncol; j++) {
             const struct column *c = &G.col[j];
             for (k = 0; k <= c->n_imf; k++)
-                PUT(app_csv_put_number(G.out, c->comp[k][i], digits, 0));
+                PUT(app_csv_put_number(G.out.fp, c->comp[k][i], digits, 0));
             for (k = 0; G.cfg.hilbert && k < c->n_imf; k++) {
-                PUT(app_csv_put_number(G.out, c->amp[k * G.n + i], digits, 0));
-                PUT(app_csv_put_number(G.out, c->freq[k * G.n + i], digits, 0));
+                PUT(app_csv_put_number(G.out.fp, c->amp[k * G.n + i], digits, 0));
+                PUT(app_csv_put_number(G.out.fp, c->freq[k * G.n + i], digits, 0));
             }
         }
-        PUT(app_csv_end_row(G.out));
+        PUT(app_csv_end_row(G.out.fp));
     }
 }
 
@@ -1589,23 +1521,23 @@ static void write_stats(void)
         fname = "zc_freq_1"; /* cycles per sample */
         span = (double)(G.n - 1);
     }
-    PUT(app_csv_put_text(G.out, "column_1", 1));
-    PUT(app_csv_put_text(G.out, "component_1", 0));
-    PUT(app_csv_put_text(G.out, "energy_pct_1", 0));
-    PUT(app_csv_put_text(G.out, "sifts_1", 0));
-    PUT(app_csv_put_text(G.out, "segments_1", 0));
-    PUT(app_csv_put_text(G.out, "merged_1", 0));
-    PUT(app_csv_put_text(G.out, "max_sift_hit_1", 0));
-    PUT(app_csv_put_text(G.out, fname, 0));
-    PUT(app_csv_put_text(G.out, "orthogonality_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "column_1", 1));
+    PUT(app_csv_put_text(G.out.fp, "component_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "energy_pct_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "sifts_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "segments_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "merged_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "max_sift_hit_1", 0));
+    PUT(app_csv_put_text(G.out.fp, fname, 0));
+    PUT(app_csv_put_text(G.out.fp, "orthogonality_1", 0));
     for (k = 0; k < 3; k++) {
         snprintf(hname, sizeof hname, "freq_%s_%s", fstat[k], G.funit);
-        PUT(app_csv_put_text(G.out, hname, 0));
+        PUT(app_csv_put_text(G.out.fp, hname, 0));
     }
-    PUT(app_csv_put_text(G.out, "end_ratio_start_1", 0));
-    PUT(app_csv_put_text(G.out, "end_ratio_end_1", 0));
-    PUT(app_csv_put_text(G.out, "orthogonality_emd_1", 0));
-    PUT(app_csv_end_row(G.out));
+    PUT(app_csv_put_text(G.out.fp, "end_ratio_start_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "end_ratio_end_1", 0));
+    PUT(app_csv_put_text(G.out.fp, "orthogonality_emd_1", 0));
+    PUT(app_csv_end_row(G.out.fp));
 
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
@@ -1660,33 +1592,33 @@ static void write_stats(void)
                     app_die(EX_SOFTWARE);
                 }
             }
-            rc = app_csv_put_text(G.out, c->name, 1);
+            rc = app_csv_put_text(G.out.fp, c->name, 1);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)(k + 1), 17, 0);
+                rc = app_csv_put_number(G.out.fp, is_res ? 0.0 : (double)(k + 1), 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, pct[k], 17, 0);
+                rc = app_csv_put_number(G.out.fp, pct[k], 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->sifts, 17, 0);
+                rc = app_csv_put_number(G.out.fp, is_res ? 0.0 : (double)inf->sifts, 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_segments, 17, 0);
+                rc = app_csv_put_number(G.out.fp, is_res ? 0.0 : (double)inf->n_segments, 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->n_merged, 17, 0);
+                rc = app_csv_put_number(G.out.fp, is_res ? 0.0 : (double)inf->n_merged, 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, is_res ? 0.0 : (double)inf->max_sift_hit, 17, 0);
+                rc = app_csv_put_number(G.out.fp, is_res ? 0.0 : (double)inf->max_sift_hit, 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, zc, 17, 0);
+                rc = app_csv_put_number(G.out.fp, zc, 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, io, 17, 0);
+                rc = app_csv_put_number(G.out.fp, io, 17, 0);
             for (q = 0; q < 3 && rc != EOF; q++)
-                rc = app_csv_put_number(G.out, fs[q], 17, 0);
+                rc = app_csv_put_number(G.out.fp, fs[q], 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, ends[0], 17, 0);
+                rc = app_csv_put_number(G.out.fp, ends[0], 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, ends[1], 17, 0);
+                rc = app_csv_put_number(G.out.fp, ends[1], 17, 0);
             if (rc != EOF)
-                rc = app_csv_put_number(G.out, io_emd, 17, 0);
+                rc = app_csv_put_number(G.out.fp, io_emd, 17, 0);
             if (rc != EOF)
-                rc = app_csv_end_row(G.out);
+                rc = app_csv_end_row(G.out.fp);
             if (rc == EOF) {
                 free(pct);
                 write_failed();
@@ -1717,7 +1649,7 @@ static void write_marginal(void)
         }
     }
     snprintf(name, sizeof name, "freq_%s", G.funit);
-    if (app_csv_put_text(G.out, name, 1) == EOF)
+    if (app_csv_put_text(G.out.fp, name, 1) == EOF)
         goto fail;
     for (j = 0; j < G.ncol; j++) {
         const char *unit;
@@ -1728,20 +1660,20 @@ static void write_marginal(void)
             free(h);
             app_die_nomem();
         }
-        rc = app_csv_put_text(G.out, cn, 0);
+        rc = app_csv_put_text(G.out.fp, cn, 0);
         free(cn);
         if (rc == EOF)
             goto fail;
     }
-    if (app_csv_end_row(G.out) == EOF)
+    if (app_csv_end_row(G.out.fp) == EOF)
         goto fail;
     for (b = 0; b < bins; b++) {
-        if (app_csv_put_number(G.out, app_marginal_bin_centre(b, bins, G.dx), 17, 1) == EOF)
+        if (app_csv_put_number(G.out.fp, app_marginal_bin_centre(b, bins, G.dx), 17, 1) == EOF)
             goto fail;
         for (j = 0; j < G.ncol; j++)
-            if (app_csv_put_number(G.out, h[j * bins + b], digits, 0) == EOF)
+            if (app_csv_put_number(G.out.fp, h[j * bins + b], digits, 0) == EOF)
                 goto fail;
-        if (app_csv_end_row(G.out) == EOF)
+        if (app_csv_end_row(G.out.fp) == EOF)
             goto fail;
     }
     free(h);
@@ -1773,8 +1705,7 @@ int main(int argc, char **argv)
     if (G.cfg.ens != ENS_NONE)
         build_ens(&G.cfg, &e);
     if (G.cfg.show_opts) {
-        app_out_open(NULL);
-        G.out = app_out();
+        app_out_open(&G.out, NULL, APP_OUT_ATOMIC);
         show_opts(&o);
         if (G.cfg.ens != ENS_NONE)
             show_ens(&e);
@@ -1785,13 +1716,14 @@ int main(int argc, char **argv)
         }
         if (ferror(stdout))
             write_failed();
-        finish_output();
+        app_out_finish(&G.out);
         cleanup();
         return EX_OK;
     }
 
     open_input();
-    create_output();
+    /* -o FILE: written whole, through a temporary file renamed into place */
+    app_out_open(&G.out, G.cfg.output, APP_OUT_ATOMIC);
     app_csv_init(&G.csv, G.in, G.src);
     G.have_csv = 1;
     if ((rc = app_csv_read_header(&G.csv)) != APP_CSV_OK)
@@ -1824,7 +1756,7 @@ int main(int argc, char **argv)
         write_marginal();
     else
         write_samples();
-    finish_output();
+    app_out_finish(&G.out);
     cleanup();
     return EX_OK;
 }

@@ -14,12 +14,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
 
 #include "cli.h"
 #include "outfile.h"
+#include "util.h"
 #include "csv.h"
 #include "vtplot.h"
 
@@ -127,7 +127,7 @@ static struct {
     int have_csv;
     FILE *in;
     const char *src;
-    FILE *out;
+    app_out out;
     size_t axis_idx;
     double *axis;
     double **data; /* per header column, NULL when not needed */
@@ -143,8 +143,7 @@ static struct {
 static void cleanup(void)
 {
     size_t i;
-    app_out_cleanup();
-    G.out = NULL;
+    app_out_cleanup(&G.out);
     if (G.have_csv) {
         if (G.data != NULL)
             for (i = 0; i < G.nfields; i++)
@@ -338,23 +337,7 @@ static APP_NORETURN void die_header(const char *fmt, const char *a, const char *
 
 static void open_input(void)
 {
-    const char *path = C.input;
-    struct stat sb;
-    if (path == NULL || strcmp(path, "-") == 0) {
-        G.in = stdin;
-        G.src = "<stdin>";
-        return;
-    }
-    G.src = path;
-    G.in = fopen(path, "r");
-    if (G.in == NULL) {
-        app_diag("%s: cannot open: %s", path, strerror(errno));
-        app_die(EX_NOINPUT);
-    }
-    if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        app_diag("%s: cannot open: %s", path, strerror(EISDIR));
-        app_die(EX_NOINPUT);
-    }
+    G.in = app_open_input(C.input, 1, &G.src);
 }
 
 static struct panel *new_panel(int kind)
@@ -606,24 +589,6 @@ static void read_rows(void)
 /* ---------------------------------------------------------------------- */
 /* output */
 
-static APP_NORETURN void write_failed(void)
-{
-    app_out_write_failed();
-}
-
-/* -o FILE through a temporary file renamed into place (apps/common/outfile) */
-static void create_output(void)
-{
-    app_out_open(C.output);
-    G.out = app_out();
-}
-
-static void finish_output(void)
-{
-    app_out_finish();
-    G.out = NULL;
-}
-
 int main(int argc, char **argv)
 {
     struct plot p;
@@ -638,7 +603,8 @@ int main(int argc, char **argv)
     parse_args(argc, argv);
 
     open_input();
-    create_output();
+    /* -o FILE: written whole, through a temporary file renamed into place */
+    app_out_open(&G.out, C.output, APP_OUT_ATOMIC);
     app_csv_init(&G.csv, G.in, G.src);
     G.have_csv = 1;
     if ((rc = app_csv_read_header(&G.csv)) != APP_CSV_OK)
@@ -680,9 +646,9 @@ int main(int argc, char **argv)
         app_die_nomem();
     if (rc != 0)
         app_die(rc);
-    if (fwrite(G.svg, 1, G.svglen, G.out) != G.svglen)
-        write_failed();
-    finish_output();
+    if (fwrite(G.svg, 1, G.svglen, G.out.fp) != G.svglen)
+        app_out_write_failed(&G.out);
+    app_out_finish(&G.out);
     cleanup();
     return EX_OK;
 }

@@ -22,12 +22,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/types.h>
 
 #include "cli.h"
 #include "colname.h"
 #include "csv.h"
+#include "outfile.h"
+#include "util.h"
 #include "vtspec.h"
 
 #ifndef VTC_VERSION
@@ -125,7 +126,7 @@ static struct {
     vtspec_run run; /* the parameters and the run length */
     vtc_model *m;
     vtc_sim *s;
-    FILE *out;
+    app_out out;
     size_t *sel; /* selected probe indices */
     size_t nsel;
     double *row;
@@ -134,9 +135,7 @@ static struct {
 
 static void cleanup(void)
 {
-    if (G.out != NULL && G.out != stdout)
-        fclose(G.out);
-    G.out = NULL;
+    app_out_cleanup(&G.out);
     vtc_sim_free(G.s);
     G.s = NULL;
     vtc_model_free(G.m);
@@ -151,67 +150,13 @@ static void cleanup(void)
 }
 
 /* ---------------------------------------------------------------------- */
-/* output */
-
-static const char *out_name(void)
-{
-    return G.cfg.output != NULL ? G.cfg.output : "<stdout>";
-}
-
-static APP_NORETURN void write_failed(void)
-{
-    int err = errno;
-    if (G.out == stdout && err == EPIPE)
-        app_die(EX_OK); /* the reader closed the pipe: a quiet success */
-    app_diag("%s: write error: %s", out_name(), strerror(err));
-    app_die(EX_IOERR);
-}
+/* output: a stream (apps/common/outfile), the rows handed over as computed */
 
 #define PUT(expr)                                                                            \
     do {                                                                                     \
         if ((expr) == EOF)                                                                   \
-            write_failed();                                                                  \
+            app_out_write_failed(&G.out);                                                    \
     } while (0)
-
-/* Flush and close the output; any failure is a write error. */
-static void finish_output(void)
-{
-    FILE *f = G.out;
-    if (f == NULL)
-        return;
-    if (fflush(f) == EOF || ferror(f))
-        write_failed();
-    G.out = NULL;
-    if (fclose(f) == EOF) {
-        G.out = f == stdout ? stdout : NULL;
-        write_failed();
-    }
-}
-
-static void create_output(void)
-{
-    struct stat sb;
-    if (G.cfg.output == NULL) {
-        G.out = stdout;
-        return;
-    }
-    if (stat(G.cfg.output, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        app_diag("%s: cannot create: %s", G.cfg.output, strerror(EISDIR));
-        app_die(EX_CANTCREAT);
-    }
-    G.out = fopen(G.cfg.output, "w");
-    if (G.out == NULL) {
-        app_diag("%s: cannot create: %s", G.cfg.output, strerror(errno));
-        app_die(EX_CANTCREAT);
-    }
-}
-
-/* stdout for --help, --version and the listings */
-static void finish_stdout(void)
-{
-    G.out = stdout;
-    finish_output();
-}
 
 /* ---------------------------------------------------------------------- */
 /* option parsing */
@@ -220,7 +165,7 @@ static void print_version(void)
 {
     printf("vtsim %s (libvtc %s, SUNDIALS %s)\n", VTC_VERSION, vtc_version_string(),
            vtc_sundials_version_string());
-    finish_stdout();
+    app_finish_stdout();
 }
 
 static void parse_args(int argc, char **argv, struct config *cfg)
@@ -241,7 +186,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             fputs(usage_line, stdout);
             fputs("\n", stdout);
             fputs(help_text, stdout);
-            finish_stdout();
+            app_finish_stdout();
             app_die(EX_OK);
         case 'V':
             print_version();
@@ -354,12 +299,12 @@ static void list_params(void)
             if (nm != NULL)
                 snprintf(val, sizeof val, "%s", nm);
             else
-                vtspec_fmt_num(val, v);
+                app_fmt_g(val, v, 6);
             nm = vtspec_enum_name(pd.key, pd.def);
             if (nm != NULL)
                 snprintf(def, sizeof def, "%s", nm);
             else
-                vtspec_fmt_num(def, pd.def);
+                app_fmt_g(def, pd.def, 6);
             {
                 /* the range without the unit (it has its own column) */
                 vtc_param_desc r = pd;
@@ -410,15 +355,15 @@ static void list_params(void)
         char c[32], e[32], f[32];
         printf("  integrator = %s  adaptive steps: rtol %s, atol %s m and %s m/s, largest step %s "
                "(output interval %s s; dt_s not used)\n",
-               vtspec_method_name(G.run.p.integrator), vtspec_fmt_num(a, G.run.p.rtol), vtspec_fmt_num(b, G.run.p.atol_m),
-               vtspec_fmt_num(c, G.run.p.atol_m_s),
-               G.run.p.max_step_s > 0.0 ? strcat(vtspec_fmt_num(e, G.run.p.max_step_s), " s") : "none",
+               vtspec_method_name(G.run.p.integrator), app_fmt_g(a, G.run.p.rtol, 6), app_fmt_g(b, G.run.p.atol_m, 6),
+               app_fmt_g(c, G.run.p.atol_m_s, 6),
+               G.run.p.max_step_s > 0.0 ? strcat(app_fmt_g(e, G.run.p.max_step_s, 6), " s") : "none",
                app_fmt_real(f, g_delta));
     } else {
         printf("  dt = %s s  step used (output interval %s s)\n", app_fmt_real(a, d.dt_s),
                app_fmt_real(b, g_delta));
     }
-    printf("  run = %s m  distance wheelset 1 travels\n", vtspec_fmt_num(a, G.run.length_m));
+    printf("  run = %s m  distance wheelset 1 travels\n", app_fmt_g(a, G.run.length_m, 6));
 }
 
 /* Channel descriptions: '#' in a pattern matches one digit, which the
@@ -545,9 +490,9 @@ static APP_NORETURN void run_failed(int rc)
     if (msg == NULL || *msg == '\0')
         msg = vtc_strerror(rc);
     /* the rows written so far are complete: hand them over */
-    if (G.out != NULL && (fflush(G.out) == EOF || ferror(G.out))) {
-        if (!(G.out == stdout && errno == EPIPE))
-            app_diag("%s: write error: %s", out_name(), strerror(errno));
+    if (G.out.fp != NULL && (fflush(G.out.fp) == EOF || ferror(G.out.fp))) {
+        if (!(G.out.fp == stdout && errno == EPIPE))
+            app_diag("%s: write error: %s", app_out_name(&G.out), strerror(errno));
     }
     if (vtspec_lib_exit(rc) == EX_SOFTWARE)
         app_diag("vtc_sim_advance: %s (status %d)", msg, rc);
@@ -565,10 +510,10 @@ static void run(void)
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
     if (G.row == NULL)
         app_die_nomem();
-    create_output();
+    app_out_open(&G.out, G.cfg.output, APP_OUT_STREAM);
     for (j = 0; j < G.nsel; j++)
-        PUT(app_csv_put_text(G.out, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
-    PUT(app_csv_end_row(G.out));
+        PUT(app_csv_put_text(G.out.fp, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
+    PUT(app_csv_end_row(G.out.fp));
     for (k = 0.0; k <= kmax; k += 1.0) {
         rc = vtc_sim_advance(G.s, k * g_delta);
         if (rc < 0)
@@ -578,18 +523,17 @@ static void run(void)
             run_failed(rc);
         for (j = 0; j < G.nsel; j++) {
             if (!isfinite(G.row[G.sel[j]])) {
-                if (fflush(G.out) == EOF)
-                    write_failed();
+                app_out_flush(&G.out);
                 app_diag("t = %.6g s: channel '%s' is not finite", k * g_delta,
                          vtc_sim_probe_name(G.s, G.sel[j]));
                 app_die(EX_FAIL);
             }
         }
         for (j = 0; j < G.nsel; j++)
-            PUT(app_csv_put_number(G.out, G.row[G.sel[j]], 17, j == 0));
-        PUT(app_csv_end_row(G.out));
+            PUT(app_csv_put_number(G.out.fp, G.row[G.sel[j]], 17, j == 0));
+        PUT(app_csv_end_row(G.out.fp));
     }
-    finish_output();
+    app_out_finish(&G.out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -609,7 +553,7 @@ int main(int argc, char **argv)
     if (G.cfg.list_params) {
         list_params();
         if (!G.cfg.list_channels) {
-            finish_stdout();
+            app_finish_stdout();
             cleanup();
             return EX_OK;
         }
@@ -623,7 +567,7 @@ int main(int argc, char **argv)
         if (G.cfg.list_params)
             printf("\n");
         list_channels();
-        finish_stdout();
+        app_finish_stdout();
         cleanup();
         return EX_OK;
     }

@@ -25,7 +25,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
 
@@ -33,6 +32,8 @@
 #include "colname.h"
 #include "csv.h"
 #include "fit.h"
+#include "outfile.h"
+#include "util.h"
 #include "vtspec.h"
 
 #ifndef VTC_VERSION
@@ -165,8 +166,8 @@ static struct {
     size_t ncolnames;
     double delta;
 
-    FILE *out, *fout, *in;
-    const char *out_name, *fout_name;
+    app_out out, fout;
+    FILE *in;
     app_csv csv;
     int have_csv;
     double *fx, *fy; /* the data of the fit */
@@ -221,12 +222,8 @@ static void cleanup(void)
     }
     free(G.threads);
     G.threads = NULL;
-    if (G.out != NULL && G.out != stdout)
-        fclose(G.out);
-    G.out = NULL;
-    if (G.fout != NULL && G.fout != stdout)
-        fclose(G.fout);
-    G.fout = NULL;
+    app_out_cleanup(&G.out);
+    app_out_cleanup(&G.fout);
     if (G.have_csv)
         app_csv_free(&G.csv);
     G.have_csv = 0;
@@ -261,87 +258,28 @@ static void cleanup(void)
     G.fits = NULL;
 }
 
-static void *xmalloc(size_t n, size_t sz)
-{
-    void *p;
-    if (n == 0)
-        n = 1;
-    if (n > SIZE_MAX / sz)
-        app_die_nomem();
-    p = calloc(n, sz);
-    if (p == NULL)
-        app_die_nomem();
-    return p;
-}
-
 /* ---------------------------------------------------------------------- */
-/* output */
+/* output (apps/common/outfile): the case table is a stream, the fit table
+ * is written whole */
 
-static APP_NORETURN void write_failed_name(int is_stdout, const char *name)
+static APP_NORETURN void write_failed(app_out *o)
 {
     int err = errno;
-    if (is_stdout && err == EPIPE)
-        app_die(EX_OK); /* the reader closed the pipe: a quiet success */
     progress_clear();
-    app_diag("%s: write error: %s", name, strerror(err));
-    app_die(EX_IOERR);
+    errno = err;
+    app_out_write_failed(o);
 }
 
-static const char *file_name(FILE *f)
-{
-    if (f == stdout)
-        return "<stdout>";
-    return f == G.fout ? G.fout_name : G.out_name;
-}
-
-static APP_NORETURN void write_failed(FILE *f)
-{
-    write_failed_name(f == stdout, file_name(f));
-}
-
-#define PUT(f, expr)                                                                         \
+#define PUT(o, expr)                                                                         \
     do {                                                                                     \
         if ((expr) == EOF)                                                                   \
-            write_failed(f);                                                                 \
+            write_failed(o);                                                                 \
     } while (0)
 
-/* Open path for writing ("-" or NULL: stdout); *name for messages. */
-static FILE *create_file(const char *path, const char **name)
+/* Open path for writing ("-" or NULL: stdout). */
+static void create_file(app_out *o, const char *path, int mode)
 {
-    struct stat sb;
-    FILE *f;
-    *name = "<stdout>";
-    if (path == NULL || strcmp(path, "-") == 0)
-        return stdout;
-    *name = path;
-    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        app_diag("%s: cannot create: %s", path, strerror(EISDIR));
-        app_die(EX_CANTCREAT);
-    }
-    f = fopen(path, "w");
-    if (f == NULL) {
-        app_diag("%s: cannot create: %s", path, strerror(errno));
-        app_die(EX_CANTCREAT);
-    }
-    return f;
-}
-
-/* Flush and close *fp (stdout too); any failure is a write error. */
-static void finish_file(FILE **fp)
-{
-    FILE *f = *fp;
-    int is_stdout = f == stdout;
-    const char *name;
-    if (f == NULL)
-        return;
-    name = file_name(f);
-    if (fflush(f) == EOF || ferror(f))
-        write_failed(f);
-    *fp = NULL;
-    if (fclose(f) == EOF) {
-        *fp = is_stdout ? stdout : NULL;
-        write_failed_name(is_stdout, name);
-    }
+    app_out_open(o, path == NULL || strcmp(path, "-") == 0 ? NULL : path, mode);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -379,7 +317,7 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
         if (count > 100000.0)
             app_die_usage("%s: range '%s' has more than 100000 values", opt, list);
         n = (size_t)count;
-        G.cases = xmalloc(n, sizeof *G.cases);
+        G.cases = app_xcalloc(n, sizeof *G.cases);
         for (i = 0; i < n; i++) {
             struct sweep_case *c = &G.cases[i];
             snprintf(c->text, sizeof c->text, "%.12g", A + (double)i * S);
@@ -392,7 +330,7 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
         const char *comma = strchr(list, ',');
         size_t len = comma != NULL ? (size_t)(comma - list) : strlen(list);
         struct sweep_case *c;
-        G.cases = vtspec_grow(G.cases, &cap, G.ncases, sizeof *G.cases);
+        G.cases = app_grow(G.cases, &cap, G.ncases, sizeof *G.cases);
         c = &G.cases[G.ncases++];
         memset(c, 0, sizeof *c);
         if (len == 0)
@@ -419,8 +357,7 @@ static void print_version(void)
 {
     printf("vtsweep %s (libvtc %s, SUNDIALS %s)\n", VTC_VERSION, vtc_version_string(),
            vtc_sundials_version_string());
-    G.out = stdout;
-    finish_file(&G.out);
+    app_finish_stdout();
 }
 
 static void parse_args(int argc, char **argv)
@@ -446,8 +383,7 @@ static void parse_args(int argc, char **argv)
             fputs(usage_line, stdout);
             fputs("\n", stdout);
             fputs(help_text, stdout);
-            G.out = stdout;
-            finish_file(&G.out);
+            app_finish_stdout();
             app_die(EX_OK);
         case 'V':
             print_version();
@@ -456,7 +392,7 @@ static void parse_args(int argc, char **argv)
             G.axis = optarg;
             break;
         case 'c':
-            G.columns = vtspec_grow(G.columns, &G.cap_columns, G.ncolumns, sizeof *G.columns);
+            G.columns = app_grow(G.columns, &G.cap_columns, G.ncolumns, sizeof *G.columns);
             G.columns[G.ncolumns++] = optarg;
             break;
         case OPT_SPEEDS:
@@ -530,26 +466,26 @@ static const char *common_unit(const char *const *names, size_t n)
     return unit != NULL ? unit : "";
 }
 
-static void put_name(FILE *f, const char *base, const char *unit, int first)
+static void put_name(app_out *f, const char *base, const char *unit, int first)
 {
     char buf[160];
     snprintf(buf, sizeof buf, "%s%s%s", base, unit[0] != '\0' ? "_" : "", unit);
-    PUT(f, app_csv_put_text(f, buf, first));
+    PUT(f, app_csv_put_text(f->fp, buf, first));
 }
 
-static void fit_header(FILE *f, const char *unit)
+static void fit_header(app_out *f, const char *unit)
 {
-    PUT(f, app_csv_put_text(f, "column_1", 1));
-    PUT(f, app_csv_put_text(f, "n_1", 0));
-    PUT(f, app_csv_put_text(f, "c_1", 0));
-    PUT(f, app_csv_put_text(f, "c_se_1", 0));
-    PUT(f, app_csv_put_text(f, "b_1", 0));
-    PUT(f, app_csv_put_text(f, "b_se_1", 0));
+    PUT(f, app_csv_put_text(f->fp, "column_1", 1));
+    PUT(f, app_csv_put_text(f->fp, "n_1", 0));
+    PUT(f, app_csv_put_text(f->fp, "c_1", 0));
+    PUT(f, app_csv_put_text(f->fp, "c_se_1", 0));
+    PUT(f, app_csv_put_text(f->fp, "b_1", 0));
+    PUT(f, app_csv_put_text(f->fp, "b_se_1", 0));
     put_name(f, "d", unit, 0);
     put_name(f, "d_se", unit, 0);
     put_name(f, "rms_resid", unit, 0);
-    PUT(f, app_csv_put_text(f, "r2_1", 0));
-    PUT(f, app_csv_end_row(f));
+    PUT(f, app_csv_put_text(f->fp, "r2_1", 0));
+    PUT(f, app_csv_end_row(f->fp));
 }
 
 /* Fit column name (data x, y, n); exit 1 on failure (nothing written). */
@@ -567,38 +503,38 @@ static void fit_one(const char *name, const char *xname, const double *x, const 
     }
 }
 
-static void fit_row(FILE *f, const char *name, const vts_fit *r)
+static void fit_row(app_out *f, const char *name, const vts_fit *r)
 {
     char nb[32];
     snprintf(nb, sizeof nb, "%zu", r->n);
-    PUT(f, app_csv_put_text(f, name, 1));
-    PUT(f, app_csv_put_text(f, nb, 0));
-    PUT(f, app_csv_put_number(f, r->c, 17, 0));
-    PUT(f, app_csv_put_number(f, r->c_se, 17, 0));
-    PUT(f, app_csv_put_number(f, r->b, 17, 0));
-    PUT(f, app_csv_put_number(f, r->b_se, 17, 0));
-    PUT(f, app_csv_put_number(f, r->d, 17, 0));
-    PUT(f, app_csv_put_number(f, r->d_se, 17, 0));
-    PUT(f, app_csv_put_number(f, r->rms_resid, 17, 0));
-    PUT(f, app_csv_put_number(f, r->r2, 17, 0));
-    PUT(f, app_csv_end_row(f));
+    PUT(f, app_csv_put_text(f->fp, name, 1));
+    PUT(f, app_csv_put_text(f->fp, nb, 0));
+    PUT(f, app_csv_put_number(f->fp, r->c, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->c_se, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->b, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->b_se, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->d, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->d_se, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->rms_resid, 17, 0));
+    PUT(f, app_csv_put_number(f->fp, r->r2, 17, 0));
+    PUT(f, app_csv_end_row(f->fp));
 }
 
 /* Fit every column (ny columns of n values, one after the other in y),
  * then write the table to f. */
-static void fit_table(FILE **f, const char *const *names, size_t ny, const char *xname,
+static void fit_table(app_out *f, const char *const *names, size_t ny, const char *xname,
                       const double *x, const double *y, size_t n)
 {
-    vts_fit *r = xmalloc(ny, sizeof *r);
+    vts_fit *r = app_xcalloc(ny, sizeof *r);
     const char *unit = common_unit(names, ny);
     size_t j;
     G.fits = r; /* freed by cleanup */
     for (j = 0; j < ny; j++)
         fit_one(names[j], xname, x, y + j * n, n, &r[j]);
-    fit_header(*f, unit);
+    fit_header(f, unit);
     for (j = 0; j < ny; j++)
-        fit_row(*f, names[j], &r[j]);
-    finish_file(f);
+        fit_row(f, names[j], &r[j]);
+    app_out_finish(f);
 }
 
 /* Before a sweep: at least 4 distinct positive values. */
@@ -634,12 +570,10 @@ static APP_NORETURN void die_csv(int rc)
 
 static void fit_only(void)
 {
-    const int use_stdin = G.input == NULL || strcmp(G.input, "-") == 0;
-    const char *name = use_stdin ? "<stdin>" : G.input;
+    const char *name;
     size_t ix, *iy, ny, i, j, n = 0, cap = 0;
     const char **ynames;
     double *Y;
-    struct stat sb;
     int rc;
 
     if (!G.fit)
@@ -649,26 +583,14 @@ static void fit_only(void)
                       G.sweep_opt);
     if (G.output != NULL && G.fit_output != NULL)
         app_die_usage("-o and --fit-output both name the fit table");
-    if (use_stdin) {
-        G.in = stdin;
-    } else {
-        G.in = fopen(G.input, "r");
-        if (G.in == NULL) {
-            app_diag("%s: cannot open: %s", G.input, strerror(errno));
-            app_die(EX_NOINPUT);
-        }
-        if (fstat(fileno(G.in), &sb) == 0 && S_ISDIR(sb.st_mode)) {
-            app_diag("%s: cannot open: %s", G.input, strerror(EISDIR));
-            app_die(EX_NOINPUT);
-        }
-    }
+    G.in = app_open_input(G.input, 1, &name);
     app_csv_init(&G.csv, G.in, name);
     G.have_csv = 1;
     if ((rc = app_csv_read_header(&G.csv)) != APP_CSV_OK)
         die_csv(rc);
     if ((rc = app_csv_find_column(&G.csv, G.axis != NULL ? G.axis : "1", &ix)) != APP_CSV_OK)
         die_csv(rc);
-    iy = xmalloc(G.csv.nfields, sizeof *iy);
+    iy = app_xcalloc(G.csv.nfields, sizeof *iy);
     G.probe = iy; /* freed by cleanup */
     ny = 0;
     if (G.ncolumns > 0) {
@@ -689,7 +611,7 @@ static void fit_only(void)
             die_csv(APP_CSV_EDATA);
         }
     }
-    ynames = xmalloc(ny, sizeof *ynames);
+    ynames = app_xcalloc(ny, sizeof *ynames);
     G.chan = ynames; /* freed by cleanup */
     for (j = 0; j < ny; j++) {
         ynames[j] = G.csv.names[iy[j]];
@@ -728,14 +650,14 @@ static void fit_only(void)
         n++;
     }
     /* columns of Y, one after the other */
-    Y = xmalloc(n * ny, sizeof *Y);
+    Y = app_xcalloc(n * ny, sizeof *Y);
     for (i = 0; i < n; i++)
         for (j = 0; j < ny; j++)
             Y[j * n + i] = G.fy[i * ny + j];
     free(G.fy);
     G.fy = Y;
     (void)common_unit(ynames, ny);
-    G.fout = create_file(G.fit_output != NULL ? G.fit_output : G.output, &G.fout_name);
+    create_file(&G.fout, G.fit_output != NULL ? G.fit_output : G.output, APP_OUT_ATOMIC);
     fit_table(&G.fout, ynames, ny, G.csv.names[ix], G.fx, G.fy, n);
 }
 
@@ -795,7 +717,7 @@ static void make_cases(void)
     } else {
         struct sweep_case *c;
         G.first_col = "V_km_h";
-        G.cases = xmalloc(1, sizeof *G.cases);
+        G.cases = app_xcalloc(1, sizeof *G.cases);
         G.ncases = 1;
         c = &G.cases[0];
         c->run = G.base;
@@ -843,10 +765,10 @@ static void select_channels(void)
     }
     n = vtc_sim_probe_count(s);
     G.nprobe = n;
-    G.chan_copy = xmalloc(strlen(G.channels != NULL ? G.channels : "a_w1_m_s2") + 1, 1);
+    G.chan_copy = app_xcalloc(strlen(G.channels != NULL ? G.channels : "a_w1_m_s2") + 1, 1);
     strcpy(G.chan_copy, G.channels != NULL ? G.channels : "a_w1_m_s2");
-    G.chan = xmalloc(strlen(G.chan_copy) / 2 + 1, sizeof *G.chan);
-    G.probe = xmalloc(strlen(G.chan_copy) / 2 + 1, sizeof *G.probe);
+    G.chan = app_xcalloc(strlen(G.chan_copy) / 2 + 1, sizeof *G.chan);
+    G.probe = app_xcalloc(strlen(G.chan_copy) / 2 + 1, sizeof *G.probe);
     G.probe_x = n;
     for (i = 0; i < n; i++)
         if (strcmp(vtc_sim_probe_name(s, i), "x_m") == 0)
@@ -885,7 +807,7 @@ static void select_channels(void)
     if (G.probe_x == n)
         app_die(EX_SOFTWARE);
 
-    G.colnames = xmalloc(1 + 3 * G.nch, sizeof *G.colnames);
+    G.colnames = app_xcalloc(1 + 3 * G.nch, sizeof *G.colnames);
     for (k = 0; k < G.nch; k++) {
         const char *unit;
         size_t bl = app_colname_split(G.chan[k], &unit);
@@ -898,7 +820,7 @@ static void select_channels(void)
         if (a == NULL || b == NULL || c == NULL)
             app_die_nomem();
     }
-    G.res = xmalloc(G.ncases * 3 * G.nch, sizeof *G.res);
+    G.res = app_xcalloc(G.ncases * 3 * G.nch, sizeof *G.res);
     for (i = 0; i < G.ncases; i++) {
         G.cases[i].max = G.res + 3 * G.nch * i;
         G.cases[i].xmax = G.cases[i].max + G.nch;
@@ -1041,7 +963,7 @@ static void start_workers(void)
     }
     G.have_sync = 1;
     G.threaded = 1; /* before any worker reads it */
-    G.threads = xmalloc(n, sizeof *G.threads);
+    G.threads = app_xcalloc(n, sizeof *G.threads);
     for (i = 0; i < n; i++) {
         int e = pthread_create(&G.threads[i], NULL, worker, NULL);
         if (e != 0) {
@@ -1097,17 +1019,17 @@ static void sweep(void)
     } else if (G.fit_output != NULL) {
         app_die_usage("--fit-output goes with --fit power");
     }
-    G.out = create_file(G.output, &G.out_name);
+    create_file(&G.out, G.output, APP_OUT_STREAM);
     if (G.fit)
-        G.fout = create_file(G.fit_output, &G.fout_name);
+        create_file(&G.fout, G.fit_output, APP_OUT_ATOMIC);
     G.progress = isatty(2);
 
-    PUT(G.out, app_csv_put_text(G.out, G.first_col, 1));
+    PUT(&G.out, app_csv_put_text(G.out.fp, G.first_col, 1));
     for (j = 0; j < G.ncolnames; j++)
-        PUT(G.out, app_csv_put_text(G.out, G.colnames[j], 0));
-    PUT(G.out, app_csv_end_row(G.out));
-    if (fflush(G.out) == EOF)
-        write_failed(G.out);
+        PUT(&G.out, app_csv_put_text(G.out.fp, G.colnames[j], 0));
+    PUT(&G.out, app_csv_end_row(G.out.fp));
+    if (fflush(G.out.fp) == EOF)
+        write_failed(&G.out);
 
     start_workers();
     for (k = 0; k < G.ncases; k++) {
@@ -1115,8 +1037,8 @@ static void sweep(void)
         progress(k);
         wait_case(k);
         if (c->code != 0) {
-            if (fflush(G.out) == EOF || ferror(G.out)) {
-                if (!(G.out == stdout && errno == EPIPE))
+            if (fflush(G.out.fp) == EOF || ferror(G.out.fp)) {
+                if (!(G.out.fp == stdout && errno == EPIPE))
                     app_diag("%s: write error: %s", G.output ? G.output : "<stdout>",
                              strerror(errno));
             }
@@ -1125,23 +1047,23 @@ static void sweep(void)
             app_diag("%s", c->msg);
             app_die(c->code);
         }
-        PUT(G.out, app_csv_put_number(G.out, c->value, 17, 1));
+        PUT(&G.out, app_csv_put_number(G.out.fp, c->value, 17, 1));
         for (j = 0; j < G.nch; j++) {
-            PUT(G.out, app_csv_put_number(G.out, c->max[j], 17, 0));
-            PUT(G.out, app_csv_put_number(G.out, c->xmax[j], 17, 0));
-            PUT(G.out, app_csv_put_number(G.out, c->rms[j], 17, 0));
+            PUT(&G.out, app_csv_put_number(G.out.fp, c->max[j], 17, 0));
+            PUT(&G.out, app_csv_put_number(G.out.fp, c->xmax[j], 17, 0));
+            PUT(&G.out, app_csv_put_number(G.out.fp, c->rms[j], 17, 0));
         }
-        PUT(G.out, app_csv_end_row(G.out));
-        if (fflush(G.out) == EOF) /* streamed: each row as its case completes */
-            write_failed(G.out);
+        PUT(&G.out, app_csv_end_row(G.out.fp));
+        if (fflush(G.out.fp) == EOF) /* streamed: each row as its case completes */
+            write_failed(&G.out);
     }
     stop_workers();
     progress_clear();
-    finish_file(&G.out);
+    app_out_finish(&G.out);
 
     if (G.fit) {
-        double *x = xmalloc(G.ncases, sizeof *x), *y = xmalloc(G.ncases * G.nch, sizeof *y);
-        const char **names = xmalloc(G.nch, sizeof *names);
+        double *x = app_xcalloc(G.ncases, sizeof *x), *y = app_xcalloc(G.ncases * G.nch, sizeof *y);
+        const char **names = app_xcalloc(G.nch, sizeof *names);
         G.fx = x;
         G.fy = y;
         G.fnames = names;
