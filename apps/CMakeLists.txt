@@ -31,7 +31,8 @@ if(VTC_LIBM)
   target_link_libraries(vtc_appcommon PUBLIC ${VTC_LIBM})
 endif()
 
-add_executable(iemd iemd/iemd.c common/butter.c)
+add_executable(iemd iemd/iemd.c iemd/iemd_args.c iemd/iemd_input.c iemd/iemd_decomp.c
+  iemd/iemd_output.c common/butter.c)
 target_compile_options(iemd PRIVATE ${VTC_WARNINGS})
 target_compile_definitions(iemd PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(iemd PRIVATE vtc_appcommon emd)
