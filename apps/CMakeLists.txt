@@ -44,7 +44,8 @@ target_compile_definitions(vtsim PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vtsim PRIVATE vtc_appcommon vtc)
 install(TARGETS vtsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(vtsweep vtsweep/vtsweep.c vtsweep/fit.c)
+add_executable(vtsweep vtsweep/vtsweep.c vtsweep/sweep_run.c vtsweep/sweep_fit_io.c
+  vtsweep/fit.c)
 target_compile_options(vtsweep PRIVATE ${VTC_WARNINGS})
 target_compile_definitions(vtsweep PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vtsweep PRIVATE vtc_appcommon vtc GSL::gsl)
