@@ -13,6 +13,9 @@ add_library(vtc_appcommon STATIC
   common/csv.c
   common/colname.c
   common/vtspec.c
+  common/vtspec_params.c
+  common/vtspec_irreg.c
+  common/vtspec_model.c
   common/ens_host.c
   common/hilbert_fft.c
   common/outfile.c

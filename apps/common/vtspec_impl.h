@@ -1,0 +1,34 @@
+/*
+ * vtspec_impl -- what the parts of vtspec (vtspec.c, vtspec_params.c,
+ * vtspec_irreg.c, vtspec_model.c) share among themselves.  Not for the
+ * programs: they include vtspec.h.
+ */
+#ifndef APP_VTSPEC_IMPL_H
+#define APP_VTSPEC_IMPL_H
+
+#include "vtspec.h"
+
+/* Where a setting comes from: a file line (errors exit 65) or the command
+ * line (usage errors, 64; opt names the option, "" for -s). */
+struct spec_origin {
+    const char *file;
+    unsigned long line;
+    const char *opt;
+};
+
+/* vtspec_params.c */
+/** Set key (a key or an alias) from the text value; errors as o says. */
+void spec_apply_setting(vtspec_run *r, const char *key, const char *text,
+                        const struct spec_origin *o);
+/** libvtc's check of all parameters of r (usage errors). */
+void spec_check_parameters(const vtspec_run *r);
+
+/* vtspec_irreg.c */
+/** Parse one -i spec into r (usage errors). */
+void spec_parse_irreg(struct vtspec_irreg *r, const char *spec);
+/** Largest finite end of the irregularities, or -HUGE_VAL. */
+double spec_irreg_end(const vtspec *sp);
+/** Add the irregularities to m; 0 or an exit status with a message. */
+int spec_add_irregularities(const vtspec *sp, vtc_model *m, char *buf, size_t n);
+
+#endif /* APP_VTSPEC_IMPL_H */
