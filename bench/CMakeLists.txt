@@ -68,7 +68,7 @@ add_dependencies(bench bench_vtc_run)
 # libemd ensembles vs PyEMD (issue 4) -> docs/benchmarks.md (section ensembles)
 add_executable(bench_ens bench_ens.c)
 target_compile_options(bench_ens PRIVATE ${VTC_WARNINGS})
-target_link_libraries(bench_ens PRIVATE vtc_appcommon)
+target_link_libraries(bench_ens PRIVATE appemd)
 add_custom_target(bench_ens_run
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_ens.sh
           --bench $<TARGET_FILE:bench_ens>

@@ -1,9 +1,10 @@
-# The host layer of the programs (apps/common): threaded ensembles (ens_host)
-# and the FFT Hilbert analysis (hilbert_fft).  One Check suite, label "unit"
+# The host layer of the programs (apps/common): threaded ensembles (ens_host),
+# the FFT Hilbert analysis (hilbert_fft) and the Butterworth low-pass
+# (butter), all in the appemd library.  One Check suite, label "unit"
 # (also run under valgrind by scripts/valgrind-tests).
-add_executable(check_host check_host.c ${PROJECT_SOURCE_DIR}/apps/common/butter.c)
+add_executable(check_host check_host.c)
 target_compile_options(check_host PRIVATE ${VTC_WARNINGS} -Wno-missing-prototypes)
 target_compile_definitions(check_host PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(check_host PRIVATE vtc_appcommon emd PkgConfig::CHECK m)
+target_link_libraries(check_host PRIVATE appemd appcore emd PkgConfig::CHECK m)
 add_test(NAME host_check_host COMMAND check_host)
 set_tests_properties(host_check_host PROPERTIES LABELS "unit;host" TIMEOUT 600)
