@@ -241,3 +241,12 @@ void app_finish_stdout(void)
     app_out_open(&o, NULL, APP_OUT_STREAM);
     app_out_finish(&o);
 }
+
+void app_help_exit(const char *usage_line, const char *help_text)
+{
+    fputs(usage_line, stdout);
+    fputs("\n", stdout);
+    fputs(help_text, stdout);
+    app_finish_stdout();
+    app_die(EX_OK);
+}

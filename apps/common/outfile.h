@@ -62,4 +62,8 @@ void app_out_cleanup(app_out *o);
  *  standard output, exiting as app_out_write_failed() on failure. */
 void app_finish_stdout(void);
 
+/** --help: the usage line, a blank line and the help text on standard
+ *  output, then app_finish_stdout() and exit 0. */
+APP_NORETURN void app_help_exit(const char *usage_line, const char *help_text);
+
 #endif /* APP_OUTFILE_H */

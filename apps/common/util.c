@@ -37,6 +37,19 @@ void *app_grow(void *p, size_t *cap, size_t n, size_t sz)
     return p;
 }
 
+void *app_xrealloc(void *p, size_t n, size_t sz)
+{
+    void *g;
+    if (n == 0)
+        n = 1;
+    if (n > SIZE_MAX / sz)
+        app_die_nomem();
+    g = realloc(p, n * sz);
+    if (g == NULL)
+        app_die_nomem();
+    return g;
+}
+
 void *app_xcalloc(size_t n, size_t sz)
 {
     void *p;

@@ -19,6 +19,9 @@ void *app_alloc_aligned(size_t bytes, size_t align);
 /** Room for element n of p (elements of size sz, capacity *cap, doubled
  *  from 4); exits 71 when out of memory. */
 void *app_grow(void *p, size_t *cap, size_t n, size_t sz);
+/** realloc(p, n * sz) (n = 0 counts as 1); exits 71 when out of memory
+ *  or when n * sz overflows. */
+void *app_xrealloc(void *p, size_t n, size_t sz);
 /** calloc(n, sz) (n = 0 counts as 1); exits 71 when out of memory. */
 void *app_xcalloc(size_t n, size_t sz);
 

@@ -300,14 +300,7 @@ void iemd_parse_args(int argc, char **argv, struct config *cfg)
         case 'c':
             if (*optarg == '\0' || strspn(optarg, "0") == strlen(optarg))
                 app_die_usage("-c: bad column '%s' (a name or a 1-based index)", optarg);
-            if (cfg->ncols == cap) {
-                const char **grown;
-                cap = cap != 0 ? 2 * cap : 4;
-                grown = realloc(cfg->cols, cap * sizeof *grown);
-                if (grown == NULL)
-                    app_die_nomem();
-                cfg->cols = grown;
-            }
+            cfg->cols = app_grow(cfg->cols, &cap, cfg->ncols, sizeof *cfg->cols);
             cfg->cols[cfg->ncols++] = optarg;
             break;
         case 'm':
@@ -331,11 +324,7 @@ void iemd_parse_args(int argc, char **argv, struct config *cfg)
             cfg->output = optarg;
             break;
         case 'h':
-            fputs(iemd_usage_line, stdout);
-            fputs("\n", stdout);
-            fputs(help_text, stdout);
-            app_finish_stdout();
-            app_die(EX_OK);
+            app_help_exit(iemd_usage_line, help_text);
         case 'V':
             printf("iemd %s (libemd %s)\n", VTC_VERSION, emd_version_string());
             app_finish_stdout();

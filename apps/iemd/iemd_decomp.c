@@ -34,16 +34,9 @@ static double *new_component(struct column *col)
     double *p;
     if (col->n_imf + 1 >= col->cap) {
         size_t cap = col->cap != 0 ? 2 * col->cap : 16;
-        double **gc = realloc(col->comp, cap * sizeof *gc);
-        emd_imf_info *gi;
-        if (gc == NULL)
-            app_die_nomem();
-        memset(gc + col->cap, 0, (cap - col->cap) * sizeof *gc);
-        col->comp = gc;
-        gi = realloc(col->info, cap * sizeof *gi);
-        if (gi == NULL)
-            app_die_nomem();
-        col->info = gi;
+        col->comp = app_xrealloc(col->comp, cap, sizeof *col->comp);
+        memset(col->comp + col->cap, 0, (cap - col->cap) * sizeof *col->comp);
+        col->info = app_xrealloc(col->info, cap, sizeof *col->info);
         col->cap = cap;
     }
     p = malloc(G.n * sizeof *p);

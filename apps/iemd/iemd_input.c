@@ -88,19 +88,9 @@ void iemd_read_rows(void)
             iemd_die_csv(rc);
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
-            double *grown;
-            if (cap > SIZE_MAX / sizeof(double))
-                app_die_nomem();
-            grown = realloc(G.axis, cap * sizeof *grown);
-            if (grown == NULL)
-                app_die_nomem();
-            G.axis = grown;
-            for (i = 0; i < G.ncol; i++) {
-                grown = realloc(G.col[i].x, cap * sizeof *grown);
-                if (grown == NULL)
-                    app_die_nomem();
-                G.col[i].x = grown;
-            }
+            G.axis = app_xrealloc(G.axis, cap, sizeof *G.axis);
+            for (i = 0; i < G.ncol; i++)
+                G.col[i].x = app_xrealloc(G.col[i].x, cap, sizeof *G.col[i].x);
             G.cap = cap;
         }
         G.axis[G.n] = t;

@@ -25,6 +25,18 @@ static APP_NORETURN void write_failed(void)
             write_failed();                                                                  \
     } while (0)
 
+/* The header field BASE_TAG_UNIT of column name (base: its length). */
+static void put_name(const char *name, size_t base, const char *tag, const char *unit)
+{
+    char *field = app_colname_make(name, base, tag, unit);
+    int rc;
+    if (field == NULL)
+        app_die_nomem();
+    rc = app_csv_put_text(G.out.fp, field, 0);
+    free(field);
+    PUT(rc);
+}
+
 void iemd_write_samples(void)
 {
     const int digits = G.cfg.use_float ? 9 : 17;
@@ -37,37 +49,18 @@ void iemd_write_samples(void)
         const char *unit;
         size_t base = app_colname_split(c->name, &unit);
         for (k = 0; k <= c->n_imf; k++) {
-            char *name;
-            int rc;
             if (k < c->n_imf)
                 snprintf(tag, sizeof tag, "imf%zu", k + 1);
             else
                 strcpy(tag, "res");
-            name = app_colname_make(c->name, base, tag, unit);
-            if (name == NULL)
-                app_die_nomem();
-            rc = app_csv_put_text(G.out.fp, name, 0);
-            free(name);
-            PUT(rc);
+            put_name(c->name, base, tag, unit);
         }
         /* --hilbert: NAME_imfK_amp_UNIT, NAME_imfK_freq_FUNIT per IMF */
         for (k = 0; G.cfg.hilbert && k < c->n_imf; k++) {
-            char *name;
-            int rc;
             snprintf(tag, sizeof tag, "imf%zu_amp", k + 1);
-            name = app_colname_make(c->name, base, tag, unit);
-            if (name == NULL)
-                app_die_nomem();
-            rc = app_csv_put_text(G.out.fp, name, 0);
-            free(name);
-            PUT(rc);
+            put_name(c->name, base, tag, unit);
             snprintf(tag, sizeof tag, "imf%zu_freq", k + 1);
-            name = app_colname_make(c->name, base, tag, G.funit);
-            if (name == NULL)
-                app_die_nomem();
-            rc = app_csv_put_text(G.out.fp, name, 0);
-            free(name);
-            PUT(rc);
+            put_name(c->name, base, tag, G.funit);
         }
     }
     PUT(app_csv_end_row(G.out.fp));

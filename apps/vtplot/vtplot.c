@@ -179,28 +179,12 @@ static void cleanup(void)
 static void add_request(int kind, const char *arg)
 {
     if (C.nreq == C.capreq) {
-        struct request *grown;
         C.capreq = C.capreq != 0 ? 2 * C.capreq : 8;
-        grown = realloc(C.req, C.capreq * sizeof *grown);
-        if (grown == NULL)
-            app_die_nomem();
-        C.req = grown;
+        C.req = app_xrealloc(C.req, C.capreq, sizeof *C.req);
     }
     C.req[C.nreq].kind = kind;
     C.req[C.nreq].arg = arg;
     C.nreq++;
-}
-
-static void flush_stdout_and_exit(void)
-{
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        int err = errno;
-        if (err != EPIPE) {
-            app_diag("<stdout>: write error: %s", strerror(err));
-            app_die(EX_IOERR);
-        }
-    }
-    app_die(EX_OK);
 }
 
 static unsigned parse_px(const char *opt, const char *arg, uint32_t lo, uint32_t hi)
@@ -249,15 +233,11 @@ static void parse_args(int argc, char **argv)
             C.output = optarg;
             break;
         case 'h':
-            fputs(usage_line, stdout);
-            fputs("\n", stdout);
-            fputs(help_text, stdout);
-            flush_stdout_and_exit();
-            break;
+            app_help_exit(usage_line, help_text);
         case 'V':
             printf("vtplot %s\n", VTC_VERSION);
-            flush_stdout_and_exit();
-            break;
+            app_finish_stdout();
+            app_die(EX_OK);
         case OPT_EACH:
             if (*optarg == '\0')
                 app_die_usage("--each: empty pattern");
@@ -343,10 +323,7 @@ static void open_input(void)
 static struct panel *new_panel(int kind)
 {
     struct panel *p;
-    struct panel *grown = realloc(G.panels, (G.npanels + 1) * sizeof *grown);
-    if (grown == NULL)
-        app_die_nomem();
-    G.panels = grown;
+    G.panels = app_xrealloc(G.panels, G.npanels + 1, sizeof *G.panels);
     p = &G.panels[G.npanels++];
     memset(p, 0, sizeof *p);
     p->kind = kind;
@@ -355,10 +332,7 @@ static struct panel *new_panel(int kind)
 
 static size_t *grow_idx(size_t *a, size_t n)
 {
-    size_t *grown = realloc(a, (n + 1) * sizeof *grown);
-    if (grown == NULL)
-        app_die_nomem();
-    return grown;
+    return app_xrealloc(a, n + 1, sizeof *a);
 }
 
 static void panel_list(const char *list)
@@ -554,21 +528,10 @@ static void read_rows(void)
             die_csv(rc);
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
-            double *grown;
-            if (cap > SIZE_MAX / sizeof(double))
-                app_die_nomem();
-            grown = realloc(G.axis, cap * sizeof *grown);
-            if (grown == NULL)
-                app_die_nomem();
-            G.axis = grown;
-            for (i = 0; i < c->nfields; i++) {
-                if (G.data[i] == NULL)
-                    continue;
-                grown = realloc(G.data[i], cap * sizeof *grown);
-                if (grown == NULL)
-                    app_die_nomem();
-                G.data[i] = grown;
-            }
+            G.axis = app_xrealloc(G.axis, cap, sizeof *G.axis);
+            for (i = 0; i < c->nfields; i++)
+                if (G.data[i] != NULL)
+                    G.data[i] = app_xrealloc(G.data[i], cap, sizeof *G.data[i]);
             G.cap = cap;
         }
         G.axis[G.n] = t;

@@ -198,17 +198,10 @@ void sweep_fit_only(void)
             die_csv(rc);
         if (n == cap) {
             size_t nc = cap != 0 ? 2 * cap : 64;
-            double *p;
-            if (nc > SIZE_MAX / sizeof *p / ny)
+            if (nc > SIZE_MAX / sizeof *G.fy / ny)
                 app_die_nomem();
-            p = realloc(G.fx, nc * sizeof *p);
-            if (p == NULL)
-                app_die_nomem();
-            G.fx = p;
-            p = realloc(G.fy, nc * ny * sizeof *p);
-            if (p == NULL)
-                app_die_nomem();
-            G.fy = p;
+            G.fx = app_xrealloc(G.fx, nc, sizeof *G.fx);
+            G.fy = app_xrealloc(G.fy, nc * ny, sizeof *G.fy);
             cap = nc;
         }
         if ((rc = app_csv_number(&G.csv, ix, &G.fx[n])) != APP_CSV_OK)

@@ -216,11 +216,7 @@ static void parse_args(int argc, char **argv)
             G.output = optarg;
             break;
         case 'h':
-            fputs(usage_line, stdout);
-            fputs("\n", stdout);
-            fputs(help_text, stdout);
-            app_finish_stdout();
-            app_die(EX_OK);
+            app_help_exit(usage_line, help_text);
         case 'V':
             print_version();
             app_die(EX_OK);
