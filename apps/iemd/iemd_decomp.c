@@ -67,8 +67,8 @@ size_t iemd_block_rows(const struct config *cfg)
 /* ---------------------------------------------------------------------- */
 /* the precision: libemd's _f64 or _f32 API behind one table, so that each
  * driver below is written once.  Samples are kept in double; the native
- * buffers of the f32 API are converted on the way in and out (the f64 API
- * gets copies, so the values are the same bit for bit). */
+ * buffers are converted on the way in and out (for the f64 API a copy, so
+ * the values are the same bit for bit). */
 
 struct prec {
     const char *label; /* "double", "single" (messages) */
@@ -91,111 +91,67 @@ struct prec {
     void (*from_native)(const void *src, double *dst, size_t n);
 };
 
-static int init_f64(void **st, void *mem, size_t bytes, size_t n, const emd_opts *o)
-{
-    emd_f64 *s = NULL;
-    int rc = emd_init_f64(&s, mem, bytes, n, o);
-    *st = s;
-    return rc;
-}
-static int begin_f64(void *st, const void *x)
-{
-    return emd_begin_f64(st, x);
-}
-static int next_f64(void *st, void *imf, emd_imf_info *info)
-{
-    return emd_next_f64(st, imf, info);
-}
-static int residual_f64(const void *st, void *res)
-{
-    return emd_residual_f64(st, res);
-}
-static int block_init_f64(void **st, void *mem, size_t bytes, size_t N, size_t M, size_t rows,
-                          const emd_opts *o)
-{
-    emd_block_f64 *s = NULL;
-    int rc = emd_block_init_f64(&s, mem, bytes, N, M, rows, o);
-    *st = s;
-    return rc;
-}
-static int block_push_f64(void *st, const void *x, size_t n, size_t *used, void *out, size_t ld,
-                          size_t *nout)
-{
-    return emd_block_push_f64(st, x, n, used, out, ld, nout);
-}
-static int block_flush_f64(void *st, void *out, size_t ld, size_t *nout)
-{
-    return emd_block_flush_f64(st, out, ld, nout);
-}
-static int ens_f64(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                   unsigned threads, void *rows, size_t ld, size_t *n_rows)
-{
-    return app_ens_decompose_f64(x, n, o, e, threads, rows, ld, n_rows);
-}
-static void to_f64(const double *x, void *dst, size_t n)
-{
-    memcpy(dst, x, n * sizeof *x);
-}
-static void from_f64(const void *src, double *dst, size_t n)
-{
-    memcpy(dst, src, n * sizeof *dst);
-}
+/* The adapters of one precision S (f64, f32) with sample type T: libemd's
+ * typed entry points behind the void * signatures of struct prec. */
+#define PREC_ADAPTERS(S, T)                                                                  \
+    static int init_##S(void **st, void *mem, size_t bytes, size_t n, const emd_opts *o)     \
+    {                                                                                        \
+        emd_##S *s = NULL;                                                                   \
+        int rc = emd_init_##S(&s, mem, bytes, n, o);                                         \
+        *st = s;                                                                             \
+        return rc;                                                                           \
+    }                                                                                        \
+    static int begin_##S(void *st, const void *x)                                            \
+    {                                                                                        \
+        return emd_begin_##S(st, x);                                                         \
+    }                                                                                        \
+    static int next_##S(void *st, void *imf, emd_imf_info *info)                             \
+    {                                                                                        \
+        return emd_next_##S(st, imf, info);                                                  \
+    }                                                                                        \
+    static int residual_##S(const void *st, void *res)                                       \
+    {                                                                                        \
+        return emd_residual_##S(st, res);                                                    \
+    }                                                                                        \
+    static int block_init_##S(void **st, void *mem, size_t bytes, size_t N, size_t M,        \
+                              size_t rows, const emd_opts *o)                                \
+    {                                                                                        \
+        emd_block_##S *s = NULL;                                                             \
+        int rc = emd_block_init_##S(&s, mem, bytes, N, M, rows, o);                          \
+        *st = s;                                                                             \
+        return rc;                                                                           \
+    }                                                                                        \
+    static int block_push_##S(void *st, const void *x, size_t n, size_t *used, void *out,    \
+                              size_t ld, size_t *nout)                                       \
+    {                                                                                        \
+        return emd_block_push_##S(st, x, n, used, out, ld, nout);                            \
+    }                                                                                        \
+    static int block_flush_##S(void *st, void *out, size_t ld, size_t *nout)                 \
+    {                                                                                        \
+        return emd_block_flush_##S(st, out, ld, nout);                                       \
+    }                                                                                        \
+    static int ens_##S(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,    \
+                       unsigned threads, void *rows, size_t ld, size_t *n_rows)              \
+    {                                                                                        \
+        return app_ens_decompose_##S(x, n, o, e, threads, rows, ld, n_rows);                 \
+    }                                                                                        \
+    static void to_##S(const double *x, void *dst, size_t n)                                 \
+    {                                                                                        \
+        T *d = dst;                                                                          \
+        size_t i;                                                                            \
+        for (i = 0; i < n; i++)                                                              \
+            d[i] = (T)x[i];                                                                  \
+    }                                                                                        \
+    static void from_##S(const void *src, double *dst, size_t n)                             \
+    {                                                                                        \
+        const T *v = src;                                                                    \
+        size_t i;                                                                            \
+        for (i = 0; i < n; i++)                                                              \
+            dst[i] = (double)v[i];                                                           \
+    }
 
-static int init_f32(void **st, void *mem, size_t bytes, size_t n, const emd_opts *o)
-{
-    emd_f32 *s = NULL;
-    int rc = emd_init_f32(&s, mem, bytes, n, o);
-    *st = s;
-    return rc;
-}
-static int begin_f32(void *st, const void *x)
-{
-    return emd_begin_f32(st, x);
-}
-static int next_f32(void *st, void *imf, emd_imf_info *info)
-{
-    return emd_next_f32(st, imf, info);
-}
-static int residual_f32(const void *st, void *res)
-{
-    return emd_residual_f32(st, res);
-}
-static int block_init_f32(void **st, void *mem, size_t bytes, size_t N, size_t M, size_t rows,
-                          const emd_opts *o)
-{
-    emd_block_f32 *s = NULL;
-    int rc = emd_block_init_f32(&s, mem, bytes, N, M, rows, o);
-    *st = s;
-    return rc;
-}
-static int block_push_f32(void *st, const void *x, size_t n, size_t *used, void *out, size_t ld,
-                          size_t *nout)
-{
-    return emd_block_push_f32(st, x, n, used, out, ld, nout);
-}
-static int block_flush_f32(void *st, void *out, size_t ld, size_t *nout)
-{
-    return emd_block_flush_f32(st, out, ld, nout);
-}
-static int ens_f32(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                   unsigned threads, void *rows, size_t ld, size_t *n_rows)
-{
-    return app_ens_decompose_f32(x, n, o, e, threads, rows, ld, n_rows);
-}
-static void to_f32(const double *x, void *dst, size_t n)
-{
-    float *f = dst;
-    size_t i;
-    for (i = 0; i < n; i++)
-        f[i] = (float)x[i];
-}
-static void from_f32(const void *src, double *dst, size_t n)
-{
-    const float *f = src;
-    size_t i;
-    for (i = 0; i < n; i++)
-        dst[i] = (double)f[i];
-}
+PREC_ADAPTERS(f64, double)
+PREC_ADAPTERS(f32, float)
 
 static const struct prec P64 = {"double", "f64", sizeof(double), emd_workspace_size_f64,
                                 init_f64, begin_f64, next_f64, residual_f64,
