@@ -134,3 +134,16 @@ int app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t
     }
     return APP_CSV_OK;
 }
+
+int app_csv_axis_row(struct app_csv *c, size_t idx, const double *axis, size_t n, double *t)
+{
+    int rc = app_csv_read_row(c);
+    if (rc == APP_CSV_EOF)
+        return 0;
+    if (rc != APP_CSV_OK)
+        app_die_csv(c, rc);
+    rc = app_csv_axis(c, idx, n, n > 0 ? axis[n - 1] : 0.0, t);
+    if (rc != APP_CSV_OK)
+        app_die_csv(c, rc);
+    return 1;
+}

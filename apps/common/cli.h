@@ -54,6 +54,10 @@ APP_NORETURN void app_die_csv(const struct app_csv *c, int rc);
  *  or a csv.h error status with the reader's message set ("axis 'NAME' is
  *  not strictly increasing: T after PREV"), for app_die_csv(). */
 int app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t);
+/** The next row of c with its axis value (field idx, strictly above
+ *  axis[n - 1] when n > 0) in *t.  Returns 1 with a row, 0 at the end; a
+ *  reader or axis error ends the program (app_die_csv()). */
+int app_csv_axis_row(struct app_csv *c, size_t idx, const double *axis, size_t n, double *t);
 /** getopt_long() returned ':' (missing argument) or '?' (unknown option, or
  *  an argument given to an option that takes none): the usage error. */
 APP_NORETURN void app_die_getopt(int ch, char *const argv[]);

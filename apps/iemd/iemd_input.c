@@ -75,17 +75,9 @@ void iemd_read_rows(void)
     size_t i;
     int rc;
     const double fmax = (double)FLT_MAX;
+    double t;
 
-    for (;;) {
-        double t;
-        rc = app_csv_read_row(c);
-        if (rc == APP_CSV_EOF)
-            break;
-        if (rc != APP_CSV_OK)
-            iemd_die_csv(rc);
-        rc = app_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
-        if (rc != APP_CSV_OK)
-            iemd_die_csv(rc);
+    while (app_csv_axis_row(c, G.axis_idx, G.axis, G.n, &t)) {
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
             G.axis = app_xrealloc(G.axis, cap, sizeof *G.axis);

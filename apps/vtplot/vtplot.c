@@ -502,6 +502,7 @@ static void read_rows(void)
 {
     app_csv *c = &G.csv;
     size_t i, j;
+    double t;
     int rc;
 
     G.nfields = c->nfields;
@@ -516,16 +517,7 @@ static void read_rows(void)
             need_column(G.panels[i].freq[j]);
         }
     }
-    for (;;) {
-        double t;
-        rc = app_csv_read_row(c);
-        if (rc == APP_CSV_EOF)
-            break;
-        if (rc != APP_CSV_OK)
-            die_csv(rc);
-        rc = app_csv_axis(c, G.axis_idx, G.n, G.n > 0 ? G.axis[G.n - 1] : 0.0, &t);
-        if (rc != APP_CSV_OK)
-            die_csv(rc);
+    while (app_csv_axis_row(c, G.axis_idx, G.axis, G.n, &t)) {
         if (G.n == G.cap) {
             size_t cap = G.cap != 0 ? 2 * G.cap : 1024;
             G.axis = app_xrealloc(G.axis, cap, sizeof *G.axis);
