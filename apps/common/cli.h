@@ -1,7 +1,8 @@
 /*
  * cli -- small helpers shared by the vtc programs: program name, one-line
- * diagnostics, usage errors, strict number parsing of option values and the
- * end-of-output checks of style.md B10.  Not installed; not a library API.
+ * diagnostics, usage errors, the exits of style.md B10 and the CSV reader's
+ * errors as the programs report them (number parsing is in util.h, the
+ * end-of-output checks in outfile.h).  Not installed; not a library API.
  */
 #ifndef APP_CLI_H
 #define APP_CLI_H
