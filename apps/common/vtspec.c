@@ -1,5 +1,5 @@
 /*
- * vtspec -- the case description shared by vtsim and vtsweep (vtspec.h):
+ * app_spec -- the case description shared by vtsim and vtsweep (vtspec.h):
  * the options and the state they fill.  The parameters are in
  * vtspec_params.c, the irregularities in vtspec_irreg.c and the model
  * set-up in vtspec_model.c (vtspec_impl.h joins them).
@@ -13,7 +13,7 @@
 
 #include "util.h"
 
-double vtspec_positive_arg(const char *opt, const char *arg, const char *what)
+double app_spec_positive_arg(const char *opt, const char *arg, const char *what)
 {
     double v;
     if (app_parse_real(arg, &v) != 0 || !(v > 0.0))
@@ -21,12 +21,12 @@ double vtspec_positive_arg(const char *opt, const char *arg, const char *what)
     return v;
 }
 
-void vtspec_init(vtspec *sp)
+void app_spec_init(app_spec *sp)
 {
     memset(sp, 0, sizeof *sp);
 }
 
-void vtspec_free(vtspec *sp)
+void app_spec_free(app_spec *sp)
 {
     size_t i;
     if (sp->have_csv)
@@ -50,7 +50,7 @@ void vtspec_free(vtspec *sp)
     sp->sets = NULL;
 }
 
-int vtspec_option(vtspec *sp, int ch, const char *arg)
+int app_spec_option(app_spec *sp, int ch, const char *arg)
 {
     switch (ch) {
     case 'p':
@@ -68,19 +68,19 @@ int vtspec_option(vtspec *sp, int ch, const char *arg)
         spec_parse_irreg(&sp->irr[sp->nirr], arg);
         sp->nirr++;
         return 1;
-    case VTSPEC_OPT_SPEED:
-        sp->speed_kmh = vtspec_positive_arg("--speed", arg, "speed");
+    case APP_SPEC_OPT_SPEED:
+        sp->speed_kmh = app_spec_positive_arg("--speed", arg, "speed");
         sp->speed_arg = arg;
         return 1;
-    case VTSPEC_OPT_LENGTH:
-        sp->length = vtspec_positive_arg("--length", arg, "length");
+    case APP_SPEC_OPT_LENGTH:
+        sp->length = app_spec_positive_arg("--length", arg, "length");
         sp->length_arg = arg;
         return 1;
-    case VTSPEC_OPT_DT:
-        sp->dt = vtspec_positive_arg("--dt", arg, "step");
+    case APP_SPEC_OPT_DT:
+        sp->dt = app_spec_positive_arg("--dt", arg, "step");
         sp->dt_arg = arg;
         return 1;
-    case VTSPEC_OPT_INTEGRATOR:
+    case APP_SPEC_OPT_INTEGRATOR:
         if (strcmp(arg, "zhai") != 0 && strcmp(arg, "cvode") != 0 &&
             strcmp(arg, "arkode") != 0 && strcmp(arg, "arkode-dirk") != 0)
             app_die_usage("--integrator: unknown integrator '%s' "
@@ -88,13 +88,13 @@ int vtspec_option(vtspec *sp, int ch, const char *arg)
                           arg);
         sp->integrator_arg = arg;
         return 1;
-    case VTSPEC_OPT_RTOL:
+    case APP_SPEC_OPT_RTOL:
         sp->rtol_arg = arg;
         return 1;
-    case VTSPEC_OPT_ATOL:
+    case APP_SPEC_OPT_ATOL:
         sp->atol_arg = arg;
         return 1;
-    case VTSPEC_OPT_MAX_STEP:
+    case APP_SPEC_OPT_MAX_STEP:
         sp->max_step_arg = arg;
         return 1;
     default:
@@ -102,7 +102,7 @@ int vtspec_option(vtspec *sp, int ch, const char *arg)
     }
 }
 
-void vtspec_set(vtspec_run *r, const char *key, const char *text, const char *opt)
+void app_spec_set(app_spec_run *r, const char *key, const char *text, const char *opt)
 {
     struct spec_origin o;
     o.file = NULL;
@@ -111,7 +111,7 @@ void vtspec_set(vtspec_run *r, const char *key, const char *text, const char *op
     spec_apply_setting(r, key, text, &o);
 }
 
-void vtspec_set_speed(vtspec_run *r, double kmh, const char *arg)
+void app_spec_set_speed(app_spec_run *r, double kmh, const char *arg)
 {
     struct spec_origin o;
     char opt[96], buf[48];

@@ -1,5 +1,5 @@
 /*
- * vtspec -- the case description shared by vtsim and vtsweep: the options
+ * app_spec -- the case description shared by vtsim and vtsweep: the options
  * -p, -s, -i, --speed, --length, --dt, --integrator, --rtol, --atol and
  * --max-step, parameter files, irregularity specs and profiles, the run
  * length, and the set-up of a libvtc model (Zhai's step chosen to divide
@@ -8,7 +8,7 @@
  *
  * Errors in the description (options, files, parameters) end the program
  * through app_die() (64, 65, 66, 74 as vtsim(1) documents).  Building the
- * model, vtspec_model(), does not exit: it returns an exit status and a
+ * model, app_spec_model(), does not exit: it returns an exit status and a
  * message, so that it can run in a worker thread.  Not installed.
  */
 #ifndef APP_VTSPEC_H
@@ -24,34 +24,34 @@
 #include "csv.h"
 
 /* option codes of the long-only options (programs number theirs from
- * VTSPEC_OPT_END) */
+ * APP_SPEC_OPT_END) */
 enum {
-    VTSPEC_OPT_SPEED = 256,
-    VTSPEC_OPT_LENGTH,
-    VTSPEC_OPT_DT,
-    VTSPEC_OPT_INTEGRATOR,
-    VTSPEC_OPT_RTOL,
-    VTSPEC_OPT_ATOL,
-    VTSPEC_OPT_MAX_STEP,
-    VTSPEC_OPT_END
+    APP_SPEC_OPT_SPEED = 256,
+    APP_SPEC_OPT_LENGTH,
+    APP_SPEC_OPT_DT,
+    APP_SPEC_OPT_INTEGRATOR,
+    APP_SPEC_OPT_RTOL,
+    APP_SPEC_OPT_ATOL,
+    APP_SPEC_OPT_MAX_STEP,
+    APP_SPEC_OPT_END
 };
 
 /* The struct option entries of those options, for a program's table. */
-#define VTSPEC_LONG_OPTIONS                                                                    \
+#define APP_SPEC_LONG_OPTIONS                                                                    \
     {"params", required_argument, NULL, 'p'},                                                  \
     {"set", required_argument, NULL, 's'},                                                     \
     {"irregularity", required_argument, NULL, 'i'},                                            \
-    {"speed", required_argument, NULL, VTSPEC_OPT_SPEED},                                      \
-    {"length", required_argument, NULL, VTSPEC_OPT_LENGTH},                                    \
-    {"dt", required_argument, NULL, VTSPEC_OPT_DT},                                            \
-    {"integrator", required_argument, NULL, VTSPEC_OPT_INTEGRATOR},                            \
-    {"rtol", required_argument, NULL, VTSPEC_OPT_RTOL},                                        \
-    {"atol", required_argument, NULL, VTSPEC_OPT_ATOL},                                        \
-    {"max-step", required_argument, NULL, VTSPEC_OPT_MAX_STEP}
+    {"speed", required_argument, NULL, APP_SPEC_OPT_SPEED},                                      \
+    {"length", required_argument, NULL, APP_SPEC_OPT_LENGTH},                                    \
+    {"dt", required_argument, NULL, APP_SPEC_OPT_DT},                                            \
+    {"integrator", required_argument, NULL, APP_SPEC_OPT_INTEGRATOR},                            \
+    {"rtol", required_argument, NULL, APP_SPEC_OPT_RTOL},                                        \
+    {"atol", required_argument, NULL, APP_SPEC_OPT_ATOL},                                        \
+    {"max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP}
 
-enum { VTSPEC_IRR_HARMONIC, VTSPEC_IRR_COSINE, VTSPEC_IRR_PROFILE };
+enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE };
 
-struct vtspec_irreg {
+struct app_spec_irreg {
     int kind;
     const char *spec; /* the -i argument, for messages */
     double wavelength, depth, from, to, phase, at;
@@ -61,90 +61,90 @@ struct vtspec_irreg {
 };
 
 /* What the options say (strings point into argv). */
-typedef struct vtspec {
+typedef struct app_spec {
     const char **pfiles; /* -p, in order */
     size_t npfiles, cap_pfiles;
     const char **sets; /* -s, in order */
     size_t nsets, cap_sets;
-    struct vtspec_irreg *irr; /* -i, in order */
+    struct app_spec_irreg *irr; /* -i, in order */
     size_t nirr, cap_irr;
     const char *speed_arg, *dt_arg, *length_arg;
     const char *integrator_arg, *rtol_arg, *atol_arg, *max_step_arg;
     double speed_kmh, dt, length;
-    /* reading state, released by vtspec_free() on any exit */
+    /* reading state, released by app_spec_free() on any exit */
     FILE *pf;
     char *line;
     size_t line_cap;
     app_csv csv;
     int have_csv;
-} vtspec;
+} app_spec;
 
 /* One case: the parameters and what follows from them. */
-typedef struct vtspec_run {
+typedef struct app_spec_run {
     vtc_params p;
-    int run_length_set; /* run_length_m given with -p, -s or vtspec_set() */
-    double length_m;    /* distance wheelset 1 travels (vtspec_length()) */
-} vtspec_run;
+    int run_length_set; /* run_length_m given with -p, -s or app_spec_set() */
+    double length_m;    /* distance wheelset 1 travels (app_spec_length()) */
+} app_spec_run;
 
-void vtspec_init(vtspec *sp);
+void app_spec_init(app_spec *sp);
 /** Free everything (also after an error exit; safe to call twice). */
-void vtspec_free(vtspec *sp);
+void app_spec_free(app_spec *sp);
 
-/** Handle option ch (from getopt_long) if it is one of vtspec's: returns 1,
+/** Handle option ch (from getopt_long) if it is one of app_spec's: returns 1,
  *  or 0 when ch is not.  Bad values are usage errors. */
-int vtspec_option(vtspec *sp, int ch, const char *arg);
+int app_spec_option(app_spec *sp, int ch, const char *arg);
 
 /** Parameters from the defaults, the -p files, -s, --speed, --dt,
  *  --integrator, --rtol, --atol, --max-step (in this order); checks that
  *  the integrator is built in and that --dt goes with zhai. */
-void vtspec_apply(vtspec *sp, vtspec_run *r);
+void app_spec_apply(app_spec *sp, app_spec_run *r);
 /** Set key from the text value as -s does; opt prefixes usage messages
  *  (e.g. "--param: "). */
-void vtspec_set(vtspec_run *r, const char *key, const char *text, const char *opt);
+void app_spec_set(app_spec_run *r, const char *key, const char *text, const char *opt);
 /** speed_m_s from km/h exactly as --speed KMH does; arg is the text for
  *  messages. */
-void vtspec_set_speed(vtspec_run *r, double kmh, const char *arg);
+void app_spec_set_speed(app_spec_run *r, double kmh, const char *arg);
 
 /** The default irregularity when no -i was given, then the profiles read
  *  (at most one from stdin). */
-void vtspec_irregularities(vtspec *sp);
+void app_spec_irregularities(app_spec *sp);
 
 /** The run length (--length, else run_length_m when set, else the end of
  *  the irregularities + 5 m, else 130 m) into r->length_m and
  *  run_length_m, then libvtc's check of all parameters (usage errors). */
-void vtspec_length(const vtspec *sp, vtspec_run *r);
+void app_spec_length(const app_spec *sp, app_spec_run *r);
 
 /** 1 if the integrator is one of SUNDIALS' (no Zhai step). */
-int vtspec_sundials(const vtspec_run *r);
+int app_spec_sundials(const app_spec_run *r);
 
 /** Create the model of case r with the irregularities and, for Zhai's
  *  method, the step chosen (or checked) to divide the output interval
  *  delta_s.  Returns 0 with *m set, or an exit status (EX_USAGE for a
  *  usage error, then the message is for app_die_usage()) with *m NULL and
  *  a one-line message in msg.  Touches no global state. */
-int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta_s, vtc_model **m,
+int app_spec_model(const app_spec *sp, const app_spec_run *r, double delta_s, vtc_model **m,
                  char *msg, size_t msglen);
 /** The exit status and message (into buf) for a failed libvtc call on
  *  model m (may be NULL): m's message, or "what: message (status N)" for
  *  an unexpected status. */
-int vtspec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n);
-/** Report vtspec_model()'s failure and exit. */
-APP_NORETURN void vtspec_die(int code, const char *msg);
+int app_spec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n);
+/** Report app_spec_model()'s failure and exit. */
+APP_NORETURN void app_spec_die(int code, const char *msg);
 
 /** Exit status for a libvtc status (64 for the user's errors, 1 for a
  *  failed computation, 70 otherwise). */
-int vtspec_lib_exit(int rc);
+int app_spec_lib_exit(int rc);
 
 /* ---- helpers for listings and messages ---- */
 /** "(0, 10000] kg or 0 (auto)" */
-void vtspec_fmt_range(const vtc_param_desc *d, char *buf, size_t n);
+void app_spec_fmt_range(const vtc_param_desc *d, char *buf, size_t n);
 /** Name of an enumerated value ("modal") or NULL. */
-const char *vtspec_enum_name(const char *key, double v);
+const char *app_spec_enum_name(const char *key, double v);
 /** Name of an integrator (enum vtc_method), "?" if unknown. */
-const char *vtspec_method_name(int32_t method);
+const char *app_spec_method_name(int32_t method);
 /** A number > 0 for option opt, else a usage error naming what. */
-double vtspec_positive_arg(const char *opt, const char *arg, const char *what);
+double app_spec_positive_arg(const char *opt, const char *arg, const char *what);
 /** ceil(r), ignoring a relative excess of 1e-9; at least 1. */
-double vtspec_ceil_tol(double r);
+double app_spec_ceil_tol(double r);
 
 #endif /* APP_VTSPEC_H */

@@ -1,5 +1,5 @@
 /*
- * vtspec_impl -- what the parts of vtspec (vtspec.c, vtspec_params.c,
+ * app_spec_impl -- what the parts of app_spec (vtspec.c, vtspec_params.c,
  * vtspec_irreg.c, vtspec_model.c) share among themselves.  Not for the
  * programs: they include vtspec.h.
  */
@@ -18,17 +18,17 @@ struct spec_origin {
 
 /* vtspec_params.c */
 /** Set key (a key or an alias) from the text value; errors as o says. */
-void spec_apply_setting(vtspec_run *r, const char *key, const char *text,
+void spec_apply_setting(app_spec_run *r, const char *key, const char *text,
                         const struct spec_origin *o);
 /** libvtc's check of all parameters of r (usage errors). */
-void spec_check_parameters(const vtspec_run *r);
+void spec_check_parameters(const app_spec_run *r);
 
 /* vtspec_irreg.c */
 /** Parse one -i spec into r (usage errors). */
-void spec_parse_irreg(struct vtspec_irreg *r, const char *spec);
+void spec_parse_irreg(struct app_spec_irreg *r, const char *spec);
 /** Largest finite end of the irregularities, or -HUGE_VAL. */
-double spec_irreg_end(const vtspec *sp);
+double spec_irreg_end(const app_spec *sp);
 /** Add the irregularities to m; 0 or an exit status with a message. */
-int spec_add_irregularities(const vtspec *sp, vtc_model *m, char *buf, size_t n);
+int spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n);
 
 #endif /* APP_VTSPEC_IMPL_H */

@@ -1,5 +1,5 @@
 /*
- * vtspec_irreg -- the excitation of a case (vtspec.h): the -i specs
+ * app_spec_irreg -- the excitation of a case (vtspec.h): the -i specs
  * (harmonic, cosine, profile), the profile CSV files, the seed's default
  * irregularity, and the irregularities added to a libvtc model.
  */
@@ -14,8 +14,8 @@
 
 #include "util.h"
 
-static APP_NORETURN void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...) APP_PRINTF(2, 3);
-static void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...)
+static APP_NORETURN void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...) APP_PRINTF(2, 3);
+static void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
 {
     char msg[320];
     va_list ap;
@@ -25,7 +25,7 @@ static void bad_spec(const struct vtspec_irreg *r, const char *fmt, ...)
     app_die_usage("-i '%s': %s", r->spec, msg);
 }
 
-void spec_parse_irreg(struct vtspec_irreg *r, const char *spec)
+void spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
 {
     static const char *const hfields[] = {"wavelength", "depth", "from", "to", "phase", NULL};
     static const char *const cfields[] = {"wavelength", "depth", "at", NULL};
@@ -42,17 +42,17 @@ void spec_parse_irreg(struct vtspec_irreg *r, const char *spec)
         bad_spec(r, "expected KIND:FIELDS, KIND one of harmonic, cosine, profile");
     klen = (size_t)(colon - spec);
     if (klen == 7 && strncmp(spec, "profile", 7) == 0) {
-        r->kind = VTSPEC_IRR_PROFILE;
+        r->kind = APP_SPEC_IRR_PROFILE;
         r->path = colon + 1;
         if (*r->path == '\0')
             bad_spec(r, "profile needs a file name (profile:FILE)");
         return;
     }
     if (klen == 8 && strncmp(spec, "harmonic", 8) == 0) {
-        r->kind = VTSPEC_IRR_HARMONIC;
+        r->kind = APP_SPEC_IRR_HARMONIC;
         names = hfields;
     } else if (klen == 6 && strncmp(spec, "cosine", 6) == 0) {
-        r->kind = VTSPEC_IRR_COSINE;
+        r->kind = APP_SPEC_IRR_COSINE;
         names = cfields;
     } else {
         bad_spec(r, "unknown kind '%.*s' (harmonic, cosine, profile)", (int)klen, spec);
@@ -77,7 +77,7 @@ void spec_parse_irreg(struct vtspec_irreg *r, const char *spec)
                 break;
         if (names[k] == NULL)
             bad_spec(r, "unknown field '%.*s' (%s)", (int)nlen, p,
-                     r->kind == VTSPEC_IRR_HARMONIC ? "wavelength, depth, from, to, phase"
+                     r->kind == APP_SPEC_IRR_HARMONIC ? "wavelength, depth, from, to, phase"
                                              : "wavelength, depth, at");
         if (seen & (1u << k))
             bad_spec(r, "field '%s' given twice", names[k]);
@@ -98,7 +98,7 @@ void spec_parse_irreg(struct vtspec_irreg *r, const char *spec)
     r->depth = val[1];
     if (!(r->wavelength > 0.0))
         bad_spec(r, "wavelength must be > 0");
-    if (r->kind == VTSPEC_IRR_COSINE) {
+    if (r->kind == APP_SPEC_IRR_COSINE) {
         if (!(seen & 4u))
             bad_spec(r, "missing at=X");
         r->at = val[2];
@@ -111,7 +111,7 @@ void spec_parse_irreg(struct vtspec_irreg *r, const char *spec)
         bad_spec(r, "from must be below to");
 }
 
-static APP_NORETURN void die_profile(vtspec *sp, const char *path, int rc)
+static APP_NORETURN void die_profile(app_spec *sp, const char *path, int rc)
 {
     switch (rc) {
     case APP_CSV_ENOMEM:
@@ -125,7 +125,7 @@ static APP_NORETURN void die_profile(vtspec *sp, const char *path, int rc)
     }
 }
 
-static void load_profile(vtspec *sp, struct vtspec_irreg *r)
+static void load_profile(app_spec *sp, struct app_spec_irreg *r)
 {
     const char *name;
     size_t ix, iz, cap = 0;
@@ -176,27 +176,27 @@ static void load_profile(vtspec *sp, struct vtspec_irreg *r)
     sp->pf = NULL;
 }
 
-static void load_profiles(vtspec *sp)
+static void load_profiles(app_spec *sp)
 {
     size_t i, nstdin = 0;
     for (i = 0; i < sp->nirr; i++)
-        if (sp->irr[i].kind == VTSPEC_IRR_PROFILE && strcmp(sp->irr[i].path, "-") == 0)
+        if (sp->irr[i].kind == APP_SPEC_IRR_PROFILE && strcmp(sp->irr[i].path, "-") == 0)
             nstdin++;
     if (nstdin > 1)
         app_die_usage("-i: only one profile can come from the standard input");
     for (i = 0; i < sp->nirr; i++)
-        if (sp->irr[i].kind == VTSPEC_IRR_PROFILE)
+        if (sp->irr[i].kind == APP_SPEC_IRR_PROFILE)
             load_profile(sp, &sp->irr[i]);
 }
 
 /* The seed's case when no -i is given. */
-static void default_irreg(vtspec *sp)
+static void default_irreg(app_spec *sp)
 {
-    struct vtspec_irreg *r;
+    struct app_spec_irreg *r;
     sp->irr = app_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
     r = &sp->irr[sp->nirr++];
     memset(r, 0, sizeof *r);
-    r->kind = VTSPEC_IRR_HARMONIC;
+    r->kind = APP_SPEC_IRR_HARMONIC;
     r->spec = "harmonic:wavelength=10,depth=0.005,from=25,to=125";
     r->wavelength = 10.0;
     r->depth = 0.005;
@@ -205,14 +205,14 @@ static void default_irreg(vtspec *sp)
 }
 
 /* Largest finite end of the irregularities, or -HUGE_VAL. */
-double spec_irreg_end(const vtspec *sp)
+double spec_irreg_end(const app_spec *sp)
 {
     double end = -HUGE_VAL;
     size_t i;
     for (i = 0; i < sp->nirr; i++) {
-        const struct vtspec_irreg *r = &sp->irr[i];
-        double e = r->kind == VTSPEC_IRR_HARMONIC ? r->to
-                   : r->kind == VTSPEC_IRR_COSINE ? r->at + r->wavelength
+        const struct app_spec_irreg *r = &sp->irr[i];
+        double e = r->kind == APP_SPEC_IRR_HARMONIC ? r->to
+                   : r->kind == APP_SPEC_IRR_COSINE ? r->at + r->wavelength
                                            : r->x[r->n - 1];
         if (isfinite(e) && e > end)
             end = e;
@@ -221,17 +221,17 @@ double spec_irreg_end(const vtspec *sp)
 }
 
 /* Add the irregularities to m; 0 or an exit status with msg. */
-int spec_add_irregularities(const vtspec *sp, vtc_model *m, char *buf, size_t n)
+int spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
 {
     size_t i;
     for (i = 0; i < sp->nirr; i++) {
-        const struct vtspec_irreg *r = &sp->irr[i];
+        const struct app_spec_irreg *r = &sp->irr[i];
         int rc;
         switch (r->kind) {
-        case VTSPEC_IRR_HARMONIC:
+        case APP_SPEC_IRR_HARMONIC:
             rc = vtc_model_add_harmonic(m, r->wavelength, r->depth, r->from, r->to, r->phase);
             break;
-        case VTSPEC_IRR_COSINE:
+        case APP_SPEC_IRR_COSINE:
             rc = vtc_model_add_cosine(m, r->wavelength, r->depth, r->at);
             break;
         default:
@@ -243,14 +243,14 @@ int spec_add_irregularities(const vtspec *sp, vtc_model *m, char *buf, size_t n)
             if (msg == NULL || *msg == '\0')
                 msg = vtc_strerror(rc);
             snprintf(buf, n, "-i '%s': %s", r->spec, msg);
-            return vtspec_lib_exit(rc);
+            return app_spec_lib_exit(rc);
         }
     }
     return 0;
 }
 
 
-void vtspec_irregularities(vtspec *sp)
+void app_spec_irregularities(app_spec *sp)
 {
     if (sp->nirr == 0)
         default_irreg(sp);

@@ -1,5 +1,5 @@
 /*
- * vtspec_model -- the set-up of a case's libvtc model (vtspec.h): the run
+ * app_spec_model -- the set-up of a case's libvtc model (vtspec.h): the run
  * length, the model with its irregularities and, for Zhai's method, the
  * step chosen or checked to divide the output interval; the exit statuses
  * and messages of libvtc's failures.
@@ -16,7 +16,7 @@
 #include "util.h"
 
 /* Exit status for a libvtc failure that is not the user's fault. */
-int vtspec_lib_exit(int rc)
+int app_spec_lib_exit(int rc)
 {
     switch (rc) {
     case VTC_ENOMEM:
@@ -38,16 +38,16 @@ int vtspec_lib_exit(int rc)
 }
 
 
-double vtspec_ceil_tol(double r)
+double app_spec_ceil_tol(double r)
 {
     double n = ceil(r - 1e-9 * fabs(r));
     return n < 1.0 ? 1.0 : n;
 }
 
-int vtspec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n)
+int app_spec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n)
 {
     const char *msg = m != NULL ? vtc_model_errmsg(m) : NULL;
-    int code = vtspec_lib_exit(rc);
+    int code = app_spec_lib_exit(rc);
     if (msg == NULL || *msg == '\0')
         msg = vtc_strerror(rc);
     if (code == EX_SOFTWARE)
@@ -57,7 +57,7 @@ int vtspec_model_error(const vtc_model *m, int rc, const char *what, char *buf, 
     return code;
 }
 
-void vtspec_die(int code, const char *msg)
+void app_spec_die(int code, const char *msg)
 {
     if (code == EX_USAGE)
         app_die_usage("%s", msg);
@@ -65,7 +65,7 @@ void vtspec_die(int code, const char *msg)
     app_die(code);
 }
 
-void vtspec_length(const vtspec *sp, vtspec_run *r)
+void app_spec_length(const app_spec *sp, app_spec_run *r)
 {
     double end, length;
     int rc;
@@ -92,7 +92,7 @@ void vtspec_length(const vtspec *sp, vtspec_run *r)
         size_t idx;
         if (vtc_param_index("run_length_m", &idx) == VTC_OK &&
             vtc_param_describe(idx, &pd) == VTC_OK) {
-            vtspec_fmt_range(&pd, range, sizeof range);
+            app_spec_fmt_range(&pd, range, sizeof range);
             app_die_usage("run length %g m: run_length_m out of range %s", length, range);
         }
         app_die_usage("run length %g m: %s", length, vtc_strerror(rc));
@@ -101,7 +101,7 @@ void vtspec_length(const vtspec *sp, vtspec_run *r)
     spec_check_parameters(r);
 }
 
-int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta, vtc_model **out,
+int app_spec_model(const app_spec *sp, const app_spec_run *r, double delta, vtc_model **out,
                  char *msg, size_t msglen)
 {
     vtc_model *m = NULL;
@@ -113,19 +113,19 @@ int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta, vtc_model 
      * parameter file is not used (and not checked) with them */
     {
         vtc_params pm = r->p;
-        if (vtspec_sundials(r))
+        if (app_spec_sundials(r))
             pm.dt_s = 0.0;
         rc = vtc_model_create(&m, &pm);
     }
     if (rc != VTC_OK) {
-        code = vtspec_model_error(m, rc, "vtc_model_create", msg, msglen);
+        code = app_spec_model_error(m, rc, "vtc_model_create", msg, msglen);
         vtc_model_free(m);
         return code;
     }
     code = spec_add_irregularities(sp, m, msg, msglen);
     if (code != 0)
         goto fail;
-    if (vtspec_sundials(r)) {
+    if (app_spec_sundials(r)) {
         *out = m; /* any output interval: the output is interpolated */
         return 0;
     }
@@ -134,14 +134,14 @@ int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta, vtc_model 
     memset(&d, 0, sizeof d);
     d.size = (uint32_t)sizeof d;
     if ((rc = vtc_model_derived(m, &d)) != VTC_OK) {
-        code = vtspec_model_error(m, rc, "vtc_model_derived", msg, msglen);
+        code = app_spec_model_error(m, rc, "vtc_model_derived", msg, msglen);
         goto fail;
     }
     if (r->p.dt_s == 0.0) {
-        double n = vtspec_ceil_tol(delta / d.dt_s);
+        double n = app_spec_ceil_tol(delta / d.dt_s);
         rc = vtc_model_set_dt(m, delta / n);
         if (rc != VTC_OK) {
-            code = vtspec_model_error(m, rc, "vtc_model_set_dt", msg, msglen);
+            code = app_spec_model_error(m, rc, "vtc_model_set_dt", msg, msglen);
             goto fail;
         }
     } else {
@@ -149,7 +149,7 @@ int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta, vtc_model 
         char a[32], b[32];
         rc = vtc_model_set_dt(m, r->p.dt_s); /* VTC_ESTEP names the limit */
         if (rc != VTC_OK) {
-            code = vtspec_model_error(m, rc, "vtc_model_set_dt", msg, msglen);
+            code = app_spec_model_error(m, rc, "vtc_model_set_dt", msg, msglen);
             goto fail;
         }
         if (n < 1.0 || fabs(q - n) > 1e-9 * q) {
@@ -162,7 +162,7 @@ int vtspec_model(const vtspec *sp, const vtspec_run *r, double delta, vtc_model 
         }
         rc = vtc_model_set_dt(m, delta / n);
         if (rc != VTC_OK) {
-            code = vtspec_model_error(m, rc, "vtc_model_set_dt", msg, msglen);
+            code = app_spec_model_error(m, rc, "vtc_model_set_dt", msg, msglen);
             goto fail;
         }
     }

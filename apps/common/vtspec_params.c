@@ -1,5 +1,5 @@
 /*
- * vtspec_params -- the parameters of a case (vtspec.h): the settings of -p
+ * app_spec_params -- the parameters of a case (vtspec.h): the settings of -p
  * files, -s and the options that set one key, each checked against
  * libvtc's description of the key; the names of enumerated values; the
  * integrator check and libvtc's check of all parameters.
@@ -32,7 +32,7 @@ static const struct enum_name enum_names[] = {
     {"integrator", "arkode-dirk", VTC_METHOD_ARKODE_DIRK},
     {NULL, NULL, 0}};
 
-const char *vtspec_enum_name(const char *key, double v)
+const char *app_spec_enum_name(const char *key, double v)
 {
     const struct enum_name *e;
     for (e = enum_names; e->key != NULL; e++)
@@ -64,7 +64,7 @@ static int has_unit(const char *unit)
 }
 
 /* "(0, 10000] kg or 0 (auto)" */
-void vtspec_fmt_range(const vtc_param_desc *d, char *buf, size_t n)
+void app_spec_fmt_range(const vtc_param_desc *d, char *buf, size_t n)
 {
     char lo[32], hi[32], names[64];
     int len;
@@ -120,7 +120,7 @@ static int int_syntax(const char *s)
 }
 
 /* Set key (a key or an alias) from the text value. */
-void spec_apply_setting(vtspec_run *r, const char *key, const char *text,
+void spec_apply_setting(app_spec_run *r, const char *key, const char *text,
                           const struct spec_origin *o)
 {
     vtc_param_desc d;
@@ -139,7 +139,7 @@ void spec_apply_setting(vtspec_run *r, const char *key, const char *text,
             break;
         }
     }
-    vtspec_fmt_range(&d, range, sizeof range);
+    app_spec_fmt_range(&d, range, sizeof range);
     if (!named) {
         char names[64];
         enum_list(d.key, names, sizeof names);
@@ -175,7 +175,7 @@ static char *trim(char *s)
     return s;
 }
 
-static void read_param_file(vtspec *sp, vtspec_run *r, const char *path)
+static void read_param_file(app_spec *sp, app_spec_run *r, const char *path)
 {
     struct spec_origin o;
     ssize_t len;
@@ -224,31 +224,31 @@ static void read_param_file(vtspec *sp, vtspec_run *r, const char *path)
 }
 
 /* Name of an integrator (enum vtc_method) for messages. */
-const char *vtspec_method_name(int32_t method)
+const char *app_spec_method_name(int32_t method)
 {
-    const char *nm = vtspec_enum_name("integrator", (double)method);
+    const char *nm = app_spec_enum_name("integrator", (double)method);
     return nm != NULL ? nm : "?";
 }
 
-int vtspec_sundials(const vtspec_run *r)
+int app_spec_sundials(const app_spec_run *r)
 {
     return r->p.integrator != VTC_METHOD_ZHAI;
 }
 
 /* The integrator must be built in; --dt belongs to Zhai's method. */
-static void check_integrator(const vtspec *sp, const vtspec_run *r)
+static void check_integrator(const app_spec *sp, const app_spec_run *r)
 {
     if (!vtc_method_available(r->p.integrator))
         app_die_usage("integrator '%s' is not available in this build (libvtc %s, SUNDIALS %s)",
-                      vtspec_method_name(r->p.integrator), vtc_version_string(),
+                      app_spec_method_name(r->p.integrator), vtc_version_string(),
                       vtc_sundials_version_string());
-    if (vtspec_sundials(r) && sp->dt_arg != NULL)
+    if (app_spec_sundials(r) && sp->dt_arg != NULL)
         app_die_usage("--dt: the step is Zhai's; integrator '%s' chooses its own steps "
                       "(see --rtol, --atol, --max-step)",
-                      vtspec_method_name(r->p.integrator));
+                      app_spec_method_name(r->p.integrator));
 }
 
-void vtspec_apply(vtspec *sp, vtspec_run *r)
+void app_spec_apply(app_spec *sp, app_spec_run *r)
 {
     struct spec_origin o;
     size_t i;
@@ -277,7 +277,7 @@ void vtspec_apply(vtspec *sp, vtspec_run *r)
         spec_apply_setting(r, key, eq + 1, &o);
     }
     if (sp->speed_arg != NULL)
-        vtspec_set_speed(r, sp->speed_kmh, sp->speed_arg);
+        app_spec_set_speed(r, sp->speed_kmh, sp->speed_arg);
     if (sp->dt_arg != NULL) {
         o.opt = "--dt: ";
         spec_apply_setting(r, "dt_s", sp->dt_arg, &o);
@@ -303,7 +303,7 @@ void vtspec_apply(vtspec *sp, vtspec_run *r)
 
 /* After every setting: the library's own check (also the consistency of
  * the values).  The bad key is reported like a bad setting. */
-void spec_check_parameters(const vtspec_run *r)
+void spec_check_parameters(const app_spec_run *r)
 {
     size_t bad = 0;
     char why[256];
@@ -315,10 +315,10 @@ void spec_check_parameters(const vtspec_run *r)
         return;
     if (vtc_param_describe(bad, &d) != VTC_OK || vtc_params_get(&r->p, d.key, &v) != VTC_OK) {
         app_diag("the parameters are rejected by libvtc: %s", vtc_strerror(rc));
-        app_die(vtspec_lib_exit(rc));
+        app_die(app_spec_lib_exit(rc));
     }
     app_fmt_g(val, v, 6);
-    vtspec_fmt_range(&d, range, sizeof range);
+    app_spec_fmt_range(&d, range, sizeof range);
     if (!in_range(&d, v))
         app_die_usage("%s = %s: out of range %s", d.key, val, range);
     app_die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");

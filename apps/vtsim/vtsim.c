@@ -90,7 +90,7 @@ static const char help_text[] =
 /* configuration */
 
 enum {
-    OPT_DX = VTSPEC_OPT_END,
+    OPT_DX = APP_SPEC_OPT_END,
     OPT_FS,
     OPT_CHANNELS,
     OPT_LIST_PARAMS,
@@ -98,7 +98,7 @@ enum {
 };
 
 static const struct option long_opts[] = {
-    VTSPEC_LONG_OPTIONS,
+    APP_SPEC_LONG_OPTIONS,
     {"output", required_argument, NULL, 'o'},
     {"help", no_argument, NULL, 'h'},
     {"version", no_argument, NULL, 'V'},
@@ -110,7 +110,7 @@ static const struct option long_opts[] = {
     {NULL, 0, NULL, 0}};
 
 struct config {
-    vtspec spec;          /* -p, -s, -i, --speed, --length, --dt, ... */
+    app_spec spec;          /* -p, -s, -i, --speed, --length, --dt, ... */
     const char *dx_arg, *fs_arg;
     double dx, fs;
     const char *channels; /* --channels */
@@ -123,7 +123,7 @@ struct config {
 
 static struct {
     struct config cfg;
-    vtspec_run run; /* the parameters and the run length */
+    app_spec_run run; /* the parameters and the run length */
     vtc_model *m;
     vtc_sim *s;
     app_out out;
@@ -140,7 +140,7 @@ static void cleanup(void)
     G.s = NULL;
     vtc_model_free(G.m);
     G.m = NULL;
-    vtspec_free(&G.cfg.spec);
+    app_spec_free(&G.cfg.spec);
     free(G.sel);
     G.sel = NULL;
     free(G.row);
@@ -174,7 +174,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 
     opterr = 0;
     while ((ch = getopt_long(argc, argv, ":hi:o:p:s:V", long_opts, NULL)) != -1) {
-        if (vtspec_option(&cfg->spec, ch, optarg))
+        if (app_spec_option(&cfg->spec, ch, optarg))
             continue;
         switch (ch) {
         case 'o':
@@ -188,11 +188,11 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             print_version();
             app_die(EX_OK);
         case OPT_DX:
-            cfg->dx = vtspec_positive_arg("--dx", optarg, "distance");
+            cfg->dx = app_spec_positive_arg("--dx", optarg, "distance");
             cfg->dx_arg = optarg;
             break;
         case OPT_FS:
-            cfg->fs = vtspec_positive_arg("--fs", optarg, "rate");
+            cfg->fs = app_spec_positive_arg("--fs", optarg, "rate");
             cfg->fs_arg = optarg;
             break;
         case OPT_CHANNELS:
@@ -222,19 +222,19 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 static APP_NORETURN void die_model(int rc, const char *what)
 {
     char msg[512];
-    vtspec_die(vtspec_model_error(G.m, rc, what, msg, sizeof msg), msg);
+    app_spec_die(app_spec_model_error(G.m, rc, what, msg, sizeof msg), msg);
 }
 
 static double g_delta; /* output interval (s) */
 
 /* Run length and parameter check, the output interval, then the model
- * (vtspec_model(): irregularities, Zhai's step dividing the interval). */
+ * (app_spec_model(): irregularities, Zhai's step dividing the interval). */
 static void run_setup(void)
 {
     char msg[512];
     int code;
 
-    vtspec_length(&G.cfg.spec, &G.run);
+    app_spec_length(&G.cfg.spec, &G.run);
     if (G.cfg.fs_arg != NULL)
         g_delta = 1.0 / G.cfg.fs;
     else if (G.cfg.dx_arg != NULL)
@@ -243,9 +243,9 @@ static void run_setup(void)
         g_delta = 1e-4;
     if (!(g_delta > 0.0) || !isfinite(g_delta))
         app_die_usage("bad output interval");
-    code = vtspec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
+    code = app_spec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
     if (code != 0)
-        vtspec_die(code, msg);
+        app_spec_die(code, msg);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -291,12 +291,12 @@ static void list_params(void)
                 printf("\n[%s]\n", groups[j]);
             if (vtc_params_get(&G.run.p, pd.key, &v) != VTC_OK)
                 v = pd.def;
-            nm = vtspec_enum_name(pd.key, v);
+            nm = app_spec_enum_name(pd.key, v);
             if (nm != NULL)
                 snprintf(val, sizeof val, "%s", nm);
             else
                 app_fmt_g(val, v, 6);
-            nm = vtspec_enum_name(pd.key, pd.def);
+            nm = app_spec_enum_name(pd.key, pd.def);
             if (nm != NULL)
                 snprintf(def, sizeof def, "%s", nm);
             else
@@ -305,7 +305,7 @@ static void list_params(void)
                 /* the range without the unit (it has its own column) */
                 vtc_param_desc r = pd;
                 r.unit = "1";
-                vtspec_fmt_range(&r, range, sizeof range);
+                app_spec_fmt_range(&r, range, sizeof range);
             }
             printf("  %-29s %-6s %-10s %-17s %-17s %-26s %s\n", pd.key,
                    pd.symbol[0] != '\0' ? pd.symbol : "-", pd.unit, val, def, range, pd.help);
@@ -347,11 +347,11 @@ static void list_params(void)
            d.omega_max_rad_s);
     printf("  zeta = %.5g  damping ratio estimated for that mode\n", d.zeta_max);
     printf("  dt_limit = %.5g s  Zhai steps above this are refused\n", d.dt_limit_s);
-    if (vtspec_sundials(&G.run)) {
+    if (app_spec_sundials(&G.run)) {
         char c[32], e[32], f[32];
         printf("  integrator = %s  adaptive steps: rtol %s, atol %s m and %s m/s, largest step %s "
                "(output interval %s s; dt_s not used)\n",
-               vtspec_method_name(G.run.p.integrator), app_fmt_g(a, G.run.p.rtol, 6), app_fmt_g(b, G.run.p.atol_m, 6),
+               app_spec_method_name(G.run.p.integrator), app_fmt_g(a, G.run.p.rtol, 6), app_fmt_g(b, G.run.p.atol_m, 6),
                app_fmt_g(c, G.run.p.atol_m_s, 6),
                G.run.p.max_step_s > 0.0 ? strcat(app_fmt_g(e, G.run.p.max_step_s, 6), " s") : "none",
                app_fmt_real(f, g_delta));
@@ -490,17 +490,17 @@ static APP_NORETURN void run_failed(int rc)
         if (!(G.out.fp == stdout && errno == EPIPE))
             app_diag("%s: write error: %s", app_out_name(&G.out), strerror(errno));
     }
-    if (vtspec_lib_exit(rc) == EX_SOFTWARE)
+    if (app_spec_lib_exit(rc) == EX_SOFTWARE)
         app_diag("vtc_sim_advance: %s (status %d)", msg, rc);
     else
         app_diag("%s", msg);
-    app_die(vtspec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : vtspec_lib_exit(rc));
+    app_die(app_spec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : app_spec_lib_exit(rc));
 }
 
 static void run(void)
 {
     size_t np = vtc_sim_probe_count(G.s), j;
-    double k, kmax = vtspec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
+    double k, kmax = app_spec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
     int rc;
 
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
@@ -540,10 +540,10 @@ int main(int argc, char **argv)
 
     app_cli_init("vtsim", usage_line);
     app_cli_atexit(cleanup);
-    vtspec_init(&G.cfg.spec);
+    app_spec_init(&G.cfg.spec);
     parse_args(argc, argv, &G.cfg);
-    vtspec_apply(&G.cfg.spec, &G.run);
-    vtspec_irregularities(&G.cfg.spec);
+    app_spec_apply(&G.cfg.spec, &G.run);
+    app_spec_irregularities(&G.cfg.spec);
     run_setup();
 
     if (G.cfg.list_params) {

@@ -126,8 +126,8 @@ static void make_cases(void)
     if (G.from_arg != NULL && G.to_arg != NULL && !(G.from < G.to))
         app_die_usage("--from %s --to %s: want X0 < X1", G.from_arg, G.to_arg);
 
-    vtspec_apply(&G.spec, &G.base);
-    vtspec_irregularities(&G.spec);
+    app_spec_apply(&G.spec, &G.base);
+    app_spec_irregularities(&G.spec);
 
     if (G.param != NULL) {
         const char *eq = strchr(G.param, '=');
@@ -152,7 +152,7 @@ static void make_cases(void)
             char opt[200];
             c->run = G.base;
             snprintf(opt, sizeof opt, "--param %s: ", G.param_key);
-            vtspec_set(&c->run, G.param_key, c->text, opt);
+            app_spec_set(&c->run, G.param_key, c->text, opt);
             if (vtc_params_get(&c->run.p, G.param_key, &c->value) != VTC_OK)
                 app_die(EX_SOFTWARE);
         }
@@ -164,7 +164,7 @@ static void make_cases(void)
             if (!(c->value > 0.0))
                 app_die_usage("--speeds: bad speed '%s' (want a number > 0)", c->text);
             c->run = G.base;
-            vtspec_set_speed(&c->run, c->value, c->text);
+            app_spec_set_speed(&c->run, c->value, c->text);
         }
     } else {
         struct sweep_case *c;
@@ -185,7 +185,7 @@ static void make_cases(void)
     for (i = 0; i < G.ncases; i++) {
         struct sweep_case *c = &G.cases[i];
         double x0, x1;
-        vtspec_length(&G.spec, &c->run);
+        app_spec_length(&G.spec, &c->run);
         x0 = c->run.p.x_start_m;
         x1 = x0 + c->run.length_m;
         if ((G.from_arg != NULL && G.from > x1) || (G.to_arg != NULL && G.to < x0))
@@ -206,14 +206,14 @@ static void select_channels(void)
     size_t n, i, j, k;
     int code, rc;
 
-    code = vtspec_model(&G.spec, &G.cases[0].run, G.delta, &m, msg, sizeof msg);
+    code = app_spec_model(&G.spec, &G.cases[0].run, G.delta, &m, msg, sizeof msg);
     if (code != 0)
-        vtspec_die(code, msg);
+        app_spec_die(code, msg);
     rc = vtc_sim_create(&s, m);
     if (rc != VTC_OK) {
-        code = vtspec_model_error(m, rc, "vtc_sim_create", msg, sizeof msg);
+        code = app_spec_model_error(m, rc, "vtc_sim_create", msg, sizeof msg);
         vtc_model_free(m);
-        vtspec_die(code, msg);
+        app_spec_die(code, msg);
     }
     n = vtc_sim_probe_count(s);
     G.nprobe = n;
@@ -310,7 +310,7 @@ static void run_case(struct sweep_case *c)
     char msg[512];
     int code, rc;
 
-    code = vtspec_model(&G.spec, &c->run, G.delta, &m, msg, sizeof msg);
+    code = app_spec_model(&G.spec, &c->run, G.delta, &m, msg, sizeof msg);
     if (code != 0) {
         case_fail(c, code, msg);
         return;
@@ -318,7 +318,7 @@ static void run_case(struct sweep_case *c)
     rc = vtc_sim_create(&s, m);
     if (rc != VTC_OK) {
         s = NULL;
-        code = vtspec_model_error(m, rc, "vtc_sim_create", msg, sizeof msg);
+        code = app_spec_model_error(m, rc, "vtc_sim_create", msg, sizeof msg);
         case_fail(c, code, msg);
         goto done;
     }
@@ -332,7 +332,7 @@ static void run_case(struct sweep_case *c)
         c->max[j] = -1.0;
         c->xmax[j] = 0.0;
     }
-    kmax = vtspec_ceil_tol(c->run.length_m / (c->run.p.speed_m_s * G.delta));
+    kmax = app_spec_ceil_tol(c->run.length_m / (c->run.p.speed_m_s * G.delta));
     for (kk = 0.0; kk <= kmax; kk += 1.0) {
         double x;
         if (((size_t)kk & 1023u) == 0 && aborted())
@@ -342,7 +342,7 @@ static void run_case(struct sweep_case *c)
             rc = vtc_sim_probes(s, row, G.nprobe);
         if (rc < 0) {
             const char *sm = vtc_sim_errmsg(s);
-            int ex = vtspec_lib_exit(rc);
+            int ex = app_spec_lib_exit(rc);
             if (sm == NULL || *sm == '\0')
                 sm = vtc_strerror(rc);
             if (ex == EX_SOFTWARE)

@@ -91,7 +91,7 @@ static const char help_text[] =
     "create output, 74 I/O error.\n";
 
 enum {
-    OPT_SPEEDS = VTSPEC_OPT_END,
+    OPT_SPEEDS = APP_SPEC_OPT_END,
     OPT_PARAM,
     OPT_CHANNELS,
     OPT_FROM,
@@ -102,7 +102,7 @@ enum {
 };
 
 static const struct option long_opts[] = {
-    VTSPEC_LONG_OPTIONS,
+    APP_SPEC_LONG_OPTIONS,
     {"output", required_argument, NULL, 'o'},
     {"help", no_argument, NULL, 'h'},
     {"version", no_argument, NULL, 'V'},
@@ -140,7 +140,7 @@ static void cleanup(void)
     if (G.in != NULL && G.in != stdin)
         fclose(G.in);
     G.in = NULL;
-    vtspec_free(&G.spec);
+    app_spec_free(&G.spec);
     free(G.cases);
     G.cases = NULL;
     free(G.chan_copy);
@@ -204,7 +204,7 @@ static void parse_args(int argc, char **argv)
     G.jobs = 1;
     opterr = 0;
     while ((ch = getopt_long(argc, argv, ":c:hi:o:p:s:Vx:", long_opts, NULL)) != -1) {
-        if (vtspec_option(&G.spec, ch, optarg)) {
+        if (app_spec_option(&G.spec, ch, optarg)) {
             if (G.sweep_opt == NULL)
                 G.sweep_opt = argv[optind - 1];
             continue;
@@ -283,7 +283,7 @@ int main(int argc, char **argv)
 {
     app_cli_init("vtsweep", usage_line);
     app_cli_atexit(cleanup);
-    vtspec_init(&G.spec);
+    app_spec_init(&G.spec);
     parse_args(argc, argv);
     if (G.axis != NULL || G.ncolumns > 0 || G.input != NULL)
         sweep_fit_only();

@@ -21,7 +21,7 @@
 struct sweep_case {
     double value;     /* the first column */
     char text[40];    /* the value as given, for settings and messages */
-    vtspec_run run;
+    app_spec_run run;
     /* results, written by the worker that ran the case */
     int done, code;
     char msg[600];
@@ -30,8 +30,8 @@ struct sweep_case {
 
 /* The process state, released by cleanup() (vtsweep.c) on every exit path. */
 struct sweep_state {
-    vtspec spec;
-    vtspec_run base;
+    app_spec spec;
+    app_spec_run base;
     const char *speeds, *param, *channels, *output, *fit_output, *axis;
     const char **columns;
     size_t ncolumns, cap_columns;
