@@ -37,16 +37,16 @@ enum {
 };
 
 /* The struct option entries of those options, for a program's table. */
-#define APP_SPEC_LONG_OPTIONS                                                                    \
-    {"params", required_argument, NULL, 'p'},                                                  \
-    {"set", required_argument, NULL, 's'},                                                     \
-    {"irregularity", required_argument, NULL, 'i'},                                            \
-    {"speed", required_argument, NULL, APP_SPEC_OPT_SPEED},                                      \
-    {"length", required_argument, NULL, APP_SPEC_OPT_LENGTH},                                    \
-    {"dt", required_argument, NULL, APP_SPEC_OPT_DT},                                            \
-    {"integrator", required_argument, NULL, APP_SPEC_OPT_INTEGRATOR},                            \
-    {"rtol", required_argument, NULL, APP_SPEC_OPT_RTOL},                                        \
-    {"atol", required_argument, NULL, APP_SPEC_OPT_ATOL},                                        \
+#define APP_SPEC_LONG_OPTIONS                                                                      \
+    {"params", required_argument, NULL, 'p'},                                                      \
+    {"set", required_argument, NULL, 's'},                                                         \
+    {"irregularity", required_argument, NULL, 'i'},                                                \
+    {"speed", required_argument, NULL, APP_SPEC_OPT_SPEED},                                        \
+    {"length", required_argument, NULL, APP_SPEC_OPT_LENGTH},                                      \
+    {"dt", required_argument, NULL, APP_SPEC_OPT_DT},                                              \
+    {"integrator", required_argument, NULL, APP_SPEC_OPT_INTEGRATOR},                              \
+    {"rtol", required_argument, NULL, APP_SPEC_OPT_RTOL},                                          \
+    {"atol", required_argument, NULL, APP_SPEC_OPT_ATOL},                                          \
     {"max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP}
 
 enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE };
