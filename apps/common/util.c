@@ -146,3 +146,10 @@ FILE *app_open_input(const char *path, int dash_is_stdin, const char **name)
     }
     return f;
 }
+
+void app_close_input(FILE **fp)
+{
+    if (*fp != NULL && *fp != stdin)
+        fclose(*fp);
+    *fp = NULL;
+}

@@ -46,4 +46,7 @@ int app_parse_real(const char *s, double *out);
  *  opened, or a directory, is "prog: PATH: cannot open: ..." and exit 66. */
 FILE *app_open_input(const char *path, int dash_is_stdin, const char **name);
 
+/** Close *fp unless it is NULL or the standard input; *fp = NULL. */
+void app_close_input(FILE **fp);
+
 #endif /* APP_UTIL_H */

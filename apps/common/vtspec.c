@@ -32,9 +32,7 @@ void app_spec_free(app_spec *sp)
     if (sp->have_csv)
         app_csv_free(&sp->csv);
     sp->have_csv = 0;
-    if (sp->pf != NULL && sp->pf != stdin)
-        fclose(sp->pf);
-    sp->pf = NULL;
+    app_close_input(&sp->pf);
     free(sp->line);
     sp->line = NULL;
     for (i = 0; i < sp->nirr; i++) {

@@ -171,9 +171,7 @@ static void load_profile(app_spec *sp, struct app_spec_irreg *r)
     }
     app_csv_free(&sp->csv);
     sp->have_csv = 0;
-    if (sp->pf != stdin)
-        fclose(sp->pf);
-    sp->pf = NULL;
+    app_close_input(&sp->pf);
 }
 
 static void load_profiles(app_spec *sp)

@@ -12,6 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "util.h"
+
 struct iemd_state G;
 
 static void cleanup(void)
@@ -21,9 +23,7 @@ static void cleanup(void)
     if (G.have_csv)
         app_csv_free(&G.csv);
     G.have_csv = 0;
-    if (G.in != NULL && G.in != stdin)
-        fclose(G.in);
-    G.in = NULL;
+    app_close_input(&G.in);
     for (i = 0; i < G.ncol; i++) {
         struct column *c = &G.col[i];
         free(c->x);

@@ -153,9 +153,7 @@ static void cleanup(void)
     G.have_csv = 0;
     free(G.data);
     G.data = NULL;
-    if (G.in != NULL && G.in != stdin)
-        fclose(G.in);
-    G.in = NULL;
+    app_close_input(&G.in);
     for (i = 0; i < G.npanels; i++) {
         free(G.panels[i].cols);
         free(G.panels[i].amp);

@@ -137,9 +137,7 @@ static void cleanup(void)
     if (G.have_csv)
         app_csv_free(&G.csv);
     G.have_csv = 0;
-    if (G.in != NULL && G.in != stdin)
-        fclose(G.in);
-    G.in = NULL;
+    app_close_input(&G.in);
     app_spec_free(&G.spec);
     free(G.cases);
     G.cases = NULL;
