@@ -22,12 +22,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/types.h>
 
 #include "cli.h"
 #include "colname.h"
 #include "csv.h"
+#include "outfile.h"
+#include "util.h"
 #include "vtspec.h"
 
 #ifndef VTC_VERSION
@@ -89,7 +90,7 @@ static const char help_text[] =
 /* configuration */
 
 enum {
-    OPT_DX = VTSPEC_OPT_END,
+    OPT_DX = APP_SPEC_OPT_END,
     OPT_FS,
     OPT_CHANNELS,
     OPT_LIST_PARAMS,
@@ -97,7 +98,7 @@ enum {
 };
 
 static const struct option long_opts[] = {
-    VTSPEC_LONG_OPTIONS,
+    APP_SPEC_LONG_OPTIONS,
     {"output", required_argument, NULL, 'o'},
     {"help", no_argument, NULL, 'h'},
     {"version", no_argument, NULL, 'V'},
@@ -109,7 +110,7 @@ static const struct option long_opts[] = {
     {NULL, 0, NULL, 0}};
 
 struct config {
-    vtspec spec;          /* -p, -s, -i, --speed, --length, --dt, ... */
+    app_spec spec;          /* -p, -s, -i, --speed, --length, --dt, ... */
     const char *dx_arg, *fs_arg;
     double dx, fs;
     const char *channels; /* --channels */
@@ -122,10 +123,10 @@ struct config {
 
 static struct {
     struct config cfg;
-    vtspec_run run; /* the parameters and the run length */
+    app_spec_run run; /* the parameters and the run length */
     vtc_model *m;
     vtc_sim *s;
-    FILE *out;
+    app_out out;
     size_t *sel; /* selected probe indices */
     size_t nsel;
     double *row;
@@ -134,14 +135,12 @@ static struct {
 
 static void cleanup(void)
 {
-    if (G.out != NULL && G.out != stdout)
-        fclose(G.out);
-    G.out = NULL;
+    app_out_cleanup(&G.out);
     vtc_sim_free(G.s);
     G.s = NULL;
     vtc_model_free(G.m);
     G.m = NULL;
-    vtspec_free(&G.cfg.spec);
+    app_spec_free(&G.cfg.spec);
     free(G.sel);
     G.sel = NULL;
     free(G.row);
@@ -151,67 +150,13 @@ static void cleanup(void)
 }
 
 /* ---------------------------------------------------------------------- */
-/* output */
-
-static const char *out_name(void)
-{
-    return G.cfg.output != NULL ? G.cfg.output : "<stdout>";
-}
-
-static VTC_NORETURN void write_failed(void)
-{
-    int err = errno;
-    if (G.out == stdout && err == EPIPE)
-        vtc_die(EX_OK); /* the reader closed the pipe: a quiet success */
-    vtc_diag("%s: write error: %s", out_name(), strerror(err));
-    vtc_die(EX_IOERR);
-}
+/* output: a stream (apps/common/outfile), the rows handed over as computed */
 
 #define PUT(expr)                                                                            \
     do {                                                                                     \
         if ((expr) == EOF)                                                                   \
-            write_failed();                                                                  \
+            app_out_write_failed(&G.out);                                                    \
     } while (0)
-
-/* Flush and close the output; any failure is a write error. */
-static void finish_output(void)
-{
-    FILE *f = G.out;
-    if (f == NULL)
-        return;
-    if (fflush(f) == EOF || ferror(f))
-        write_failed();
-    G.out = NULL;
-    if (fclose(f) == EOF) {
-        G.out = f == stdout ? stdout : NULL;
-        write_failed();
-    }
-}
-
-static void create_output(void)
-{
-    struct stat sb;
-    if (G.cfg.output == NULL) {
-        G.out = stdout;
-        return;
-    }
-    if (stat(G.cfg.output, &sb) == 0 && S_ISDIR(sb.st_mode)) {
-        vtc_diag("%s: cannot create: %s", G.cfg.output, strerror(EISDIR));
-        vtc_die(EX_CANTCREAT);
-    }
-    G.out = fopen(G.cfg.output, "w");
-    if (G.out == NULL) {
-        vtc_diag("%s: cannot create: %s", G.cfg.output, strerror(errno));
-        vtc_die(EX_CANTCREAT);
-    }
-}
-
-/* stdout for --help, --version and the listings */
-static void finish_stdout(void)
-{
-    G.out = stdout;
-    finish_output();
-}
 
 /* ---------------------------------------------------------------------- */
 /* option parsing */
@@ -220,7 +165,7 @@ static void print_version(void)
 {
     printf("vtsim %s (libvtc %s, SUNDIALS %s)\n", VTC_VERSION, vtc_version_string(),
            vtc_sundials_version_string());
-    finish_stdout();
+    app_finish_stdout();
 }
 
 static void parse_args(int argc, char **argv, struct config *cfg)
@@ -229,29 +174,25 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 
     opterr = 0;
     while ((ch = getopt_long(argc, argv, ":hi:o:p:s:V", long_opts, NULL)) != -1) {
-        if (vtspec_option(&cfg->spec, ch, optarg))
+        if (app_spec_option(&cfg->spec, ch, optarg))
             continue;
         switch (ch) {
         case 'o':
             if (*optarg == '\0')
-                vtc_die_usage("-o: empty file name");
+                app_die_usage("-o: empty file name");
             cfg->output = optarg;
             break;
         case 'h':
-            fputs(usage_line, stdout);
-            fputs("\n", stdout);
-            fputs(help_text, stdout);
-            finish_stdout();
-            vtc_die(EX_OK);
+            app_help_exit(usage_line, help_text);
         case 'V':
             print_version();
-            vtc_die(EX_OK);
+            app_die(EX_OK);
         case OPT_DX:
-            cfg->dx = vtspec_positive_arg("--dx", optarg, "distance");
+            cfg->dx = app_spec_positive_arg("--dx", optarg, "distance");
             cfg->dx_arg = optarg;
             break;
         case OPT_FS:
-            cfg->fs = vtspec_positive_arg("--fs", optarg, "rate");
+            cfg->fs = app_spec_positive_arg("--fs", optarg, "rate");
             cfg->fs_arg = optarg;
             break;
         case OPT_CHANNELS:
@@ -265,35 +206,35 @@ static void parse_args(int argc, char **argv, struct config *cfg)
             break;
         case ':':
         default:
-            vtc_die_getopt(ch, argv);
+            app_die_getopt(ch, argv);
         }
     }
     if (optind < argc)
-        vtc_die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
+        app_die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
                   argv[optind]);
     if (cfg->dx_arg != NULL && cfg->fs_arg != NULL)
-        vtc_die_usage("--dx and --fs exclude each other");
+        app_die_usage("--dx and --fs exclude each other");
 }
 
 /* ---------------------------------------------------------------------- */
 /* model and simulation */
 
-static VTC_NORETURN void die_model(int rc, const char *what)
+static APP_NORETURN void die_model(int rc, const char *what)
 {
     char msg[512];
-    vtspec_die(vtspec_model_error(G.m, rc, what, msg, sizeof msg), msg);
+    app_spec_die(app_spec_model_error(G.m, rc, what, msg, sizeof msg), msg);
 }
 
 static double g_delta; /* output interval (s) */
 
 /* Run length and parameter check, the output interval, then the model
- * (vtspec_model(): irregularities, Zhai's step dividing the interval). */
+ * (app_spec_model(): irregularities, Zhai's step dividing the interval). */
 static void run_setup(void)
 {
     char msg[512];
     int code;
 
-    vtspec_length(&G.cfg.spec, &G.run);
+    app_spec_length(&G.cfg.spec, &G.run);
     if (G.cfg.fs_arg != NULL)
         g_delta = 1.0 / G.cfg.fs;
     else if (G.cfg.dx_arg != NULL)
@@ -301,10 +242,10 @@ static void run_setup(void)
     else
         g_delta = 1e-4;
     if (!(g_delta > 0.0) || !isfinite(g_delta))
-        vtc_die_usage("bad output interval");
-    code = vtspec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
+        app_die_usage("bad output interval");
+    code = app_spec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
     if (code != 0)
-        vtspec_die(code, msg);
+        app_spec_die(code, msg);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -350,21 +291,21 @@ static void list_params(void)
                 printf("\n[%s]\n", groups[j]);
             if (vtc_params_get(&G.run.p, pd.key, &v) != VTC_OK)
                 v = pd.def;
-            nm = vtspec_enum_name(pd.key, v);
+            nm = app_spec_enum_name(pd.key, v);
             if (nm != NULL)
                 snprintf(val, sizeof val, "%s", nm);
             else
-                vtspec_fmt_num(val, v);
-            nm = vtspec_enum_name(pd.key, pd.def);
+                app_fmt_g(val, v, 6);
+            nm = app_spec_enum_name(pd.key, pd.def);
             if (nm != NULL)
                 snprintf(def, sizeof def, "%s", nm);
             else
-                vtspec_fmt_num(def, pd.def);
+                app_fmt_g(def, pd.def, 6);
             {
                 /* the range without the unit (it has its own column) */
                 vtc_param_desc r = pd;
                 r.unit = "1";
-                vtspec_fmt_range(&r, range, sizeof range);
+                app_spec_fmt_range(&r, range, sizeof range);
             }
             printf("  %-29s %-6s %-10s %-17s %-17s %-26s %s\n", pd.key,
                    pd.symbol[0] != '\0' ? pd.symbol : "-", pd.unit, val, def, range, pd.help);
@@ -406,19 +347,19 @@ static void list_params(void)
            d.omega_max_rad_s);
     printf("  zeta = %.5g  damping ratio estimated for that mode\n", d.zeta_max);
     printf("  dt_limit = %.5g s  Zhai steps above this are refused\n", d.dt_limit_s);
-    if (vtspec_sundials(&G.run)) {
+    if (app_spec_sundials(&G.run)) {
         char c[32], e[32], f[32];
         printf("  integrator = %s  adaptive steps: rtol %s, atol %s m and %s m/s, largest step %s "
                "(output interval %s s; dt_s not used)\n",
-               vtspec_method_name(G.run.p.integrator), vtspec_fmt_num(a, G.run.p.rtol), vtspec_fmt_num(b, G.run.p.atol_m),
-               vtspec_fmt_num(c, G.run.p.atol_m_s),
-               G.run.p.max_step_s > 0.0 ? strcat(vtspec_fmt_num(e, G.run.p.max_step_s), " s") : "none",
-               vtc_fmt_real(f, g_delta));
+               app_spec_method_name(G.run.p.integrator), app_fmt_g(a, G.run.p.rtol, 6), app_fmt_g(b, G.run.p.atol_m, 6),
+               app_fmt_g(c, G.run.p.atol_m_s, 6),
+               G.run.p.max_step_s > 0.0 ? strcat(app_fmt_g(e, G.run.p.max_step_s, 6), " s") : "none",
+               app_fmt_real(f, g_delta));
     } else {
-        printf("  dt = %s s  step used (output interval %s s)\n", vtc_fmt_real(a, d.dt_s),
-               vtc_fmt_real(b, g_delta));
+        printf("  dt = %s s  step used (output interval %s s)\n", app_fmt_real(a, d.dt_s),
+               app_fmt_real(b, g_delta));
     }
-    printf("  run = %s m  distance wheelset 1 travels\n", vtspec_fmt_num(a, G.run.length_m));
+    printf("  run = %s m  distance wheelset 1 travels\n", app_fmt_g(a, G.run.length_m, 6));
 }
 
 /* Channel descriptions: '#' in a pattern matches one digit, which the
@@ -466,7 +407,7 @@ static const char *unit_text(const char *name)
                  {"1", "1"},         {NULL, NULL}};
     const char *u;
     size_t i;
-    vtc_colname_split(name, &u);
+    app_colname_split(name, &u);
     for (i = 0; units[i].suffix != NULL; i++)
         if (strcmp(units[i].suffix, u) == 0)
             return units[i].text;
@@ -505,7 +446,7 @@ static void select_channels(void)
     if (G.cfg.channels == NULL) {
         G.sel = malloc((n != 0 ? n : 1) * sizeof *G.sel);
         if (G.sel == NULL)
-            vtc_die_nomem();
+            app_die_nomem();
         for (i = 0; i < n; i++)
             G.sel[i] = i;
         G.nsel = n;
@@ -514,7 +455,7 @@ static void select_channels(void)
     G.chan_copy = malloc(strlen(G.cfg.channels) + 1);
     G.sel = malloc((strlen(G.cfg.channels) / 2 + 1) * sizeof *G.sel);
     if (G.chan_copy == NULL || G.sel == NULL)
-        vtc_die_nomem();
+        app_die_nomem();
     strcpy(G.chan_copy, G.cfg.channels);
     p = G.chan_copy;
     for (;;) {
@@ -523,15 +464,15 @@ static void select_channels(void)
             *comma = '\0';
         tok = p;
         if (*tok == '\0')
-            vtc_die_usage("--channels: empty channel name in '%s'", G.cfg.channels);
+            app_die_usage("--channels: empty channel name in '%s'", G.cfg.channels);
         for (i = 0; i < n; i++)
             if (strcmp(vtc_sim_probe_name(G.s, i), tok) == 0)
                 break;
         if (i == n)
-            vtc_die_usage("--channels: unknown channel '%s' (see --list-channels)", tok);
+            app_die_usage("--channels: unknown channel '%s' (see --list-channels)", tok);
         for (j = 0; j < G.nsel; j++)
             if (G.sel[j] == i)
-                vtc_die_usage("--channels: channel '%s' is selected twice", tok);
+                app_die_usage("--channels: channel '%s' is selected twice", tok);
         G.sel[G.nsel++] = i;
         if (comma == NULL)
             break;
@@ -539,36 +480,36 @@ static void select_channels(void)
     }
 }
 
-static VTC_NORETURN void run_failed(int rc)
+static APP_NORETURN void run_failed(int rc)
 {
     const char *msg = vtc_sim_errmsg(G.s);
     if (msg == NULL || *msg == '\0')
         msg = vtc_strerror(rc);
     /* the rows written so far are complete: hand them over */
-    if (G.out != NULL && (fflush(G.out) == EOF || ferror(G.out))) {
-        if (!(G.out == stdout && errno == EPIPE))
-            vtc_diag("%s: write error: %s", out_name(), strerror(errno));
+    if (G.out.fp != NULL && (fflush(G.out.fp) == EOF || ferror(G.out.fp))) {
+        if (!(G.out.fp == stdout && errno == EPIPE))
+            app_diag("%s: write error: %s", app_out_name(&G.out), strerror(errno));
     }
-    if (vtspec_lib_exit(rc) == EX_SOFTWARE)
-        vtc_diag("vtc_sim_advance: %s (status %d)", msg, rc);
+    if (app_spec_lib_exit(rc) == EX_SOFTWARE)
+        app_diag("vtc_sim_advance: %s (status %d)", msg, rc);
     else
-        vtc_diag("%s", msg);
-    vtc_die(vtspec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : vtspec_lib_exit(rc));
+        app_diag("%s", msg);
+    app_die(app_spec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : app_spec_lib_exit(rc));
 }
 
 static void run(void)
 {
     size_t np = vtc_sim_probe_count(G.s), j;
-    double k, kmax = vtspec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
+    double k, kmax = app_spec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
     int rc;
 
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
     if (G.row == NULL)
-        vtc_die_nomem();
-    create_output();
+        app_die_nomem();
+    app_out_open(&G.out, G.cfg.output, APP_OUT_STREAM);
     for (j = 0; j < G.nsel; j++)
-        PUT(vtc_csv_put_text(G.out, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
-    PUT(vtc_csv_end_row(G.out));
+        PUT(app_csv_put_text(G.out.fp, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
+    PUT(app_csv_end_row(G.out.fp));
     for (k = 0.0; k <= kmax; k += 1.0) {
         rc = vtc_sim_advance(G.s, k * g_delta);
         if (rc < 0)
@@ -578,18 +519,17 @@ static void run(void)
             run_failed(rc);
         for (j = 0; j < G.nsel; j++) {
             if (!isfinite(G.row[G.sel[j]])) {
-                if (fflush(G.out) == EOF)
-                    write_failed();
-                vtc_diag("t = %.6g s: channel '%s' is not finite", k * g_delta,
+                app_out_flush(&G.out);
+                app_diag("t = %.6g s: channel '%s' is not finite", k * g_delta,
                          vtc_sim_probe_name(G.s, G.sel[j]));
-                vtc_die(EX_FAIL);
+                app_die(EX_FAIL);
             }
         }
         for (j = 0; j < G.nsel; j++)
-            PUT(vtc_csv_put_number(G.out, G.row[G.sel[j]], 17, j == 0));
-        PUT(vtc_csv_end_row(G.out));
+            PUT(app_csv_put_number(G.out.fp, G.row[G.sel[j]], 17, j == 0));
+        PUT(app_csv_end_row(G.out.fp));
     }
-    finish_output();
+    app_out_finish(&G.out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -598,18 +538,18 @@ int main(int argc, char **argv)
 {
     int rc;
 
-    vtc_cli_init("vtsim", usage_line);
-    vtc_cli_atexit(cleanup);
-    vtspec_init(&G.cfg.spec);
+    app_cli_init("vtsim", usage_line);
+    app_cli_atexit(cleanup);
+    app_spec_init(&G.cfg.spec);
     parse_args(argc, argv, &G.cfg);
-    vtspec_apply(&G.cfg.spec, &G.run);
-    vtspec_irregularities(&G.cfg.spec);
+    app_spec_apply(&G.cfg.spec, &G.run);
+    app_spec_irregularities(&G.cfg.spec);
     run_setup();
 
     if (G.cfg.list_params) {
         list_params();
         if (!G.cfg.list_channels) {
-            finish_stdout();
+            app_finish_stdout();
             cleanup();
             return EX_OK;
         }
@@ -623,7 +563,7 @@ int main(int argc, char **argv)
         if (G.cfg.list_params)
             printf("\n");
         list_channels();
-        finish_stdout();
+        app_finish_stdout();
         cleanup();
         return EX_OK;
     }
