@@ -1,4 +1,4 @@
-# Programs (style.md B10).  apps/common holds the helpers of the programs,
+# Programs (docs/conventions.md §10).  apps/common holds the helpers of the programs,
 # built as three static libraries (below): not installed, no public headers.
 include(CheckIncludeFile)
 check_include_file(sysexits.h VTC_HAVE_SYSEXITS_H)

@@ -1,6 +1,6 @@
 /*
  * cli -- small helpers shared by the vtc programs: program name, one-line
- * diagnostics, usage errors, the exits of style.md B10 and the CSV reader's
+ * diagnostics, usage errors, the exits of docs/conventions.md §10 and the CSV reader's
  * errors as the programs report them (number parsing is in util.h, the
  * end-of-output checks in outfile.h).  Not installed; not a library API.
  */

@@ -4,8 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* cli.md's vocabulary plus _N_m and _Pa of style.md B10 and _km_h
- * (vtsweep's speeds, kilometres per hour). */
+/* The unit suffixes of docs/cli-contract.md §2 (_km_h: vtsweep's speeds,
+ * kilometres per hour). */
 static const char *const units[] = {"s",  "m",  "m_s", "m_s2", "km_h", "rad", "rad_s", "N",
                                     "N_m", "Pa", "Hz",  "1_m",  "kg",   "1",   NULL};
 

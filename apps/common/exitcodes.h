@@ -1,5 +1,5 @@
 /*
- * Exit statuses of the vtc programs (style.md B10): 0, 1 and a documented
+ * Exit statuses of the vtc programs (docs/conventions.md §10): 0, 1 and a documented
  * subset of sysexits(3).  <sysexits.h> is used when the system has it; the
  * values below are the BSD ones and never change.
  */

@@ -1,5 +1,5 @@
 /*
- * outfile -- an output of a program (style.md B10): standard output, or a
+ * outfile -- an output of a program (docs/conventions.md §10): standard output, or a
  * file named by -o (or --fit-output), in one of two modes.
  *
  * APP_OUT_ATOMIC, for an output that is written whole at the end: the

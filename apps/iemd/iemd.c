@@ -1,6 +1,6 @@
 /*
  * iemd -- decompose columns of a CSV stream into intrinsic mode functions
- * with libemd.  The contract is cli.md and iemd(1); the CSV dialect is
+ * with libemd.  The contract is docs/cli-contract.md and iemd(1); the CSV dialect is
  * vtc-csv(5).  Retains all records: the whole input is read, validated and
  * decomposed before the first byte of output is written.  The parts are
  * described in iemd.h; this file is the flow.

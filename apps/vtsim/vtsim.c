@@ -1,7 +1,7 @@
 /*
  * vtsim -- simulate W. M. Zhai's vertical vehicle-track coupled model with
  * libvtc and stream the response as CSV, one row per output time.  The
- * contract is cli.md and vtsim(1); the CSV dialect is vtc-csv(5).
+ * contract is docs/cli-contract.md and vtsim(1); the CSV dialect is vtc-csv(5).
  *
  * Order of work: options; parameter files (-p), then -s, --speed, --dt,
  * --integrator, --rtol, --atol, --max-step; irregularity profiles; run
