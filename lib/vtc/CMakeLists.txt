@@ -5,7 +5,9 @@ configure_file(vtc_version.h.in ${PROJECT_BINARY_DIR}/include/vtc/vtc_version.h 
 find_path(VTC_KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(VTC_KLU_LIBRARY klu REQUIRED)
 
-set(VTC_SOURCES errors.c params.c model.c irreg.c sim.c csc.c integ_sundials.c)
+# bottom to top (tests/vtc/check_layers.sh holds the order and checks it)
+set(VTC_SOURCES errors.c params.c csc.c irreg.c contact.c zhai_coef.c rail.c assemble.c
+  stability.c statics.c model.c dynamics.c integ_zhai.c integ_sundials.c sim.c)
 
 # SUNDIALS (CVODE, ARKODE, KLU): AUTO = when found (style.md B8)
 set(VTC_WITH_SUNDIALS AUTO CACHE STRING "Build the SUNDIALS integrators: AUTO, ON, OFF")

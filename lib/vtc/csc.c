@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "vtc_internal.h"
+#include "vtci_csc.h"
 
 int vtci_trip_add(vtci_trip *t, int64_t i, int64_t j, double v)
 {
@@ -205,4 +205,21 @@ void vtci_band_solve(const vtci_band *a, double *x)
             s -= l[j * w + (b - (j - i))] * x[j];
         x[i] = s / l[i * w + b];
     }
+}
+
+int64_t vtci_csc_find(const vtc_csc *a, int64_t r, int64_t c)
+{
+    if (c < 0 || c >= a->ncols)
+        return -1;
+    int64_t lo = a->colptr[c], hi = a->colptr[c + 1] - 1;
+    while (lo <= hi) {
+        int64_t mid = lo + (hi - lo) / 2;
+        if (a->rowind[mid] == r)
+            return mid;
+        if (a->rowind[mid] < r)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
 }

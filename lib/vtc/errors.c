@@ -1,5 +1,8 @@
-/* libvtc: status texts and versions. */
-#include "vtc_internal.h"
+/* libvtc: status texts and the message buffers. */
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "vtci_params.h"
 
 const char *vtc_strerror(int status)
 {
@@ -14,22 +17,10 @@ const char *vtc_strerror(int status)
     }
 }
 
-const char *vtc_version_string(void)
+void vtci_msg(char *buf, const char *fmt, ...)
 {
-    return VTC_VERSION_STRING;
-}
-
-uint32_t vtc_version_number(void)
-{
-    return (uint32_t)VTC_VERSION_NUMBER;
-}
-
-const char *vtc_sundials_version_string(void)
-{
-    return vtci_sun_version();
-}
-
-int vtc_method_available(int32_t method)
-{
-    return method == VTC_METHOD_ZHAI ? 1 : vtci_sun_available(method);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, VTCI_MSG, fmt, ap);
+    va_end(ap);
 }

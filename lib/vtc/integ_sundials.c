@@ -18,7 +18,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "vtc_internal.h"
+#include "vtci_csc.h"
+#include "vtci_dynamics.h"
+#include "vtci_integ_sundials.h"
+#include "vtci_irreg.h"
+#include "vtci_model.h"
+#include "vtci_params.h"
+#include "vtci_rail.h"
+#include "vtci_sim.h"
 
 #ifdef VTC_HAVE_SUNDIALS
 
@@ -44,6 +51,8 @@ struct vtci_sun {
     /* Jacobian pattern (CSC, 2n x 2n) */
     sunindextype nnz;
     sunindextype *colptr, *rowind;
+    vtc_csc jc;         /* the contact part (n x n, dynamics.c) ... */
+    sunindextype *jcpos; /* ... and where its entries sit in J */
     int64_t restarts;
     int64_t acc[6];     /* counters of the segments before the last re-initialisation */
     double t;           /* time the integrator is at */
@@ -81,7 +90,7 @@ static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
         size_t c = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);
         for (size_t q = 0; q < c; q++)
             zr += s->w[q] * x[s->ix[q]];
-        if (vtci_model_irreg(m, xw, NULL, &z0))
+        if (vtci_irregs_eval(&m->irr, xw, NULL, &z0))
             return -1;
         g[j] = x[m->iv + 6 + (size_t)j] - zr - z0;
     }
@@ -101,44 +110,14 @@ static int cmp_entry(const void *a, const void *b)
     return (x->r > y->r) - (x->r < y->r);
 }
 
-/* rail DOFs a wheel can load between two section shifts (element rail), or
- * all modes (modal rail) */
-static size_t wheel_dofs(const vtc_sim *s, int j, int64_t *out, size_t cap)
-{
-    const vtc_model *m = s->m;
-    size_t k = 0;
-    if (m->rail == VTC_RAIL_MODAL) {
-        for (int32_t q = 0; q < m->nm && k < cap; q++)
-            out[k++] = q;
-        return k;
-    }
-    double ls = m->p.sleeper_spacing_m, d = m->woff[j] - m->woff[3];
-    double lo = m->margin + d - ls, hi = m->margin + d + 2.0 * ls;
-    long e0 = (long)floor(lo / m->h), e1 = (long)ceil(hi / m->h);
-    if (e0 < 0)
-        e0 = 0;
-    if (e1 > (long)m->nj)
-        e1 = (long)m->nj;
-    for (long node = e0; node <= e1 && k + 2 <= cap; node++) {
-        /* w_j at 2j-1 (not at the pinned ends), theta_j at 2j (theta_J at 2J-1) */
-        size_t jn = (size_t)node;
-        if (jn != 0 && jn != m->nj)
-            out[k++] = (int64_t)(2 * jn - 1);
-        out[k++] = jn == 0 ? 0 : (jn == m->nj ? (int64_t)(2 * m->nj - 1) : (int64_t)(2 * jn));
-    }
-    return k;
-}
-
 static int build_pattern(vtc_sim *s)
 {
     const vtc_model *m = s->m;
-    size_t n = m->n, cap = (size_t)(m->K.nnz + m->C.nnz) + 3 * n + 64;
-    int64_t wd[4][4096];
-    size_t nw[4];
-    for (int j = 0; j < 4; j++) {
-        nw[j] = wheel_dofs(s, j, wd[j], 4096);
-        cap += (nw[j] + 1) * (nw[j] + 1);
-    }
+    struct vtci_sun *u = s->sun;
+    int rc = vtci_sim_contact_pattern(s, &u->jc);
+    if (rc)
+        return rc;
+    size_t n = m->n, cap = (size_t)(m->K.nnz + m->C.nnz + u->jc.nnz) + 3 * n + 64;
     entry *e = malloc(cap * sizeof *e);
     if (!e)
         return VTC_ENOMEM;
@@ -152,20 +131,14 @@ static int build_pattern(vtc_sim *s)
         for (int64_t q = m->C.colptr[c]; q < m->C.colptr[c + 1]; q++)
             e[k++] = (entry){(sunindextype)(n + (size_t)m->C.rowind[q]), (sunindextype)(n + c)};
     }
-    for (int j = 0; j < 4; j++) {
-        int64_t zw = (int64_t)(m->iv + 6 + (size_t)j);
-        for (size_t a = 0; a <= nw[j]; a++)
-            for (size_t b = 0; b <= nw[j]; b++) {
-                int64_t r = a < nw[j] ? wd[j][a] : zw, c = b < nw[j] ? wd[j][b] : zw;
-                e[k++] = (entry){(sunindextype)(n + (size_t)r), (sunindextype)c};
-            }
-    }
+    for (size_t c = 0; c < n; c++)
+        for (int64_t q = u->jc.colptr[c]; q < u->jc.colptr[c + 1]; q++)
+            e[k++] = (entry){(sunindextype)(n + (size_t)u->jc.rowind[q]), (sunindextype)c};
     qsort(e, k, sizeof *e, cmp_entry);
     size_t w = 0;
     for (size_t i = 0; i < k; i++)
         if (w == 0 || e[i].r != e[w - 1].r || e[i].c != e[w - 1].c)
             e[w++] = e[i];
-    struct vtci_sun *u = s->sun;
     u->nnz = (sunindextype)w;
     u->colptr = calloc(2 * n + 1, sizeof *u->colptr);
     u->rowind = malloc(w * sizeof *u->rowind);
@@ -180,6 +153,22 @@ static int build_pattern(vtc_sim *s)
     for (size_t c = 0; c < 2 * n; c++)
         u->colptr[c + 1] += u->colptr[c];
     free(e);
+    u->jcpos = malloc((size_t)(u->jc.nnz ? u->jc.nnz : 1) * sizeof *u->jcpos);
+    if (!u->jcpos)
+        return VTC_ENOMEM;
+    for (size_t c = 0; c < n; c++)
+        for (int64_t q = u->jc.colptr[c]; q < u->jc.colptr[c + 1]; q++) {
+            sunindextype r = (sunindextype)(n + (size_t)u->jc.rowind[q]), lo = u->colptr[c];
+            sunindextype hi = u->colptr[c + 1] - 1;
+            while (u->rowind[lo] != r) { /* present: the pattern holds jc's */
+                sunindextype mid = lo + (hi - lo) / 2;
+                if (u->rowind[mid] < r)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            u->jcpos[q] = lo;
+        }
     return VTC_OK;
 }
 
@@ -221,39 +210,14 @@ int vtci_sun_jacobian(vtc_sim *s, double t, const double *x, SUNMatrix J)
             *slot(J, (sunindextype)(n + r), (sunindextype)(n + c)) -= m->C.val[q] * mi[r];
         }
     }
-    for (int j = 0; j < 4; j++) {
-        double xw = vtci_wheel_x(s, j, t), z0 = 0.0, zr = 0.0;
-        size_t cnt = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);
-        for (size_t q = 0; q < cnt; q++)
-            zr += s->w[q] * x[s->ix[q]];
-        if (vtci_model_irreg(m, xw, NULL, &z0))
-            return -1;
-        size_t zw = m->iv + 6 + (size_t)j;
-        double d = x[zw] - zr - z0;
-        if (!(d > 0.0))
-            continue;
-        double k = 1.5 * sqrt(d) / (m->G * sqrt(m->G)); /* dP/d delta */
-        /* rail rows: f_i += P N_i; wheel row: f_w -= 2 P; delta = z_w - N.u - z0 */
-        for (size_t a = 0; a < cnt; a++) {
-            sunindextype ra = (sunindextype)(n + (size_t)s->ix[a]);
-            double fa = s->w[a] * mi[s->ix[a]];
-            sunrealtype *p = slot(J, ra, (sunindextype)zw);
-            if (!p)
-                return -1;
-            *p += k * fa;
-            for (size_t b = 0; b < cnt; b++) {
-                p = slot(J, ra, (sunindextype)s->ix[b]);
-                if (!p)
-                    return -1;
-                *p -= k * fa * s->w[b];
-            }
-            p = slot(J, (sunindextype)(n + zw), (sunindextype)s->ix[a]);
-            if (!p)
-                return -1;
-            *p += 2.0 * k * s->w[a] * mi[zw];
-        }
-        *slot(J, (sunindextype)(n + zw), (sunindextype)zw) -= 2.0 * k * mi[zw];
-    }
+    /* the contact part M^-1 dF_c/dx (dynamics.c), accumulated on K's */
+    sunrealtype *val = SUNSparseMatrix_Data(J);
+    for (int64_t q = 0; q < u->jc.nnz; q++)
+        u->jc.val[q] = val[u->jcpos[q]];
+    if (vtci_sim_contact_jacobian(s, t, x, mi, &u->jc))
+        return -1;
+    for (int64_t q = 0; q < u->jc.nnz; q++)
+        val[u->jcpos[q]] = u->jc.val[q];
     return 0;
 }
 
@@ -603,6 +567,8 @@ void vtci_sun_free(vtc_sim *s)
         SUNContext_Free(&u->ctx);
     free(u->colptr);
     free(u->rowind);
+    vtci_csc_free(&u->jc);
+    free(u->jcpos);
     free(u);
     s->sun = NULL;
 }

@@ -1,13 +1,23 @@
 /* libvtc: track irregularities (model.md 10): harmonic, cosine dip or bump,
- * measured profile (natural cubic spline, end values held outside). */
+ * measured profile (natural cubic spline, end values held outside), and the
+ * user's callback, summed behind one interface (vtci_irregs). */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
-#include "vtc_internal.h"
+#include "vtci_irreg.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
 
-int vtci_profile_spline(vtci_irreg *r)
+typedef struct vtci_irreg {
+    int32_t kind; /* 0 harmonic, 1 cosine, 2 profile */
+    double wavelength, depth, from, to, phase;
+    size_t n;        /* profile */
+    double *x, *z, *z2;
+} vtci_irreg;
+
+static int profile_spline(vtci_irreg *r)
 {
     size_t n = r->n;
     double *c = malloc(n * sizeof *c);
@@ -64,7 +74,7 @@ static double profile_eval(const vtci_irreg *r, double x, size_t *hint)
            ((a * a * a - a) * r->z2[k] + (b * b * b - b) * r->z2[k + 1]) * h * h / 6.0;
 }
 
-double vtci_irreg_eval(const vtci_irreg *r, double x, size_t *hint)
+static double irreg_eval(const vtci_irreg *r, double x, size_t *hint)
 {
     switch (r->kind) {
     case 0:
@@ -81,4 +91,111 @@ double vtci_irreg_eval(const vtci_irreg *r, double x, size_t *hint)
     default:
         return profile_eval(r, x, hint);
     }
+}
+
+static int push(vtci_irregs *set, const vtci_irreg *r)
+{
+    if (set->n == set->cap) {
+        size_t cap = set->cap ? 2 * set->cap : 4;
+        vtci_irreg *ni = realloc(set->item, cap * sizeof *ni);
+        if (!ni)
+            return VTC_ENOMEM;
+        set->item = ni;
+        set->cap = cap;
+    }
+    set->item[set->n++] = *r;
+    return VTC_OK;
+}
+
+int vtci_irregs_add_harmonic(vtci_irregs *set, double L, double A, double from, double to,
+                             double phase)
+{
+    if (!isfinite(L) || !isfinite(A) || !isfinite(phase) || isnan(from) || isnan(to))
+        return VTC_ENONFINITE;
+    if (!(L > 0.0) || from > to || from == HUGE_VAL || to == -HUGE_VAL)
+        return VTC_ERANGE;
+    vtci_irreg r;
+    memset(&r, 0, sizeof r);
+    r.kind = 0;
+    r.wavelength = L;
+    r.depth = A;
+    r.from = from;
+    r.to = to;
+    r.phase = phase;
+    return push(set, &r);
+}
+
+int vtci_irregs_add_cosine(vtci_irregs *set, double L, double A, double at)
+{
+    if (!isfinite(L) || !isfinite(A) || !isfinite(at))
+        return VTC_ENONFINITE;
+    if (!(L > 0.0))
+        return VTC_ERANGE;
+    vtci_irreg r;
+    memset(&r, 0, sizeof r);
+    r.kind = 1;
+    r.wavelength = L;
+    r.depth = A;
+    r.from = at;
+    return push(set, &r);
+}
+
+int vtci_irregs_add_profile(vtci_irregs *set, const double *x, const double *z, size_t n)
+{
+    if (n < 2)
+        return VTC_ERANGE;
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(x[i]) || !isfinite(z[i]))
+            return VTC_ENONFINITE;
+        if (i && !(x[i] > x[i - 1]))
+            return VTC_ERANGE;
+    }
+    vtci_irreg r;
+    memset(&r, 0, sizeof r);
+    r.kind = 2;
+    r.n = n;
+    r.x = malloc(n * sizeof *r.x);
+    r.z = malloc(n * sizeof *r.z);
+    r.z2 = malloc(n * sizeof *r.z2);
+    int rc = (r.x && r.z && r.z2) ? VTC_OK : VTC_ENOMEM;
+    if (!rc) {
+        memcpy(r.x, x, n * sizeof *x);
+        memcpy(r.z, z, n * sizeof *z);
+        rc = profile_spline(&r);
+    }
+    if (!rc)
+        rc = push(set, &r);
+    if (rc) {
+        free(r.x);
+        free(r.z);
+        free(r.z2);
+    }
+    return rc;
+}
+
+void vtci_irregs_free(vtci_irregs *r)
+{
+    for (size_t i = 0; i < r->n; i++) {
+        free(r->item[i].x);
+        free(r->item[i].z);
+        free(r->item[i].z2);
+    }
+    free(r->item);
+    r->item = NULL;
+    r->n = r->cap = 0;
+}
+
+int vtci_irregs_eval(const vtci_irregs *r, double x, size_t *hints, double *z)
+{
+    double s = 0.0;
+    for (size_t i = 0; i < r->n; i++)
+        s += irreg_eval(&r->item[i], x, hints ? &hints[i] : NULL);
+    if (r->fn) {
+        double u = 0.0;
+        if (r->fn(r->fn_user, x, &u) < 0 || !isfinite(u))
+            return VTC_ECALLBACK;
+        s += u;
+    }
+    *z = s;
+    return VTC_OK;
 }

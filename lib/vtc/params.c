@@ -3,7 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "vtc_internal.h"
+#include "vtci_params.h"
 
 enum { PF_INT = 1, PF_OPEN = 2, PF_AUTO = 4 };
 

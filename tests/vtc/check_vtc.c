@@ -8,7 +8,11 @@
 #include <string.h>
 
 #include "vtc/vtc.h"
-#include "vtc_internal.h"
+#include "vtci_assemble.h"
+#include "vtci_dynamics.h"
+#include "vtci_integ_sundials.h"
+#include "vtci_model.h"
+#include "vtci_zhai_coef.h"
 #include "vsupport.h"
 
 #define REL(a, b, tol) ck_assert_msg(fabs((a) - (b)) <= (tol) * fabs(b), "%s = %.10g, expected %.10g (rel %g)", #a, (double)(a), (double)(b), (double)(tol))

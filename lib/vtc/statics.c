@@ -1,0 +1,133 @@
+/* libvtc: static equilibrium (model.md 6). */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <klu.h>
+
+#include "vtci_irreg.h"
+#include "vtci_model.h"
+#include "vtci_rail.h"
+#include "vtci_statics.h"
+
+static int solve_dense(double *a, double *b, int n)
+{
+    for (int c = 0; c < n; c++) {
+        int piv = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r * n + c]) > fabs(a[piv * n + c]))
+                piv = r;
+        if (a[piv * n + c] == 0.0)
+            return VTC_ESOLVER;
+        if (piv != c) {
+            for (int k = 0; k < n; k++) {
+                double t = a[c * n + k];
+                a[c * n + k] = a[piv * n + k];
+                a[piv * n + k] = t;
+            }
+            double t = b[c];
+            b[c] = b[piv];
+            b[piv] = t;
+        }
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r * n + c] / a[c * n + c];
+            for (int k = c; k < n; k++)
+                a[r * n + k] -= f * a[c * n + k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int r = n - 1; r >= 0; r--) {
+        double s = b[r];
+        for (int k = r + 1; k < n; k++)
+            s -= a[r * n + k] * b[k];
+        b[r] = s / a[r * n + r];
+    }
+    return VTC_OK;
+}
+
+int vtci_model_static(const vtc_model *m, double *x)
+{
+    size_t n = m->n, nt = m->iv, cap = m->nr > 4 ? m->nr : 4;
+    memset(x, 0, n * sizeof *x);
+    /* the track block of K */
+    const vtc_csc *K = &m->K;
+    int64_t *cp = malloc((nt + 1) * sizeof *cp);
+    int64_t *ri = malloc((size_t)(K->nnz ? K->nnz : 1) * sizeof *ri);
+    double *va = malloc((size_t)(K->nnz ? K->nnz : 1) * sizeof *va);
+    int64_t *ix = malloc(cap * sizeof *ix);
+    double *w = malloc(cap * sizeof *w);
+    int rc = (cp && ri && va && ix && w) ? VTC_OK : VTC_ENOMEM;
+    if (!rc) {
+        int64_t q2 = 0;
+        cp[0] = 0;
+        for (size_t c = 0; c < nt; c++) {
+            for (int64_t q = K->colptr[c]; q < K->colptr[c + 1]; q++) {
+                if ((size_t)K->rowind[q] < nt) {
+                    ri[q2] = K->rowind[q];
+                    va[q2] = K->val[q];
+                    q2++;
+                }
+            }
+            cp[c + 1] = q2;
+        }
+        for (int j = 0; j < 4; j++) {
+            double xi = m->p.x_start_m + m->woff[j] - m->origin0;
+            size_t c = vtci_rail_shape(m, xi, ix, w, NULL);
+            for (size_t q = 0; q < c; q++)
+                x[ix[q]] += m->P0 * w[q];
+        }
+        klu_l_common common;
+        klu_l_defaults(&common);
+        klu_l_symbolic *sym = klu_l_analyze((int64_t)nt, (int64_t *)cp, (int64_t *)ri, &common);
+        klu_l_numeric *num = sym ? klu_l_factor((int64_t *)cp, (int64_t *)ri, va, sym, &common) : NULL;
+        if (!num || !klu_l_solve(sym, num, (int64_t)nt, 1, x, &common))
+            rc = common.status == KLU_OUT_OF_MEMORY ? VTC_ENOMEM : VTC_ESOLVER;
+        if (num)
+            klu_l_free_numeric(&num, &common);
+        if (sym)
+            klu_l_free_symbolic(&sym, &common);
+    }
+    if (!rc) {
+        /* wheelsets on the rail with the static Hertz compression, then the
+         * six free vehicle DOFs from the vehicle block of K */
+        size_t iv = m->iv;
+        for (int j = 0; j < 4; j++) {
+            double xw = m->p.x_start_m + m->woff[j];
+            size_t c = vtci_rail_shape(m, xw - m->origin0, ix, w, NULL);
+            double zr = 0.0, z0 = 0.0;
+            for (size_t q = 0; q < c; q++)
+                zr += w[q] * x[ix[q]];
+            rc = vtci_irregs_eval(&m->irr, xw, NULL, &z0);
+            if (rc)
+                break;
+            x[iv + 6 + (size_t)j] = zr + z0 + m->delta0;
+        }
+        if (!rc) {
+            double a[36], b[6];
+            memset(a, 0, sizeof a);
+            for (int i = 0; i < 6; i++)
+                b[i] = m->fg[iv + (size_t)i];
+            for (size_t c = iv; c < n; c++)
+                for (int64_t q = K->colptr[c]; q < K->colptr[c + 1]; q++) {
+                    size_t r = (size_t)K->rowind[q];
+                    if (r < iv || r >= iv + 6)
+                        continue;
+                    if (c < iv + 6)
+                        a[(r - iv) * 6 + (c - iv)] = K->val[q];
+                    else
+                        b[r - iv] -= K->val[q] * x[c];
+                }
+            rc = solve_dense(a, b, 6);
+            if (!rc)
+                for (int i = 0; i < 6; i++)
+                    x[iv + (size_t)i] = b[i];
+        }
+    }
+    free(cp);
+    free(ri);
+    free(va);
+    free(ix);
+    free(w);
+    return rc;
+}

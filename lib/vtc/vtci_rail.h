@@ -1,0 +1,24 @@
+/* libvtc internals (rail.c): the rail's shape functions -- where a point
+ * load goes and how the rail moves under it, element or modal.  Not
+ * installed. */
+#ifndef VTC_VTCI_RAIL_H
+#define VTC_VTCI_RAIL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vtci_model.h"
+
+/* Index maps of the element rail (theta_0, w_1, theta_1, ..., theta_J):
+ * the unknown of w_j (-1 at the pinned ends j = 0, J) and of theta_j. */
+int64_t vtci_rail_w(const vtc_model *m, size_t j);
+int64_t vtci_rail_theta(const vtc_model *m, size_t j);
+/* Generalised load vector of a unit point load at xi (relative to the rail
+ * start): (index, weight) pairs, returns the count (<= 4 for elements, nm
+ * for modal); the rail displacement there is sum w x[idx].  work unused. */
+size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, double *work);
+/* The rail displacement at xi (f NULL), or add P times the unit-load
+ * vector at xi to f (returns 0); no allocation. */
+double vtci_rail_point(const vtc_model *m, double xi, const double *x, double P, double *f);
+
+#endif
