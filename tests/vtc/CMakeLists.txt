@@ -14,6 +14,9 @@ function(vtc_check name label)
 endfunction()
 
 vtc_check(check_vtc unit)
+# the contact Jacobian (plain CSC, no SUNDIALS needed) against central
+# differences of vtc_model_force and of the right-hand side
+vtc_check(check_contact unit)
 vtc_check(seed_vtc physics)
 # SUNDIALS integrators against Zhai (issue 5): heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out
@@ -21,3 +24,18 @@ vtc_check(sun_vtc "physics;sundials")
 # ~7 min natively: scripts/test runs it in the gcc stage only (the ASan stage
 # excludes the label sundials; the SUNDIALS code runs under ASan through
 # check_vtc's Jacobian test and the vtsim CLI cases)
+
+# lib/vtc's include and call graphs (nm on the objects of vtc_static):
+# no cycle, every edge down the layer table kept in the script; and the
+# script's own self-test on synthetic input with planted cycles and edges
+# up the layers (not "unit": a shell script, not for valgrind)
+add_test(NAME vtc_check_layers
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR}/lib/vtc
+          $<TARGET_FILE:vtc_static>)
+add_test(NAME vtc_check_layers_selftest
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh --self-test)
+set_tests_properties(vtc_check_layers vtc_check_layers_selftest PROPERTIES
+  LABELS "layers;vtc" TIMEOUT 120)
+if(CMAKE_NM)
+  set_tests_properties(vtc_check_layers PROPERTIES ENVIRONMENT "NM=${CMAKE_NM}")
+endif()
