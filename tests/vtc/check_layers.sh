@@ -58,12 +58,14 @@ check() {
     awk -v layers="$layers" -v graph="$tmp/graph" '
     function fail(msg) { print "check_layers: " msg > "/dev/stderr"; bad = 1 }
     # depth-first search for a cycle in the graph of kind k
-    function dfs(v, k, path,    i, w) {
+    function dfs(v, k, path,    i, w, cyc) {
         state[k, v] = 1
         for (i = 1; i <= nout[k, v]; i++) {
             w = out[k, v, i]
             if (state[k, w] == 1) {
-                fail(k " cycle: " path " -> " w)
+                cyc = " -> " path
+                cyc = substr(cyc, index(cyc, " -> " w " -> ") + 4)
+                fail(k " cycle: " cyc " -> " w)
             } else if (state[k, w] == 0) {
                 dfs(w, k, path " -> " w)
             }
