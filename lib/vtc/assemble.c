@@ -1,4 +1,4 @@
-/* libvtc: assembly of M, C, K of the track and the vehicle (model.md 2-5),
+/* libvtc: assembly of M, C, K of the track and the vehicle,
  * the CSR of K and C on their union pattern, and the restoring forces by
  * that CSR or by the stencils of the uniform track. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* libvtc: the Hertz wheel-rail contact (model.md 2): the contact constant
+/* libvtc: the Hertz wheel-rail contact: the contact constant
  * of the tread and the contact part of the Jacobian, one wheel at a time,
  * into a plain CSC matrix. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* libvtc: the equations of motion of a run (model.md 2-4, 9), shared by
+/* libvtc: the equations of motion of a run, shared by
  * Zhai's method and the SUNDIALS integrators: the right-hand side, the
  * contact part of the Jacobian as plain CSC, the divergence check, the
  * wheel positions and the element rail's section travelling with the

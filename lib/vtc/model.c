@@ -1,4 +1,4 @@
-/* libvtc: the model -- derived parameters (model.md 5), the layout of the
+/* libvtc: the model -- derived parameters, the layout of the
  * element or modal rail, creation (assembly and the step limit are in
  * assemble.c and stability.c), accessors, DOF names, the irregularity API
  * and the nonlinear force F(t, X). */

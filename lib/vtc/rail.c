@@ -1,4 +1,4 @@
-/* libvtc: the rail's shape functions (model.md 2-4): cubic Hermite
+/* libvtc: the rail's shape functions: cubic Hermite
  * elements between the pinned section ends, or the modes of a simply
  * supported rail. */
 #include <math.h>

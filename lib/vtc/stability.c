@@ -1,5 +1,5 @@
-/* libvtc: the stability limit of Zhai's method on the model (model.md 7,
- * 8.3): omega_max by power iteration on M^-1 (K + K_H), the damping ratio
+/* libvtc: the stability limit of Zhai's method on the model:
+ * omega_max by power iteration on M^-1 (K + K_H), the damping ratio
  * along that mode, and the automatic time step below the limit. */
 #include <math.h>
 #include <stdint.h>

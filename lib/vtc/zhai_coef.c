@@ -1,5 +1,5 @@
-/* libvtc: Zhai's new explicit method on the scalar test equation (model.md
- * 7): the predictor, the amplification matrix's spectral radius and the
+/* libvtc: Zhai's new explicit method on the scalar test equation:
+ * the predictor, the amplification matrix's spectral radius and the
  * critical Omega = omega dt -- pure arithmetic, no model. */
 #include <math.h>
 #include <stddef.h>
