@@ -66,10 +66,12 @@ static void unmake(setup *u)
     vtc_model_free(u->m);
 }
 
-static double at(const vtc_csc *a, size_t r, size_t c)
+/* column c of a, dense, into col[0..n) (cheap under valgrind) */
+static void column(const vtc_csc *a, size_t c, size_t n, double *col)
 {
-    int64_t q = vtci_csc_find(a, (int64_t)r, (int64_t)c);
-    return q < 0 ? 0.0 : a->val[q];
+    memset(col, 0, n * sizeof *col);
+    for (int64_t q = a->colptr[c]; q < a->colptr[c + 1]; q++)
+        col[a->rowind[q]] = a->val[q];
 }
 
 static void check_structure(const vtc_csc *P, size_t n)
@@ -112,6 +114,7 @@ static double vs_force(setup *u, double t, const double *x)
     check_structure(&J, n);
     ck_assert_int_eq(vtci_sim_contact_jacobian(u->s, t, x, NULL, &J), VTC_OK);
     double *xp = malloc(n * sizeof *xp), *fp = malloc(n * sizeof *fp), *fm = malloc(n * sizeof *fm);
+    double *jc = malloc(n * sizeof *jc);
     memcpy(xp, x, n * sizeof *xp);
     double worst = 0.0, floor = FLOOR * absmax(&J);
     ck_assert(floor > 0.0);
@@ -122,9 +125,10 @@ static double vs_force(setup *u, double t, const double *x)
         xp[c] = x[c] - h;
         ck_assert_int_eq(vtc_model_force(u->m, t, xp, fm), VTC_OK);
         xp[c] = x[c];
+        column(&J, c, n, jc);
         double cn = floor, dn = 0.0;
         for (size_t r = 0; r < n; r++) {
-            double fd = (fp[r] - fm[r]) / (2.0 * h), an = at(&J, r, c);
+            double fd = (fp[r] - fm[r]) / (2.0 * h), an = jc[r];
             cn = fmax(cn, fmax(fabs(an), fabs(fd)));
             dn = fmax(dn, fabs(an - fd));
         }
@@ -138,6 +142,7 @@ static double vs_force(setup *u, double t, const double *x)
     free(xp);
     free(fp);
     free(fm);
+    free(jc);
     vtci_csc_free(&J);
     return worst;
 }
@@ -232,6 +237,7 @@ START_TEST(rhs_after_shifts)
     double t = vtc_sim_time(u.s);
     double *x = malloc(n * sizeof *x), *v = malloc(n * sizeof *v), *xp = malloc(n * sizeof *xp);
     double *ap = malloc(n * sizeof *ap), *am = malloc(n * sizeof *am);
+    double *jc = malloc(n * sizeof *jc), *kc = malloc(n * sizeof *kc);
     ck_assert_int_eq(vtc_sim_state(u.s, x, v, NULL, n), VTC_OK);
     ck_assert_int_eq(loaded(u.s), 4);
     vtc_csc J;
@@ -248,9 +254,11 @@ START_TEST(rhs_after_shifts)
         xp[c] = x[c] - h;
         ck_assert_int_eq(vtci_sim_accel(u.s, t, xp, v, am), VTC_OK);
         xp[c] = x[c];
+        column(&J, c, n, jc);
+        column(&m->K, c, n, kc);
         double cn = floor, dn = 0.0;
         for (size_t r = 0; r < n; r++) {
-            double an = at(&J, r, c) - at(&m->K, r, c) * m->minv[r];
+            double an = jc[r] - kc[r] * m->minv[r];
             double fd = (ap[r] - am[r]) / (2.0 * h);
             cn = fmax(cn, fmax(fabs(an), fabs(fd)));
             dn = fmax(dn, fabs(an - fd));
@@ -264,6 +272,8 @@ START_TEST(rhs_after_shifts)
     free(xp);
     free(ap);
     free(am);
+    free(jc);
+    free(kc);
     unmake(&u);
 }
 END_TEST
