@@ -1,5 +1,5 @@
 # libvtc: hosted C99, double only.  Zhai's explicit method needs only libm and
-# SuiteSparse KLU (static equilibrium); SUNDIALS comes with the integrator issue.
+# SuiteSparse KLU (static equilibrium); SUNDIALS (CVODE, ARKODE) is optional, below.
 configure_file(vtc_version.h.in ${PROJECT_BINARY_DIR}/include/vtc/vtc_version.h @ONLY)
 
 find_path(VTC_KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -9,7 +9,7 @@ find_library(VTC_KLU_LIBRARY klu REQUIRED)
 set(VTC_SOURCES errors.c params.c csc.c irreg.c contact.c zhai_coef.c rail.c assemble.c
   stability.c statics.c model.c dynamics.c integ_zhai.c integ_sundials.c sim.c)
 
-# SUNDIALS (CVODE, ARKODE, KLU): AUTO = when found (style.md B8)
+# SUNDIALS (CVODE, ARKODE, KLU): AUTO = when found (docs/conventions.md §8)
 set(VTC_WITH_SUNDIALS AUTO CACHE STRING "Build the SUNDIALS integrators: AUTO, ON, OFF")
 if(NOT VTC_WITH_SUNDIALS STREQUAL "OFF")
   if(VTC_WITH_SUNDIALS STREQUAL "ON")

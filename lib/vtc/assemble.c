@@ -115,7 +115,7 @@ static int assemble(vtc_model *m)
             rc |= vtci_trip_add(&A.K, s, s, p->pad_stiffness_N_m);
             rc |= vtci_trip_add(&A.C, s, s, p->pad_damping_N_s_m);
         }
-        /* Phi_s^T Phi_s: diagonal when modes <= supports (model.md 8.4); the
+        /* Phi_s^T Phi_s: diagonal when modes <= supports (docs/vtc-model.md §8.4); the
          * rounding residue of the zero entries is dropped */
         double scale = c * c * (double)m->ns;
         for (size_t a = 0; a < (size_t)m->nm && !rc; a++)
@@ -257,7 +257,7 @@ void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double 
 
 /* The element rail's interior nodes 2..J-2 (w_j at 2j-1, theta_j at 2j),
  * the pads, sleepers and ballast blocks evaluated from their equations
- * (model.md 3) instead of the matrix; check_vtc compares both. */
+ * (docs/vtc-model.md §3) instead of the matrix; check_vtc compares both. */
 void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double *r)
 {
     if (!m->structured) {

@@ -1,5 +1,5 @@
 /* libvtc: the SUNDIALS back end (the only file that includes SUNDIALS;
- * style.md B8).  CVODE BDF + Newton + SUNLinSol_KLU on the analytic
+ * docs/conventions.md §8).  CVODE BDF + Newton + SUNLinSol_KLU on the analytic
  * Jacobian, ARKODE ERKStep (explicit), ARKODE ARKStep DIRK + KLU.
  *
  * State y = [X; X'] of the first-order form; the right-hand side is the

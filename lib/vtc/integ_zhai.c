@@ -1,4 +1,4 @@
-/* libvtc: a run of Zhai's new explicit method (model.md 7) from static
+/* libvtc: a run of Zhai's new explicit method (docs/vtc-model.md §7) from static
  * equilibrium, with the element rail's section travelling with the
  * vehicle. */
 #include <math.h>

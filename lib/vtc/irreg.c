@@ -1,4 +1,4 @@
-/* libvtc: track irregularities (model.md 10): harmonic, cosine dip or bump,
+/* libvtc: track irregularities (docs/vtc-model.md §10): harmonic, cosine dip or bump,
  * measured profile (natural cubic spline, end values held outside), and the
  * user's callback, summed behind one interface (vtci_irregs). */
 #include <math.h>

@@ -39,7 +39,7 @@ int vtc_ballast_pyramid(const vtc_params *pin, double *mass, double *Kb, double 
     kf = p.subgrade_K30_Pa_m * (le + 2.0 * hb * t) * (lb + 2.0 * hb * t);
     mb = rho * V;
     if (p.ballast_overlap && hb > h0) {
-        /* prism variant (model.md 5.2 [U]): the cones are truncated at the
+        /* prism variant (docs/vtc-model.md §5.2): the cones are truncated at the
          * sleeper pitch below h0 */
         double V0 = h0 * (le * lb + (le + lb) * h0 * t + 4.0 / 3.0 * h0 * h0 * t * t);
         mb = rho * (V0 + ls * (le * (hb - h0) + t * (hb * hb - h0 * h0)));

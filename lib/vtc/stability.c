@@ -97,7 +97,7 @@ int vtci_stability(vtc_model *m)
     /* Refuse above 0.8 of the linear limit Omega_crit(zeta)/omega_max: the
      * Hertz spring stiffens with load (kH ~ P^(1/3)), so the linear limit is
      * not safe.  Seed track, modal rail, NM = 300 over 180 m: linear limit
-     * 1.56e-4 s, 1.5e-4 s diverged (model.md 8.3), 1e-4 s is accepted. */
+     * 1.56e-4 s, 1.5e-4 s diverged (docs/vtc-model.md §8.3), 1e-4 s is accepted. */
     m->dt_limit = 0.8 * oc / om;
     return VTC_OK;
 }

@@ -1,4 +1,4 @@
-/* libvtc: static equilibrium (model.md 6). */
+/* libvtc: static equilibrium (docs/vtc-model.md §6). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* libvtc: the differences between SUNDIALS 6.x (Debian 12: 6.4) and 7.x,
- * for integ_sundials.c only (style.md B8). */
+ * for integ_sundials.c only (docs/conventions.md §8). */
 #ifndef VTC_SUN_COMPAT_H
 #define VTC_SUN_COMPAT_H
 

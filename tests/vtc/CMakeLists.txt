@@ -24,7 +24,7 @@ set_tests_properties(vtc_check_vtc_sundials PROPERTIES LABELS "unit;vtc" TIMEOUT
 # differences of vtc_model_force and of the right-hand side
 vtc_check(check_contact unit)
 vtc_check(seed_vtc physics)
-# SUNDIALS integrators against Zhai (issue 5): heavy, "physics"; not named
+# SUNDIALS integrators against Zhai: heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out
 vtc_check(sun_vtc "physics;sundials")
 # ~7 min natively: scripts/test runs it in the gcc stage only (the ASan stage

@@ -1,5 +1,5 @@
 /* libvtc unit suite (fast; also runs under valgrind): parameters, derived
- * quantities (model.md 5, V1), Zhai's method on a single oscillator (V7),
+ * quantities (docs/vtc-model.md §5, V1), Zhai's method on a single oscillator (V7),
  * assembly and export, static equilibrium (V3, V4, V2), irregularities,
  * the error paths. */
 #include <check.h>
@@ -133,7 +133,7 @@ START_TEST(status_texts)
 }
 END_TEST
 
-/* ---- derived quantities: model.md 5.2 and V1 ---- */
+/* ---- derived quantities: docs/vtc-model.md §5.2 and V1 ---- */
 START_TEST(derived_v1)
 {
     vtc_params p = defaults();
@@ -199,7 +199,7 @@ END_TEST
 START_TEST(zhai_stability_limit)
 {
     /* undamped: stable for Omega < 2 (it is the central difference
-     * method); damping lowers the limit (model.md 7: 1.64 at zeta = 0.1) */
+     * method); damping lowers the limit (docs/vtc-model.md §7: 1.64 at zeta = 0.1) */
     ck_assert(fabs(vtci_zhai_omega_crit(0.0, 0.5, 0.5) - 2.0) < 1e-3);
     ck_assert(fabs(vtci_zhai_omega_crit(0.1, 0.5, 0.5) - 1.64) < 0.01);
     ck_assert(vtci_zhai_radius(1.9, 0.0, 0.5, 0.5) < 1.0 + 1e-6);

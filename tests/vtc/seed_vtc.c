@@ -1,4 +1,4 @@
-/* libvtc physics evidence (issue 3): the reference prototype's numbers, the
+/* libvtc physics evidence: the reference prototype's numbers, the
  * seed paper's section 4 with data/params/seed-paper.params, the converged
  * defaults and their convergence, element rail against modal rail, quasi-
  * static kinematics, the travelling section against a fixed long rail.
@@ -138,7 +138,7 @@ START_TEST(seed_paper_params)
 END_TEST
 
 /* Converged defaults (element rail): every peak +0..+15 % of the seed
- * (model.md 11 (ii)); the element rail agrees with the prototype's modal
+ * (docs/vtc-model.md §11 (ii)); the element rail agrees with the prototype's modal
  * rail (NM = 300) within 0.5 %; halving dt, 1.5x elements per bay and 1.5x
  * the section change the peaks by < 0.2 %. */
 START_TEST(converged_defaults)

@@ -1,4 +1,4 @@
-/* libvtc SUNDIALS integrators (issue 5), physics evidence: CVODE BDF, ARKODE
+/* libvtc SUNDIALS integrators, physics evidence: CVODE BDF, ARKODE
  * ERK and ARKODE DIRK against Zhai's method at converged settings on the
  * seed's single and bi-harmonic cases at 350 km/h and on a deep short dip
  * that lifts the wheel off the rail; bad tolerances and unavailable

@@ -1,5 +1,5 @@
 /* Test-only helpers for libvtc: run a seed case, the seed's metrics
- * (model.md 11), a zero-phase Butterworth low-pass, golden CSV lookup and a
+ * (docs/vtc-model.md §11), a zero-phase Butterworth low-pass, golden CSV lookup and a
  * parameter-file reader.  Header-only. */
 #ifndef VTC_VSUPPORT_H
 #define VTC_VSUPPORT_H
