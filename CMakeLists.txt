@@ -43,10 +43,23 @@ endif()
 
 add_subdirectory(lib/emd)
 include(cmake/install.cmake)    # headers, libs, emd::emd package, libemd.pc, emd_cdef.h
+# The programs use both precisions of libemd (iemd --float, the f32 and f64
+# ensembles), and so does most of the test suite: a build with one precision
+# is a library build (libemd, libvtc, man pages) whose tests are tests/abi
+# and tests/ffi, the suites written for either precision.
+if(EMD_WITH_F32 AND EMD_WITH_F64)
+  set(VTC_BOTH_PRECISIONS ON)
+else()
+  set(VTC_BOTH_PRECISIONS OFF)
+endif()
 if(NOT EMD_ONLY)
   add_subdirectory(lib/vtc)
   include(cmake/install_vtc.cmake)  # headers, libs, vtc::vtc package, libvtc.pc, vtc_cdef.h
-  add_subdirectory(apps)
+  if(VTC_BOTH_PRECISIONS)
+    add_subdirectory(apps)
+  else()
+    message(STATUS "apps: not built (they need EMD_WITH_F32 and EMD_WITH_F64)")
+  endif()
   add_subdirectory(man)
   if(VTC_BUILD_TESTS)
     enable_testing()

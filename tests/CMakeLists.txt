@@ -3,9 +3,15 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
 
-foreach(sub emd block vtc host cli man headers abi install ffi pyemd seed)
+set(_subdirs emd block vtc host cli man headers abi install ffi pyemd seed sweep)
+if(NOT VTC_BOTH_PRECISIONS)
+  # one precision of libemd (top-level CMakeLists.txt): no programs, and the
+  # other suites use both APIs
+  set(_subdirs abi ffi)
+  message(STATUS "tests: only tests/abi and tests/ffi (one precision of libemd)")
+endif()
+foreach(sub ${_subdirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
 endforeach()
-add_subdirectory(sweep)

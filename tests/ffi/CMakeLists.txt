@@ -15,11 +15,14 @@ endif()
 if(VTC_PYTHON)
   add_test(NAME ffi/ctypes
            COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_ctypes.py" ${_args})
-  add_test(NAME ffi/cffi
-           COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_cffi.py"
-                   --lib $<TARGET_FILE:emd> --cdef "${EMD_CDEF_HEADER}")
-  set_tests_properties(ffi/cffi PROPERTIES SKIP_RETURN_CODE 77)
-  vtc_sanitizer_host_env(ffi/ctypes ffi/cffi)
+  vtc_sanitizer_host_env(ffi/ctypes)
+  if(EMD_WITH_F64)  # test_cffi.py decomposes with the double API
+    add_test(NAME ffi/cffi
+             COMMAND "${VTC_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/test_cffi.py"
+                     --lib $<TARGET_FILE:emd> --cdef "${EMD_CDEF_HEADER}")
+    set_tests_properties(ffi/cffi PROPERTIES SKIP_RETURN_CODE 77)
+    vtc_sanitizer_host_env(ffi/cffi)
+  endif()
 else()
   add_test(NAME ffi/ctypes COMMAND sh -c "echo 'python3 not found: ffi/ctypes skipped'; exit 77")
   set_tests_properties(ffi/ctypes PROPERTIES SKIP_RETURN_CODE 77)
