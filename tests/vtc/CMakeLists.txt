@@ -14,10 +14,12 @@ function(vtc_check name label)
 endfunction()
 
 vtc_check(check_vtc unit)
-vtc_check(seed_vtc physics)
+# label seed as for tests/seed: natively only (scripts/test's ASan stage
+# leaves the labels seed and sundials out but in its long mode)
+vtc_check(seed_vtc "physics;seed")
 # SUNDIALS integrators against Zhai (issue 5): heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out
 vtc_check(sun_vtc "physics;sundials")
-# ~7 min natively: scripts/test runs it in the gcc stage only (the ASan stage
-# excludes the label sundials; the SUNDIALS code runs under ASan through
-# check_vtc's Jacobian test and the vtsim CLI cases)
+# scripts/test runs it in the gcc stage only (the ASan stage excludes the
+# label sundials; the SUNDIALS code runs under ASan through check_vtc's
+# Jacobian test and the vtsim CLI cases)

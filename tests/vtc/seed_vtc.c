@@ -43,23 +43,49 @@ static vtc_params prototype_setup(int nm)
 
 #define PEAKS VTC_DATA_DIR "/golden/vtc/prototype_peaks.csv"
 
-/* Against the prototype, truncated basis (NM = 30): all ten cases, 1 % */
-START_TEST(prototype_truncated)
+/* data/params/seed-paper.params is the prototype's set-up with NM = 30:
+ * every parameter the same */
+static vtc_params seed_paper_setup(void)
 {
-    vtc_params p = prototype_setup(30);
+    vtc_params p = defaults(), q = prototype_setup(30);
+    ck_assert_int_eq(vs_read_params(VTC_DATA_DIR "/params/seed-paper.params", &p), 0);
+    ck_assert(p.rail_model == VTC_RAIL_MODAL && p.rail_modes == 30);
+    for (size_t i = 0; i < vtc_param_count(); i++) {
+        vtc_param_desc d;
+        double a, b;
+        ck_assert_int_eq(vtc_param_describe(i, &d), VTC_OK);
+        ck_assert_int_eq(vtc_params_get(&p, d.key, &a), VTC_OK);
+        ck_assert_int_eq(vtc_params_get(&q, d.key, &b), VTC_OK);
+        ck_assert_msg(a == b, "seed-paper.params: %s = %g, the prototype's %g", d.key, a, b);
+    }
+    return p;
+}
+
+/* Against the prototype, truncated basis (NM = 30): all ten cases, 1 %;
+ * the same runs are the seed paper's setting (seed-paper.params), whose ten
+ * peaks are the seed's within 2 % */
+START_TEST(prototype_truncated_seed_paper)
+{
+    vtc_params p = seed_paper_setup();
     for (int c = 1; c <= 2; c++)
         for (int i = 0; i < 5; i++) {
             double g[5];
             ck_assert_int_eq(vs_golden_peaks(PEAKS, "nm30", cname[c], vs_speeds[i], g), 0);
             vs_result r = vs_run_seed(&p, vs_speeds[i], c);
             ck_assert_int_eq(r.rc, VTC_OK);
-            if (verbose())
+            double seed = vs_seed[c - 1][i];
+            if (verbose()) {
                 printf("nm30 %-6s %3.0f km/h raw_ss %.5f (%.5f) raw_all %.5f (%.5f) lp_ss %.5f (%.5f)\n",
                        cname[c], vs_speeds[i], r.raw_ss, g[0], r.raw_all, g[1], r.lp_ss, g[2]);
+                printf("seed-paper %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f  %+.2f %%\n", cname[c],
+                       vs_speeds[i], r.lp_ss, r.raw_ss, seed, 100.0 * (r.lp_ss / seed - 1.0));
+            }
             ck_assert(fabs(r.raw_ss / g[0] - 1.0) < 0.01);
             ck_assert(fabs(r.raw_all / g[1] - 1.0) < 0.01);
             ck_assert(fabs(r.lp_ss / g[2] - 1.0) < 0.01);
             ck_assert(fabs(r.Pmin / g[3] - 1.0) < 0.01 && fabs(r.Pmax / g[4] - 1.0) < 0.01);
+            ck_assert(fabs(r.lp_ss / seed - 1.0) < 0.02);
+            ck_assert(fabs(r.raw_ss / seed - 1.0) < 0.02);
             vs_result_free(&r);
         }
 }
@@ -108,27 +134,6 @@ START_TEST(prototype_converged)
         ck_assert(h < 0.02);
         vs_result_free(&r);
     }
-}
-END_TEST
-
-/* The seed paper's ten peaks with data/params/seed-paper.params: 2 % */
-START_TEST(seed_paper_params)
-{
-    vtc_params p = defaults();
-    ck_assert_int_eq(vs_read_params(VTC_DATA_DIR "/params/seed-paper.params", &p), 0);
-    ck_assert(p.rail_model == VTC_RAIL_MODAL && p.rail_modes == 30);
-    for (int c = 1; c <= 2; c++)
-        for (int i = 0; i < 5; i++) {
-            vs_result r = vs_run_seed(&p, vs_speeds[i], c);
-            ck_assert_int_eq(r.rc, VTC_OK);
-            double seed = vs_seed[c - 1][i];
-            if (verbose())
-                printf("seed-paper %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f  %+.2f %%\n", cname[c],
-                       vs_speeds[i], r.lp_ss, r.raw_ss, seed, 100.0 * (r.lp_ss / seed - 1.0));
-            ck_assert(fabs(r.lp_ss / seed - 1.0) < 0.02);
-            ck_assert(fabs(r.raw_ss / seed - 1.0) < 0.02);
-            vs_result_free(&r);
-        }
 }
 END_TEST
 
@@ -259,9 +264,8 @@ static Suite *suite(void)
     Suite *s = suite_create("vtc-physics");
     TCase *t = tcase_create("physics");
     tcase_set_timeout(t, 1800);
-    tcase_add_test(t, prototype_truncated);
+    tcase_add_test(t, prototype_truncated_seed_paper);
     tcase_add_test(t, prototype_converged);
-    tcase_add_test(t, seed_paper_params);
     tcase_add_loop_test(t, converged_defaults, 0, 5);
     tcase_add_test(t, lumped_vs_consistent);
     tcase_add_test(t, quasi_static);
