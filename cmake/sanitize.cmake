@@ -4,7 +4,11 @@
 #         -DCMAKE_BUILD_TYPE=Debug -DVTC_SANITIZE=address,undefined
 #
 # The flags go on every target of the project (add_compile_options), so the
-# library, the apps and the tests are all instrumented.  Variables for tests:
+# library, the apps and the tests are all instrumented.  Sanitized code is
+# compiled with VTC_SANITIZE_OPT (default -O1, after the build type's flags:
+# it runs 2-3 times faster than -O0 and keeps every check, stack traces and
+# assert(); -DVTC_SANITIZE_OPT= keeps the build type's level, e.g. -O0 for a
+# debugger).  Variables for tests:
 #   VTC_SANITIZE_FLAGS       compile+link flags, for tests that run a compiler
 #   VTC_SANITIZER_PRELOAD    runtime to LD_PRELOAD into an uninstrumented host
 #                            (python3 loading libemd.so with ctypes)
@@ -15,9 +19,15 @@ set(VTC_SANITIZE "" CACHE STRING
 set(VTC_SANITIZE_FLAGS "")
 set(VTC_SANITIZER_PRELOAD "")
 
+set(VTC_SANITIZE_OPT "-O1" CACHE STRING
+    "Optimisation flag of sanitized builds, after the build type's (empty: the build type's)")
+
 if(VTC_SANITIZE)
   set(VTC_SANITIZE_FLAGS -fsanitize=${VTC_SANITIZE} -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
+  if(VTC_SANITIZE_OPT)
+    add_compile_options(${VTC_SANITIZE_OPT})
+  endif()
   if(CMAKE_C_COMPILER_ID MATCHES "Clang")
     # clang links its sanitizer runtime into executables only, so a shared
     # library linked with --no-undefined (libemd.so) fails.  The shared
@@ -56,7 +66,7 @@ if(VTC_SANITIZE)
       message(WARNING "VTC_SANITIZE: ${_vtc_rt} not found (Debian: libclang-rt-14-dev)")
     endif()
   endif()
-  message(STATUS "Sanitizers: ${VTC_SANITIZE} (preload for hosts: ${VTC_SANITIZER_PRELOAD})")
+  message(STATUS "Sanitizers: ${VTC_SANITIZE}, ${VTC_SANITIZE_OPT} (preload for hosts: ${VTC_SANITIZER_PRELOAD})")
 endif()
 
 # Environment for a test whose process is not instrumented (python3) but
