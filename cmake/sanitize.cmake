@@ -5,9 +5,10 @@
 #
 # The flags go on every target of the project (add_compile_options), so the
 # library, the apps and the tests are all instrumented.  Sanitized code is
-# compiled with VTC_SANITIZE_OPT (default -O1, after the build type's flags:
-# it runs 2-3 times faster than -O0 and keeps every check, stack traces and
-# assert(); -DVTC_SANITIZE_OPT= keeps the build type's level, e.g. -O0 for a
+# compiled with VTC_SANITIZE_OPT (default -O1, after the build type's flags;
+# measured once against -O0 in CPU time: check_vtc 1.4, vtsim's default run
+# 2.4, iemd --stats 3 times faster; every check, stack traces and assert()
+# stay; -DVTC_SANITIZE_OPT= keeps the build type's level, e.g. -O0 for a
 # debugger).  Variables for tests:
 #   VTC_SANITIZE_FLAGS       compile+link flags, for tests that run a compiler
 #   VTC_SANITIZER_PRELOAD    runtime to LD_PRELOAD into an uninstrumented host
