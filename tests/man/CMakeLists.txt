@@ -26,11 +26,26 @@ if(NOT VTC_GROFF)
   set_tests_properties(man/lint/groff PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
-# Every ".Dl $ ..." line of EXAMPLES, run against data/ (needs the apps).
-add_test(NAME man/examples
+# Every ".Dl $ ..." line of EXAMPLES, run against data/ (needs the apps):
+# man/examples/<page> for each page of section 1 (the programs' examples are
+# the long ones: one test each so that ctest runs them side by side),
+# man/examples/man3-man5 for the others.
+set(_other_pages "")
+foreach(page ${_pages})
+  get_filename_component(name ${page} NAME)
+  if(name MATCHES "\\.1$")
+    add_test(NAME man/examples/${name}
+             COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/mantest.sh
+                     --bin-dir $<TARGET_FILE_DIR:iemd> --data-dir ${PROJECT_SOURCE_DIR}/data
+                     ${page})
+  else()
+    list(APPEND _other_pages ${page})
+  endif()
+endforeach()
+add_test(NAME man/examples/man3-man5
          COMMAND ${VTC_SH} ${CMAKE_CURRENT_SOURCE_DIR}/mantest.sh
                  --bin-dir $<TARGET_FILE_DIR:iemd> --data-dir ${PROJECT_SOURCE_DIR}/data
-                 ${_pages})
+                 ${_other_pages})
 
 # libemd(3) documents every exported function, status, field and constant.
 add_test(NAME man/libemd3/coverage
