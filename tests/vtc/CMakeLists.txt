@@ -23,13 +23,15 @@ set_tests_properties(vtc_check_vtc_sundials PROPERTIES LABELS "unit;vtc" TIMEOUT
 # the contact Jacobian (plain CSC, no SUNDIALS needed) against central
 # differences of vtc_model_force and of the right-hand side
 vtc_check(check_contact unit)
-vtc_check(seed_vtc physics)
+# label seed as for tests/seed: natively only (scripts/test's ASan stage
+# leaves the labels seed and sundials out but in its long mode)
+vtc_check(seed_vtc "physics;seed")
 # SUNDIALS integrators against Zhai: heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out
 vtc_check(sun_vtc "physics;sundials")
-# ~7 min natively: scripts/test runs it in the gcc stage only (the ASan stage
-# excludes the label sundials; the SUNDIALS code runs under ASan through
-# check_vtc's Jacobian test and the vtsim CLI cases)
+# scripts/test runs it in the gcc stage only (the ASan stage excludes the
+# label sundials; the SUNDIALS code runs under ASan through
+# vtc_check_vtc_sundials and the vtsim CLI cases)
 
 # lib/vtc's include and call graphs (nm on the objects of vtc_static):
 # no cycle, every edge down the layer table kept in the script; and the
