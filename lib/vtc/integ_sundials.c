@@ -11,6 +11,8 @@
  *  - the element rail's section moves by one bay at a time known in
  *    advance: it is a stop time, the state is shifted and the integrator
  *    re-initialised.
+ * Output samples are not stops: the integrator steps past the sample time
+ * and the sample is interpolated within the step (its dense output).
  * SUNDIALS' own error printing is replaced by a handler that writes into
  * the sim's message (6.x: *SetErrHandlerFn); nothing reaches stderr. */
 #include <math.h>
@@ -46,7 +48,7 @@ struct vtci_sun {
     sunindextype *colptr, *rowind;
     int64_t restarts;
     int64_t acc[6];     /* counters of the segments before the last re-initialisation */
-    double t;           /* time the integrator is at */
+    double t;           /* time of y: the last sample, root or shift returned */
     char err[VTCI_MSG]; /* last message from SUNDIALS */
 };
 
@@ -499,18 +501,28 @@ int vtci_sun_create(vtc_sim *s)
     return VTC_OK;
 }
 
-static int evolve(vtc_sim *s, double tout, double *tret)
+/* Integrate towards tout in the NORMAL task: the integrator steps past tout
+ * and returns y(tout) from the interpolant of the step that passed it (what
+ * CVodeGetDky / ARKStepGetDky / ERKStepGetDky give), so an output sample is
+ * not a stop.  The one stop is the next section shift (tstop, finite for
+ * the element rail only), which is never stepped over; the step limit
+ * (*SetMaxNumSteps) applies to each call. */
+static int evolve(vtc_sim *s, double tout, double tstop, double *tret)
 {
     struct vtci_sun *u = s->sun;
+    int stop = isfinite(tstop);
     if (u->method == VTC_METHOD_CVODE_BDF) {
-        CVodeSetStopTime(u->mem, tout);
+        if (stop && CVodeSetStopTime(u->mem, tstop))
+            return CV_ILL_INPUT;
         return CVode(u->mem, tout, u->y, tret, CV_NORMAL);
     }
     if (u->method == VTC_METHOD_ARKODE_ERK) {
-        ERKStepSetStopTime(u->mem, tout);
+        if (stop && ERKStepSetStopTime(u->mem, tstop))
+            return ARK_ILL_INPUT;
         return ERKStepEvolve(u->mem, tout, u->y, tret, ARK_NORMAL);
     }
-    ARKStepSetStopTime(u->mem, tout);
+    if (stop && ARKStepSetStopTime(u->mem, tstop))
+        return ARK_ILL_INPUT;
     return ARKStepEvolve(u->mem, tout, u->y, tret, ARK_NORMAL);
 }
 
@@ -531,24 +543,24 @@ int vtci_sun_advance(vtc_sim *s, double t_out)
     }
     double tol = 1e-12 * fmax(1.0, fabs(t_out));
     while (u->t < t_out - tol) {
-        double tshift = vtci_next_shift_time(s), tstop = fmin(t_out, tshift), tret = u->t;
-        int f = evolve(s, tstop, &tret);
+        double tshift = vtci_next_shift_time(s), tret = u->t;
+        int f = evolve(s, fmin(t_out, tshift), tshift, &tret);
         if (f < 0) {
             vtci_sim_msg(s, "%s: %s at t=%.6g s, x=%.6g m (%s)", method_name(u->method),
                          flag_text(u->method, f), tret, vtci_wheel_x(s, 0, tret), u->err);
             return f == CV_RHSFUNC_FAIL || f == ARK_RHSFUNC_FAIL ? VTC_ECALLBACK : VTC_ESOLVER;
         }
         u->t = tret;
-        if (f == CV_ROOT_RETURN || f == ARK_ROOT_RETURN) {
-            /* contact lost or regained: restart at the kink */
-            if (reinit(s, u->t))
-                return VTC_ESOLVER;
-            continue;
-        }
         if (tshift <= t_out + tol && u->t >= tshift - tol) {
+            /* the section moves by one bay (the restart serves a contact
+             * root there too) */
             vtci_shift_array(m, Y);
             vtci_shift_array(m, Y + n);
             s->origin += m->p.sleeper_spacing_m;
+            if (reinit(s, u->t))
+                return VTC_ESOLVER;
+        } else if (f == CV_ROOT_RETURN || f == ARK_ROOT_RETURN) {
+            /* contact lost or regained: restart at the kink */
             if (reinit(s, u->t))
                 return VTC_ESOLVER;
         }
@@ -556,6 +568,8 @@ int vtci_sun_advance(vtc_sim *s, double t_out)
     memcpy(s->x, Y, n * sizeof *Y);
     memcpy(s->v, Y + n, n * sizeof *Y);
     s->t = t_out;
+    /* the accelerations of the sample: the right-hand side at the
+     * interpolated state */
     int rc = vtci_sim_accel(s, t_out, s->x, s->v, s->a);
     if (rc)
         return rc;
