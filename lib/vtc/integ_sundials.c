@@ -444,6 +444,16 @@ int vtci_sun_create(vtc_sim *s)
         f |= CVodeSetUserData(u->mem, s);
         f |= CVodeSVtolerances(u->mem, p->rtol, u->abstol);
         f |= CVodeSetMaxNumSteps(u->mem, 100000);
+        /* BDF orders 3-5 are not A-stable: at loose tolerances their long
+         * steps put the lightly damped rail modes outside the stability
+         * region (work-precision case, rtol 1e-4: history error 0.74 at the
+         * default order 5, 0.009 at order 2 with a seventh of the steps);
+         * from rtol 1e-6 down the higher orders pay off (rtol 1e-8: order 2
+         * takes 5.6 times the steps for a 17 times larger error).  The
+         * stability limit detection (CVodeSetStabLimDet) was worse at every
+         * rtol tried. */
+        if (p->rtol >= 1e-5)
+            f |= CVodeSetMaxOrd(u->mem, 2);
         if (p->max_step_s > 0.0)
             f |= CVodeSetMaxStep(u->mem, p->max_step_s);
         f |= CVodeRootInit(u->mem, 4, roots);
