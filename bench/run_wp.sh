@@ -85,7 +85,8 @@ print('| date | %s |' % date)
 print('| machine | %s, nproc = %s, %s, Linux %s |' % (cpu, nproc, osn, kern))
 print('| load average (1/5/15 min) | start %s, end %s (the whole study took %s s) |' % (l0, l1, elapsed))
 print('| compiler / flags | %s |' % flags)
-print('| command | `cmake --build <build> --target bench_wp_run` (Release) |')
+print('| command | `cmake --build <build> --target bench_wp_run` (Release)%s |' % (
+    '' if reps == '3' else '; this table: `sh bench/run_wp.sh` with `--reps %s` (a reduced run, one run per setting)' % reps))
 print('| libvtc | git %s (%s uncommitted files in lib/vtc, include/vtc), linked statically; SUNDIALS %s (CVODE, ARKODE, SUNLinSol_KLU) |' % (rev, dirty, sunver))
 print('| runs | one process per setting, CPU = median of %s runs in it |' % reps)
 print()
@@ -100,7 +101,7 @@ print('Case: the seed\'s single harmonic (10 m, 5 mm, from x = 25 m to 125 m; wh
       '(the library\'s default ratio, 1e-9 m and 1e-6 m/s at rtol 1e-6). '
       '**CPU** = `CLOCK_PROCESS_CPUTIME_ID` from `vtc_sim_create()` (static equilibrium, integrator set-up) to the last row. '
       'Counters from `vtc_sim_stats_get()`; *restarts* are re-initialisations at the section shifts of the element rail and at contact loss or regain. '
-      'Every output row is a stop of the SUNDIALS integrators (`vtc_sim_advance()` stops at the requested time), so their steps are at most 1e-4 s. '
+      'The output rows are not stops of the SUNDIALS integrators: `vtc_sim_advance()` interpolates each row within the step that passed it (their dense output), so their steps are not bounded by the 1e-4 s of the grid; the only stops are the section shifts and contact changes. CVODE\'s BDF order is at most 2 for rtol ≥ 1e-5 and up to 5 below (orders 3–5 are not A-stable; `CVodeSetMaxOrd` in lib/vtc/integ_sundials.c, which gives the comparison). '
       'Zhai\'s step goes below 5e-6 s so that it, too, reaches 1e-6 (second order).\n'
       % (g(refdt), g(refcpu), g(float(rc[19]) / 3, 2), g(float(rc[18]) / 3, 2)))
 print('| method | dt s / rtol | CPU s | steps | RHS evals | Jacobians | lin. setups | Newton its | err-test fails | restarts | peak \\|a_w1\\| m/s² | peak error | **history RMS error** |')
