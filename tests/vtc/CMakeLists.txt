@@ -18,6 +18,8 @@ vtc_check(seed_vtc physics)
 # SUNDIALS integrators against Zhai (issue 5): heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out
 vtc_check(sun_vtc "physics;sundials")
+# without SUNDIALS it returns 77: a CTest skip, not a pass
+set_tests_properties(vtc_sun_vtc PROPERTIES SKIP_RETURN_CODE 77)
 # ~7 min natively: scripts/test runs it in the gcc stage only (the ASan stage
 # excludes the label sundials; the SUNDIALS code runs under ASan through
 # check_vtc's Jacobian test and the vtsim CLI cases)

@@ -76,57 +76,6 @@ static double rel(double a, double b)
         }                                                                                    \
     } while (0)
 
-/* (a) the seed's cases at 350 km/h: raw and low-passed steady peak of
- * |a_w1| and the peak wheel-rail force within 0.1 % of Zhai at 1e-5 s.
- * Loop index: 3 methods x 2 cases. */
-START_TEST(seed_cases_agree)
-{
-    int method = methods[_i / 2], which = 1 + _i % 2;
-    SKIP_UNAVAILABLE(method);
-    vtc_params pz = zhai_ref(), ps = sun_conv(method);
-    double c0 = cpu_now();
-    vs_result z = vs_run_seed(&pz, 350.0, which);
-    double c1 = cpu_now();
-    ck_assert_int_eq(z.rc, VTC_OK);
-    vs_result s = vs_run_seed(&ps, 350.0, which);
-    double c2 = cpu_now();
-    ck_assert_msg(s.rc == VTC_OK, "%s %s: status %d", mname[method], cname[which], s.rc);
-    ck_assert(s.n == z.n && s.dt == z.dt);
-    /* the same sample times */
-    ck_assert(fabs(s.t[s.n - 1] - z.t[z.n - 1]) <= 1e-12);
-    double e_raw = rel(s.raw_ss, z.raw_ss), e_lp = rel(s.lp_ss, z.lp_ss),
-           e_P = rel(s.Pmax, z.Pmax), e_Pmin = rel(s.Pmin, z.Pmin);
-    /* the whole history, RMS over the irregularity relative to the RMS of the reference */
-    double se = 0.0, sr = 0.0;
-    for (size_t k = 0; k < z.n; k++)
-        if (z.x[k] >= 25.0 && z.x[k] <= 125.0) {
-            se += (s.aw[k] - z.aw[k]) * (s.aw[k] - z.aw[k]);
-            sr += z.aw[k] * z.aw[k];
-        }
-    double e_rms = sqrt(se / sr);
-    if (verbose())
-        printf("%-11s %-6s raw_ss %.6f (zhai %.6f, %+.2e) lp_ss %.6f (%.6f, %+.2e) "
-               "Pmax %.2f (%.2f, %+.2e) Pmin %.2f (%.2f, %+.2e) history RMS %.2e; CPU %.2f s (zhai "
-               "%.2f s)\n",
-               mname[method], cname[which], s.raw_ss, z.raw_ss, s.raw_ss / z.raw_ss - 1.0,
-               s.lp_ss, z.lp_ss, s.lp_ss / z.lp_ss - 1.0, s.Pmax, z.Pmax, s.Pmax / z.Pmax - 1.0,
-               s.Pmin, z.Pmin, s.Pmin / z.Pmin - 1.0, e_rms, c2 - c1, c1 - c0);
-    fflush(stdout);
-    ck_assert_msg(e_raw < AGREE, "%s %s raw peak %.6f vs %.6f", mname[method], cname[which],
-                  s.raw_ss, z.raw_ss);
-    ck_assert_msg(e_lp < AGREE, "%s %s low-passed peak %.6f vs %.6f", mname[method],
-                  cname[which], s.lp_ss, z.lp_ss);
-    ck_assert_msg(e_P < AGREE, "%s %s peak force %.2f vs %.2f", mname[method], cname[which],
-                  s.Pmax, z.Pmax);
-    ck_assert_msg(e_Pmin < AGREE, "%s %s least force %.2f vs %.2f", mname[method],
-                  cname[which], s.Pmin, z.Pmin);
-    ck_assert_msg(e_rms < AGREE, "%s %s history RMS difference %.3g", mname[method],
-                  cname[which], e_rms);
-    vs_result_free(&s);
-    vs_result_free(&z);
-}
-END_TEST
-
 /* A deep short dip at 350 km/h (cosine 0.6 m / 3 mm at x = 5 m): the wheel
  * leaves the rail (F_wr1 = 0 exactly) and lands again. */
 typedef struct dip_result {
@@ -200,17 +149,106 @@ static void dip_free(dip_result *r)
     memset(r, 0, sizeof *r);
 }
 
+/* Zhai's reference runs, computed once (not once per method) by an
+ * unchecked fixture, i.e. in the runner's process before the tests fork:
+ * [1] single, [2] bi-harmonic seed case; the dip.  Their CPU seconds for
+ * the verbose lines. */
+static vs_result ref_seed[3];
+static double ref_seed_cpu[3];
+static dip_result ref_dip;
+static double ref_dip_cpu;
+
+static int any_sundials(void)
+{
+    for (int i = 0; i < 3; i++)
+        if (vtc_method_available(methods[i]))
+            return 1;
+    return 0;
+}
+
+static void refs_setup(void)
+{
+    if (!any_sundials())
+        return; /* nothing to compare with */
+    vtc_params pz = zhai_ref();
+    for (int which = 1; which <= 2; which++) {
+        double c0 = cpu_now();
+        ref_seed[which] = vs_run_seed(&pz, 350.0, which);
+        ref_seed_cpu[which] = cpu_now() - c0;
+    }
+    double c0 = cpu_now();
+    ref_dip = run_dip(&pz);
+    ref_dip_cpu = cpu_now() - c0;
+}
+
+static void refs_teardown(void)
+{
+    for (int which = 1; which <= 2; which++)
+        vs_result_free(&ref_seed[which]);
+    dip_free(&ref_dip);
+}
+
+/* (a) the seed's cases at 350 km/h: raw and low-passed steady peak of
+ * |a_w1| and the peak wheel-rail force within 0.1 % of Zhai at 1e-5 s.
+ * Loop index: 3 methods x 2 cases. */
+START_TEST(seed_cases_agree)
+{
+    int method = methods[_i / 2], which = 1 + _i % 2;
+    SKIP_UNAVAILABLE(method);
+    vtc_params ps = sun_conv(method);
+    const vs_result z = ref_seed[which];
+    ck_assert_int_eq(z.rc, VTC_OK);
+    ck_assert(z.n > 0);
+    double c0 = cpu_now();
+    vs_result s = vs_run_seed(&ps, 350.0, which);
+    double cpu = cpu_now() - c0;
+    ck_assert_msg(s.rc == VTC_OK, "%s %s: status %d", mname[method], cname[which], s.rc);
+    ck_assert(s.n == z.n && s.dt == z.dt);
+    /* the same sample times */
+    ck_assert(fabs(s.t[s.n - 1] - z.t[z.n - 1]) <= 1e-12);
+    double e_raw = rel(s.raw_ss, z.raw_ss), e_lp = rel(s.lp_ss, z.lp_ss),
+           e_P = rel(s.Pmax, z.Pmax), e_Pmin = rel(s.Pmin, z.Pmin);
+    /* the whole history, RMS over the irregularity relative to the RMS of the reference */
+    double se = 0.0, sr = 0.0;
+    for (size_t k = 0; k < z.n; k++)
+        if (z.x[k] >= 25.0 && z.x[k] <= 125.0) {
+            se += (s.aw[k] - z.aw[k]) * (s.aw[k] - z.aw[k]);
+            sr += z.aw[k] * z.aw[k];
+        }
+    double e_rms = sqrt(se / sr);
+    if (verbose())
+        printf("%-11s %-6s raw_ss %.6f (zhai %.6f, %+.2e) lp_ss %.6f (%.6f, %+.2e) "
+               "Pmax %.2f (%.2f, %+.2e) Pmin %.2f (%.2f, %+.2e) history RMS %.2e; CPU %.2f s (zhai "
+               "%.2f s)\n",
+               mname[method], cname[which], s.raw_ss, z.raw_ss, s.raw_ss / z.raw_ss - 1.0,
+               s.lp_ss, z.lp_ss, s.lp_ss / z.lp_ss - 1.0, s.Pmax, z.Pmax, s.Pmax / z.Pmax - 1.0,
+               s.Pmin, z.Pmin, s.Pmin / z.Pmin - 1.0, e_rms, cpu, ref_seed_cpu[which]);
+    fflush(stdout);
+    ck_assert_msg(e_raw < AGREE, "%s %s raw peak %.6f vs %.6f", mname[method], cname[which],
+                  s.raw_ss, z.raw_ss);
+    ck_assert_msg(e_lp < AGREE, "%s %s low-passed peak %.6f vs %.6f", mname[method],
+                  cname[which], s.lp_ss, z.lp_ss);
+    ck_assert_msg(e_P < AGREE, "%s %s peak force %.2f vs %.2f", mname[method], cname[which],
+                  s.Pmax, z.Pmax);
+    ck_assert_msg(e_Pmin < AGREE, "%s %s least force %.2f vs %.2f", mname[method],
+                  cname[which], s.Pmin, z.Pmin);
+    ck_assert_msg(e_rms < AGREE, "%s %s history RMS difference %.3g", mname[method],
+                  cname[which], e_rms);
+    vs_result_free(&s);
+}
+END_TEST
+
 START_TEST(contact_loss_agrees)
 {
     int method = methods[_i];
     SKIP_UNAVAILABLE(method);
-    vtc_params pz = zhai_ref(), ps = sun_conv(method);
-    double c0 = cpu_now();
-    dip_result z = run_dip(&pz);
-    double c1 = cpu_now();
+    vtc_params ps = sun_conv(method);
+    const dip_result z = ref_dip;
     ck_assert_int_eq(z.rc, VTC_OK);
+    ck_assert(z.n > 0);
+    double c0 = cpu_now();
     dip_result s = run_dip(&ps);
-    double c2 = cpu_now();
+    double cpu = cpu_now() - c0;
     ck_assert_msg(s.rc == VTC_OK, "%s dip: status %d", mname[method], s.rc);
     ck_assert_uint_eq(s.n, z.n);
     if (verbose())
@@ -223,7 +261,7 @@ START_TEST(contact_loss_agrees)
                z.t_first0, z.t_last0, (long long)s.st.steps, (long long)s.st.rhs_evals,
                (long long)s.st.jac_evals, (long long)s.st.lin_setups,
                (long long)s.st.nonlin_iters, (long long)s.st.err_fails,
-               (long long)s.st.restarts, c2 - c1, c1 - c0);
+               (long long)s.st.restarts, cpu, ref_dip_cpu);
     if (verbose())
         fflush(stdout);
     /* the wheel leaves the rail in both runs: the force is exactly 0 */
@@ -249,7 +287,6 @@ START_TEST(contact_loss_agrees)
     ck_assert_msg(s.st.err_fails < s.st.steps / 20, "%s: %lld error-test failures in %lld steps",
                   mname[method], (long long)s.st.err_fails, (long long)s.st.steps);
     dip_free(&s);
-    dip_free(&z);
 }
 END_TEST
 
@@ -392,6 +429,7 @@ static Suite *suite(void)
     Suite *s = suite_create("vtc-sundials");
     TCase *t = tcase_create("sundials");
     tcase_set_timeout(t, 1800);
+    tcase_add_unchecked_fixture(t, refs_setup, refs_teardown);
     tcase_add_test(t, bad_settings);
     tcase_add_test(t, stats_per_method);
     tcase_add_loop_test(t, seed_cases_agree, 0, 6);
@@ -406,5 +444,13 @@ int main(void)
     srunner_run_all(r, CK_NORMAL);
     int failed = srunner_ntests_failed(r);
     srunner_free(r);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    if (failed)
+        return EXIT_FAILURE;
+    /* built without SUNDIALS: the physics comparisons did not run, which
+     * CTest reports as a skip (SKIP_RETURN_CODE 77), not as a pass */
+    if (!any_sundials()) {
+        printf("sun_vtc: SUNDIALS is not built into this libvtc: skipped\n");
+        return 77;
+    }
+    return EXIT_SUCCESS;
 }
