@@ -20,6 +20,7 @@ vtc_check(seed_vtc physics)
 vtc_check(sun_vtc "physics;sundials")
 # without SUNDIALS it returns 77: a CTest skip, not a pass
 set_tests_properties(vtc_sun_vtc PROPERTIES SKIP_RETURN_CODE 77)
-# ~7 min natively: scripts/test runs it in the gcc stage only (the ASan stage
-# excludes the label sundials; the SUNDIALS code runs under ASan through
-# check_vtc's Jacobian test and the vtsim CLI cases)
+# ~5 min natively (287 s CPU, 211 s of it ARKODE DIRK): scripts/test runs
+# it in the gcc stage only (the ASan stage excludes the label sundials; the
+# SUNDIALS code runs under ASan through check_vtc's Jacobian test and the
+# vtsim CLI cases)
