@@ -2,13 +2,16 @@
 # seed_vtc: the physics evidence (seed paper, prototype, convergence), long
 # runs labelled "physics", not run under valgrind (scripts/valgrind-tests
 # takes only "unit" tests and programs named check_*).
-function(vtc_check name label)
+function(vtc_check_program name)
   add_executable(${name} ${name}.c)
   target_compile_options(${name} PRIVATE ${VTC_WARNINGS} -Wno-missing-prototypes)
   target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L
     VTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/vtc)
   target_link_libraries(${name} PRIVATE vtc_static PkgConfig::CHECK m)
+endfunction()
+function(vtc_check name label)
+  vtc_check_program(${name})
   add_test(NAME vtc_${name} COMMAND ${name})
   set_tests_properties(vtc_${name} PROPERTIES LABELS "${label};vtc" TIMEOUT 1800)
 endfunction()
@@ -28,9 +31,21 @@ vtc_check(check_contact unit)
 vtc_check(seed_vtc "physics;seed")
 # SUNDIALS integrators against Zhai: heavy, "physics"; not named
 # check_* so that scripts/valgrind-tests leaves it out
-vtc_check(sun_vtc "physics;sundials")
-# scripts/test runs it in the gcc stage only (the ASan stage excludes the
-# label sundials; the SUNDIALS code runs under ASan through
+vtc_check_program(sun_vtc)
+# without SUNDIALS each part returns 77: a CTest skip, not a pass.  One CTest
+# test per method (and per case for ARKODE DIRK, the slowest) so that the
+# parts run side by side: sun_vtc METHOD [CASE] runs one part; "general" the
+# error paths and the counters; no argument, everything.
+foreach(part general cvode-bdf arkode-erk "arkode-dirk single" "arkode-dirk bi" "arkode-dirk dip")
+  string(REPLACE " " "/" _name "${part}")
+  separate_arguments(_args UNIX_COMMAND "${part}")
+  add_test(NAME vtc_sun_vtc/${_name} COMMAND sun_vtc ${_args})
+  set_tests_properties(vtc_sun_vtc/${_name} PROPERTIES LABELS "physics;sundials;vtc"
+                       TIMEOUT 1800 SKIP_RETURN_CODE 77)
+endforeach()
+# ~5 min of CPU natively in all (287 s measured once under load, 211 s of it
+# ARKODE DIRK): scripts/test runs it in the gcc stage only (the ASan stage
+# excludes the label sundials; the SUNDIALS code runs under ASan through
 # vtc_check_vtc_sundials and the vtsim CLI cases)
 
 # lib/vtc's include and call graphs (nm on the objects of vtc_static):
