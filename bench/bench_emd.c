@@ -36,26 +36,30 @@
 
 static const char *prog = "bench_emd";
 
-static double now(clockid_t id)
+static double
+now(clockid_t id)
 {
     struct timespec ts;
     clock_gettime(id, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int cmp_double(const void *a, const void *b)
+static int
+cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
 }
 
-static double median(double *v, size_t n)
+static double
+median(double *v, size_t n)
 {
     qsort(v, n, sizeof *v, cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-static double *read_f64(const char *path, size_t *n)
+static double *
+read_f64(const char *path, size_t *n)
 {
     FILE *f = fopen(path, "rb");
     long len;
@@ -106,41 +110,41 @@ struct result {
     unsigned long sifts, maxhit; /* maxhit: IMFs with a candidate at max_sifts */
 };
 
-#define DEFINE_RUN(SUF, REAL)                                                              \
-    static struct result run_##SUF(emd_##SUF *ws, const REAL *x, size_t n, REAL *rows,       \
-                                   size_t cap, emd_imf_info *info, int fixed10, int lean)  \
-    {                                                                                      \
-        struct result r = {0, 0, 0, 0};                                                    \
-        size_t k;                                                                          \
-        if (fixed10 || lean) {                                                             \
-            size_t nrows = cap;                                                            \
-            r.status = (lean & 1) ? emd_decompose_lean_##SUF(ws, x, rows, n, &nrows, info) \
-                                  : emd_decompose_##SUF(ws, x, rows, n, &nrows, info);     \
-            r.imfs = nrows ? nrows - 1 : 0;                                                \
-            for (k = 0; k < r.imfs; k++) {                                                 \
-                r.sifts += info[k].sifts;                                                  \
-                r.maxhit += info[k].max_sift_hit;                                          \
-            }                                                                              \
-        } else {                                                                           \
-            int st = emd_begin_##SUF(ws, x);                                               \
-            while (st == EMD_OK) {                                                         \
-                st = emd_next_##SUF(ws, rows, info);                                       \
-                if (st == EMD_OK) {                                                        \
-                    r.imfs++;                                                              \
-                    r.sifts += info[0].sifts;                                              \
-                    r.maxhit += info[0].max_sift_hit;                                      \
-                }                                                                          \
-            }                                                                              \
-            if (st == EMD_DONE)                                                            \
-                st = emd_residual_##SUF(ws, rows);                                         \
-            r.status = st;                                                                 \
-        }                                                                                  \
-        return r;                                                                          \
+#define DEFINE_RUN(SUF, REAL)                                                                      \
+    static struct result run_##SUF(emd_##SUF *ws, const REAL *x, size_t n, REAL *rows, size_t cap, \
+                                   emd_imf_info *info, int fixed10, int lean) {                    \
+        struct result r = {0, 0, 0, 0};                                                            \
+        size_t k;                                                                                  \
+        if (fixed10 || lean) {                                                                     \
+            size_t nrows = cap;                                                                    \
+            r.status = (lean & 1) ? emd_decompose_lean_##SUF(ws, x, rows, n, &nrows, info)         \
+                                  : emd_decompose_##SUF(ws, x, rows, n, &nrows, info);             \
+            r.imfs = nrows ? nrows - 1 : 0;                                                        \
+            for (k = 0; k < r.imfs; k++) {                                                         \
+                r.sifts += info[k].sifts;                                                          \
+                r.maxhit += info[k].max_sift_hit;                                                  \
+            }                                                                                      \
+        } else {                                                                                   \
+            int st = emd_begin_##SUF(ws, x);                                                       \
+            while (st == EMD_OK) {                                                                 \
+                st = emd_next_##SUF(ws, rows, info);                                               \
+                if (st == EMD_OK) {                                                                \
+                    r.imfs++;                                                                      \
+                    r.sifts += info[0].sifts;                                                      \
+                    r.maxhit += info[0].max_sift_hit;                                              \
+                }                                                                                  \
+            }                                                                                      \
+            if (st == EMD_DONE)                                                                    \
+                st = emd_residual_##SUF(ws, rows);                                                 \
+            r.status = st;                                                                         \
+        }                                                                                          \
+        return r;                                                                                  \
     }
 DEFINE_RUN(f64, double)
 DEFINE_RUN(f32, float)
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     const char *input = NULL, *signal = "?", *sname = "emd";
     const struct setting *s = NULL;
@@ -169,10 +173,11 @@ int main(int argc, char **argv)
         else if (strcmp(argv[i], "--f32") == 0)
             use_f32 = 1;
         else {
-            fprintf(stderr,
-                    "usage: %s --input FILE.f64 --signal NAME --preset emd|pyemd|iemd-efm|iemd-env|emd-lean|emd-rilling|emd-rilling-lean"
-                    " [--reps R] [--warmup W] [--f32]\n",
-                    prog);
+            fprintf(
+                stderr,
+                "usage: %s --input FILE.f64 --signal NAME --preset emd|pyemd|iemd-efm|iemd-env|emd-lean|emd-rilling|emd-rilling-lean"
+                " [--reps R] [--warmup W] [--f32]\n",
+                prog);
             return 64;
         }
     }
@@ -228,8 +233,8 @@ int main(int argc, char **argv)
     {
         emd_f64 *w64 = NULL;
         emd_f32 *w32 = NULL;
-        int st = use_f32 ? emd_init_f32(&w32, mem, bytes, n, &o)
-                         : emd_init_f64(&w64, mem, bytes, n, &o);
+        int st =
+            use_f32 ? emd_init_f32(&w32, mem, bytes, n, &o) : emd_init_f64(&w64, mem, bytes, n, &o);
         long r;
         if (st != EMD_OK) {
             fprintf(stderr, "%s: emd_init: %s\n", prog, emd_strerror(st));
@@ -254,14 +259,15 @@ int main(int argc, char **argv)
     getrusage(RUSAGE_SELF, &ru);
     {
         double cm = median(cpu, (size_t)reps), wm = median(wall, (size_t)reps);
-        printf("impl=libemd setting=%s real=%s signal=%s n=%zu reps=%ld cpu_s=%.6g wall_s=%.6g "
-               "imfs=%zu sifts=%lu max_sift_hits=%lu ns_sample_sift=%.4g ws_bytes=%zu ws_reals_sample=%.3f "
-               "ws_reals_sample_f32=%.3f ws_reals_sample_preset=%.3f maxrss_kib=%ld status=%d\n",
-               s->name, use_f32 ? "f32" : "f64", signal, n, reps, cm, wm, res.imfs, res.sifts, res.maxhit,
-               res.sifts ? 1e9 * cm / ((double)n * (double)res.sifts) : 0.0, bytes,
-               (double)bytes / (double)n / (use_f32 ? sizeof(float) : sizeof(double)),
-               (double)bytes32 / (double)n / sizeof(float),
-               (double)bytes_preset / (double)n / sizeof(double), (long)ru.ru_maxrss, res.status);
+        printf(
+            "impl=libemd setting=%s real=%s signal=%s n=%zu reps=%ld cpu_s=%.6g wall_s=%.6g "
+            "imfs=%zu sifts=%lu max_sift_hits=%lu ns_sample_sift=%.4g ws_bytes=%zu ws_reals_sample=%.3f "
+            "ws_reals_sample_f32=%.3f ws_reals_sample_preset=%.3f maxrss_kib=%ld status=%d\n",
+            s->name, use_f32 ? "f32" : "f64", signal, n, reps, cm, wm, res.imfs, res.sifts,
+            res.maxhit, res.sifts ? 1e9 * cm / ((double)n * (double)res.sifts) : 0.0, bytes,
+            (double)bytes / (double)n / (use_f32 ? sizeof(float) : sizeof(double)),
+            (double)bytes32 / (double)n / sizeof(float),
+            (double)bytes_preset / (double)n / sizeof(double), (long)ru.ru_maxrss, res.status);
     }
     return 0;
 }

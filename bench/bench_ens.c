@@ -23,20 +23,23 @@
 #include "emd/emd.h"
 #include "ens_host.h"
 
-static double now(clockid_t id)
+static double
+now(clockid_t id)
 {
     struct timespec ts;
     clock_gettime(id, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int cmp_double(const void *a, const void *b)
+static int
+cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
 }
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     const char *input = NULL, *method = "eemd";
     unsigned members = 100, threads = 1, reps = 3, rows_opt = 11;

@@ -13,14 +13,16 @@
 
 #include "vtc/vtc.h"
 
-static double now(clockid_t c)
+static double
+now(clockid_t c)
 {
     struct timespec ts;
     clock_gettime(c, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     if (argc < 2)
         return 2;
@@ -60,8 +62,8 @@ int main(int argc, char **argv)
     getrusage(RUSAGE_SELF, &ru);
     double sim = (double)steps * dt;
     printf("%g,%s,%g,%ld,%.6g,%.6g,%.6g,%.4g,%.4g,%ld\n", length,
-           p.rail_model == VTC_RAIL_MODAL ? "modal" : "element", dt, steps, sim, cpu, wall, sim / cpu,
-           1e9 * cpu / (double)steps, (long)ru.ru_maxrss);
+           p.rail_model == VTC_RAIL_MODAL ? "modal" : "element", dt, steps, sim, cpu, wall,
+           sim / cpu, 1e9 * cpu / (double)steps, (long)ru.ru_maxrss);
     if (!(peak > 0.0))
         return 1;
     vtc_sim_free(s);

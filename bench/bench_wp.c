@@ -28,17 +28,19 @@
 #include "vtc/vtc.h"
 
 #define OUT_DT 1e-4
-#define V_KMH 350.0
-#define X_END 127.0
+#define V_KMH  350.0
+#define X_END  127.0
 
-static double cpu_now(void)
+static double
+cpu_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int cmp_double(const void *a, const void *b)
+static int
+cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return x < y ? -1 : x > y;
@@ -51,7 +53,8 @@ struct run {
     vtc_sim_stats st;
 };
 
-static int method_of(const char *name, int32_t *m)
+static int
+method_of(const char *name, int32_t *m)
 {
     static const char *const names[] = {"zhai", "cvode", "arkode", "arkode-dirk"};
     for (int32_t i = 0; i < 4; i++)
@@ -62,12 +65,14 @@ static int method_of(const char *name, int32_t *m)
     return -1;
 }
 
-static size_t nrows(const vtc_params *p)
+static size_t
+nrows(const vtc_params *p)
 {
     return (size_t)llround(X_END / p->speed_m_s / OUT_DT) + 1;
 }
 
-static int run_once(const vtc_params *p, struct run *r)
+static int
+run_once(const vtc_params *p, struct run *r)
 {
     vtc_model *m;
     vtc_sim *s;
@@ -110,7 +115,8 @@ static int run_once(const vtc_params *p, struct run *r)
     return 0;
 }
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--version") == 0) {
         printf("libvtc %s, SUNDIALS %s\n", vtc_version_string(), vtc_sundials_version_string());
@@ -118,7 +124,8 @@ int main(int argc, char **argv)
     }
     int ref = argc >= 2 && strcmp(argv[1], "--ref") == 0;
     if (argc < 4 + ref) {
-        fprintf(stderr, "usage: bench_wp --ref FILE zhai DT | bench_wp FILE METHOD SETTING [REPS]\n");
+        fprintf(stderr,
+                "usage: bench_wp --ref FILE zhai DT | bench_wp FILE METHOD SETTING [REPS]\n");
         return 2;
     }
     const char *file = argv[1 + ref];
@@ -181,10 +188,10 @@ int main(int argc, char **argv)
     printf("%s,%g,%g,%g,%g,%.6g,%.6g,%.6g,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%zu,%.10g,%.10g,%.4g,"
            "%.4g,%.4g\n",
            argv[2], setting, method ? p.rtol : 0.0, method ? p.atol_m : 0.0,
-           method ? p.atol_m_s : 0.0, cpu[reps / 2], cpu[0], cpu[reps - 1],
-           (long long)r.st.steps, (long long)r.st.rhs_evals, (long long)r.st.jac_evals,
-           (long long)r.st.lin_setups, (long long)r.st.nonlin_iters, (long long)r.st.err_fails,
-           (long long)r.st.restarts, n, pk, pk0, fabs(pk / pk0 - 1.0), sqrt(se / sr), emax);
+           method ? p.atol_m_s : 0.0, cpu[reps / 2], cpu[0], cpu[reps - 1], (long long)r.st.steps,
+           (long long)r.st.rhs_evals, (long long)r.st.jac_evals, (long long)r.st.lin_setups,
+           (long long)r.st.nonlin_iters, (long long)r.st.err_fails, (long long)r.st.restarts, n, pk,
+           pk0, fabs(pk / pk0 - 1.0), sqrt(se / sr), emax);
     free(a0);
     free(r.aw);
     free(r.x);

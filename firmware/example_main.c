@@ -31,18 +31,18 @@
 #include "emd/emd.h"
 #include "emd/emd_static.h"
 
-#define N 1024       /* samples per block */
-#define MAX_IMFS 5   /* IMFs per block at most; the residue is the last row */
-#define P_LOW 128.0  /* period of the low harmonic, samples */
-#define P_HIGH 16.0  /* period of the tone, samples */
-#define A_LOW 1.0f   /* amplitudes */
-#define A_HIGH 0.4f
-#define A_NOISE 0.01f /* uniform pseudo-noise in [-A_NOISE, A_NOISE] */
-#define PERIOD_TOL 0.20 /* relative, zero-crossing period */
-#define SHARE_TOL 0.05  /* relative, energy share */
+#define N          1024  /* samples per block */
+#define MAX_IMFS   5     /* IMFs per block at most; the residue is the last row */
+#define P_LOW      128.0 /* period of the low harmonic, samples */
+#define P_HIGH     16.0  /* period of the tone, samples */
+#define A_LOW      1.0f  /* amplitudes */
+#define A_HIGH     0.4f
+#define A_NOISE    0.01f /* uniform pseudo-noise in [-A_NOISE, A_NOISE] */
+#define PERIOD_TOL 0.20  /* relative, zero-crossing period */
+#define SHARE_TOL  0.05  /* relative, energy share */
 
 /* ---- the static memory: what a logger reserves ---------------------- */
-#define N_ROWS EMD_MAX_ROWS(N, MAX_IMFS) /* MAX_IMFS + 1 */
+#define N_ROWS   EMD_MAX_ROWS(N, MAX_IMFS) /* MAX_IMFS + 1 */
 #define WS_BYTES EMD_WORKSPACE_F32_LEAN(N) /* EMD preset + EMD_F_LEAN */
 /* uint64_t elements: EMD_ALIGN (8) aligned without any attribute */
 static uint64_t workspace[EMD_WORDS(WS_BYTES)];
@@ -72,15 +72,17 @@ static float
 sin_period(uint32_t t, uint32_t period)
 {
     const float pi = 3.14159265358979f;
-    float u = (float)(t % period) / (float)period; /* [0, 1) */
+    float u = (float)(t % period) / (float)period;   /* [0, 1) */
     float a = 2.0f * pi * (u < 0.5f ? u : u - 1.0f); /* [-pi, pi) */
     if (a > 0.5f * pi)
         a = pi - a;
     else if (a < -0.5f * pi)
         a = -pi - a;
     float a2 = a * a;
-    return a * (1.0f + a2 * (-1.0f / 6 + a2 * (1.0f / 120 + a2 * (-1.0f / 5040 +
-               a2 * (1.0f / 362880 + a2 * (-1.0f / 39916800))))));
+    return a * (1.0f +
+                a2 * (-1.0f / 6 +
+                      a2 * (1.0f / 120 +
+                            a2 * (-1.0f / 5040 + a2 * (1.0f / 362880 + a2 * (-1.0f / 39916800))))));
 }
 
 /* deterministic pseudo-noise: a 32-bit LCG, uniform in [-1, 1) */
@@ -207,8 +209,8 @@ main(void)
     size_t best[2] = {0, 0};
     for (size_t k = 0; k + 1 < nr; k++) {
         per[k] = zc_period(rows + k * N, N);
-        printf("  IMF %u: zero-crossing period %7.2f samples, energy %6.2f %%\n",
-               (unsigned)(k + 1), per[k], pct[k]);
+        printf("  IMF %u: zero-crossing period %7.2f samples, energy %6.2f %%\n", (unsigned)(k + 1),
+               per[k], pct[k]);
         for (int c = 0; c < 2; c++) {
             double r = per[k] / period[c], rb = per[best[c]] / period[c];
             if (r > 0 && (rb <= 0 || (r < 1 ? 1 / r : r) < (rb < 1 ? 1 / rb : rb)))

@@ -119,10 +119,8 @@ main(int argc, char **argv)
             for (size_t i = 0; i < r64 * n; i++)
                 printf("%a,\n", rows64[i]);
             printf("};\n");
-            printf("#define FW_NR32_%d_%d %zu\n#define FW_NR64_%d_%d %zu\n", s, p, r32, s, p,
-                   r64);
-            printf("#define FW_RC32_%d_%d %d\n#define FW_RC64_%d_%d %d\n", s, p, rc32, s, p,
-                   rc64);
+            printf("#define FW_NR32_%d_%d %zu\n#define FW_NR64_%d_%d %zu\n", s, p, r32, s, p, r64);
+            printf("#define FW_RC32_%d_%d %d\n#define FW_RC64_%d_%d %d\n", s, p, rc32, s, p, rc64);
         }
     }
     printf("static const struct { const float *r32; const double *r64; size_t nr32, nr64;"
@@ -131,7 +129,8 @@ main(int argc, char **argv)
         printf("  {");
         for (int p = 0; p < 3; p++)
             printf("{fw_r32_%d_%d, fw_r64_%d_%d, FW_NR32_%d_%d, FW_NR64_%d_%d, FW_RC32_%d_%d,"
-                   " FW_RC64_%d_%d}, ", s, p, s, p, s, p, s, p, s, p, s, p);
+                   " FW_RC64_%d_%d}, ",
+                   s, p, s, p, s, p, s, p, s, p, s, p);
         printf("},\n");
     }
     printf("};\n");

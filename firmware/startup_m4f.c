@@ -17,8 +17,14 @@ extern uint32_t _sidata[], _sdata[], _edata[], _sbss[], _ebss[], _estack[];
 
 /* -nostartfiles drops crti/crtn: newlib's __libc_init_array and exit()
  * still call these */
-void _init(void) {}
-void _fini(void) {}
+void
+_init(void)
+{
+}
+void
+_fini(void)
+{
+}
 
 static void
 semihost(uint32_t op, const void *arg)
@@ -32,8 +38,8 @@ void
 Fault_Handler(void)
 {
     static const uint32_t stopped[2] = {0x20023u, 1u}; /* ADP_Stopped_RunTimeErrorUnknown */
-    semihost(0x04u, "FAULT: unexpected exception\n"); /* SYS_WRITE0 */
-    semihost(0x20u, stopped);                         /* SYS_EXIT_EXTENDED */
+    semihost(0x04u, "FAULT: unexpected exception\n");  /* SYS_WRITE0 */
+    semihost(0x20u, stopped);                          /* SYS_EXIT_EXTENDED */
     for (;;) {
     }
 }
@@ -54,8 +60,20 @@ Reset_Handler(void)
 
 typedef void (*vector)(void);
 __attribute__((section(".vectors"), used)) static const vector vectors[16] = {
-    (vector)(uintptr_t)_estack, Reset_Handler,
-    Fault_Handler, Fault_Handler, Fault_Handler, Fault_Handler, Fault_Handler, /* NMI..Usage */
-    0, 0, 0, 0,
-    Fault_Handler, Fault_Handler, 0, Fault_Handler, Fault_Handler, /* SVC, Debug, -, PendSV, SysTick */
+    (vector)(uintptr_t)_estack,
+    Reset_Handler,
+    Fault_Handler,
+    Fault_Handler,
+    Fault_Handler,
+    Fault_Handler,
+    Fault_Handler, /* NMI..Usage */
+    0,
+    0,
+    0,
+    0,
+    Fault_Handler,
+    Fault_Handler,
+    0,
+    Fault_Handler,
+    Fault_Handler, /* SVC, Debug, -, PendSV, SysTick */
 };

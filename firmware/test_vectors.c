@@ -119,16 +119,16 @@ main(void)
             check(e64 <= 4.0 * (double)r64 * DBL_EPSILON, "f64 rows do not add up", s, p);
             printf("%-8s %-8s n=%4u rows f32 %2u f64 %2u | vs host f32 %.2e f64 %.2e |"
                    " sum f32 %.2e f64 %.2e\n",
-                   fw_sig_name[s], fw_preset_name[p], (unsigned)n, (unsigned)r32,
-                   (unsigned)r64, d32, d64, e32, e64);
+                   fw_sig_name[s], fw_preset_name[p], (unsigned)n, (unsigned)r32, (unsigned)r64,
+                   d32, d64, e32, e64);
             if (fw_presets[p] == EMD_PRESET_EMD) {
                 /* the lean path on the target: the host's full-engine rows,
                  * bit for bit (they are identical on the host) */
                 o.flags |= EMD_F_LEAN;
-                check(emd_init_f32(&s32, ws32, sizeof ws32, n, &o) == EMD_OK, "lean init f32",
-                      s, p);
-                check(emd_init_f64(&s64, ws64, sizeof ws64, n, &o) == EMD_OK, "lean init f64",
-                      s, p);
+                check(emd_init_f32(&s32, ws32, sizeof ws32, n, &o) == EMD_OK, "lean init f32", s,
+                      p);
+                check(emd_init_f64(&s64, ws64, sizeof ws64, n, &o) == EMD_OK, "lean init f64", s,
+                      p);
                 size_t l32 = RMAX, l64 = RMAX;
                 int lc32 = emd_decompose_lean_f32(s32, x32, rows32, n, &l32, NULL);
                 int lc64 = emd_decompose_lean_f64(s64, x, rows64, n, &l64, NULL);
@@ -142,8 +142,9 @@ main(void)
                 check(lc64 == rc64 && l64 == r64 && same64 == (long)(r64 * n),
                       "lean f64 rows differ from the host's full engine", s, p);
                 printf("%-8s lean     n=%4u: %ld of %u f32 and %ld of %u f64 samples"
-                       " bit-identical to the host\n", fw_sig_name[s], (unsigned)n, same32,
-                       (unsigned)(r32 * n), same64, (unsigned)(r64 * n));
+                       " bit-identical to the host\n",
+                       fw_sig_name[s], (unsigned)n, same32, (unsigned)(r32 * n), same64,
+                       (unsigned)(r64 * n));
             }
             worst32 = d32 > worst32 ? d32 : worst32;
             worst64 = d64 > worst64 ? d64 : worst64;
@@ -151,12 +152,11 @@ main(void)
             worst_sum64 = e64 > worst_sum64 ? e64 : worst_sum64;
         }
     }
-    printf("largest deviation from the host (relative to max|x|): f32 %.3e, f64 %.3e\n",
-           worst32, worst64);
+    printf("largest deviation from the host (relative to max|x|): f32 %.3e, f64 %.3e\n", worst32,
+           worst64);
     printf("bit-identical samples (all required): f32 %ld of %ld, f64 %ld of %ld\n", bitexact32,
            total32, bitexact64, total64);
-    printf("largest |sum of rows - x| / max|x|: f32 %.3e, f64 %.3e\n", worst_sum32,
-           worst_sum64);
+    printf("largest |sum of rows - x| / max|x|: f32 %.3e, f64 %.3e\n", worst_sum32, worst_sum64);
     printf("%s\n", fails ? "FAIL" : "PASS");
     return fails ? 1 : 0;
 }

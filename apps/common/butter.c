@@ -8,7 +8,8 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-size_t app_butter_pad(size_t n, double r)
+size_t
+app_butter_pad(size_t n, double r)
 {
     /* ten periods of the cut-off frequency, at most the record */
     double p = ceil(10.0 / r);
@@ -16,7 +17,8 @@ size_t app_butter_pad(size_t n, double r)
     return pad > n - 1 ? n - 1 : pad;
 }
 
-size_t app_butter_work(size_t n, double r)
+size_t
+app_butter_work(size_t n, double r)
 {
     return n + 2 * app_butter_pad(n, r);
 }
@@ -24,7 +26,8 @@ size_t app_butter_work(size_t n, double r)
 /* One biquad (RBJ low-pass form = bilinear transform of the analog section
  * with quality q, cut-off pre-warped), direct form II transposed, zero
  * initial state. */
-static void biquad(double *y, size_t m, double r, double q)
+static void
+biquad(double *y, size_t m, double r, double q)
 {
     double w0 = 2.0 * M_PI * r, c = cos(w0), al = sin(w0) / (2.0 * q);
     double a0 = 1.0 + al;
@@ -39,7 +42,8 @@ static void biquad(double *y, size_t m, double r, double q)
     }
 }
 
-static void reverse(double *y, size_t m)
+static void
+reverse(double *y, size_t m)
 {
     for (size_t i = 0, j = m - 1; i < j; i++, j--) {
         double t = y[i];
@@ -48,7 +52,8 @@ static void reverse(double *y, size_t m)
     }
 }
 
-int app_butter_lowpass(double *x, size_t n, double r, double *work)
+int
+app_butter_lowpass(double *x, size_t n, double r, double *work)
 {
     /* the two sections of the 4th-order Butterworth: Q = 1 / (2 cos(theta_k)),
      * theta_k = pi/8, 3 pi/8 */
@@ -77,7 +82,8 @@ int app_butter_lowpass(double *x, size_t n, double r, double *work)
     return 0;
 }
 
-double app_butter_gain(double q, double r)
+double
+app_butter_gain(double q, double r)
 {
     double u = tan(M_PI * q) / tan(M_PI * r), u2 = u * u, u4 = u2 * u2;
     return 1.0 / (1.0 + u4 * u4);

@@ -16,25 +16,29 @@ static const char *g_prog = "vtc";
 static const char *g_usage = "";
 static void (*g_cleanup)(void);
 
-void app_cli_atexit(void (*cleanup)(void))
+void
+app_cli_atexit(void (*cleanup)(void))
 {
     g_cleanup = cleanup;
 }
 
-void app_die(int code)
+void
+app_die(int code)
 {
     if (g_cleanup != NULL)
         g_cleanup();
     exit(code);
 }
 
-void app_die_nomem(void)
+void
+app_die_nomem(void)
 {
     app_diag("out of memory");
     app_die(EX_OSERR);
 }
 
-void app_die_usage(const char *fmt, ...)
+void
+app_die_usage(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -43,18 +47,21 @@ void app_die_usage(const char *fmt, ...)
     app_die(EX_USAGE);
 }
 
-void app_cli_init(const char *prog, const char *usage_line)
+void
+app_cli_init(const char *prog, const char *usage_line)
 {
     g_prog = prog;
     g_usage = usage_line;
 }
 
-const char *app_cli_prog(void)
+const char *
+app_cli_prog(void)
 {
     return g_prog;
 }
 
-void app_diag(const char *fmt, ...)
+void
+app_diag(const char *fmt, ...)
 {
     va_list ap;
     fprintf(stderr, "%s: ", g_prog);
@@ -64,7 +71,8 @@ void app_diag(const char *fmt, ...)
     fputc('\n', stderr);
 }
 
-void app_diag_at(const char *file, unsigned long line, const char *fmt, ...)
+void
+app_diag_at(const char *file, unsigned long line, const char *fmt, ...)
 {
     va_list ap;
     if (line > 0)
@@ -77,14 +85,16 @@ void app_diag_at(const char *file, unsigned long line, const char *fmt, ...)
     fputc('\n', stderr);
 }
 
-void app_usage_vmsg(const char *fmt, va_list ap)
+void
+app_usage_vmsg(const char *fmt, va_list ap)
 {
     fprintf(stderr, "%s: ", g_prog);
     vfprintf(stderr, fmt, ap);
     fprintf(stderr, "\n%s\nTry '%s --help'.\n", g_usage, g_prog);
 }
 
-void app_usage_msg(const char *fmt, ...)
+void
+app_usage_msg(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -92,7 +102,8 @@ void app_usage_msg(const char *fmt, ...)
     va_end(ap);
 }
 
-void app_die_csv(const struct app_csv *c, int rc)
+void
+app_die_csv(const struct app_csv *c, int rc)
 {
     switch (rc) {
     case APP_CSV_ENOMEM:
@@ -106,7 +117,8 @@ void app_die_csv(const struct app_csv *c, int rc)
     }
 }
 
-void app_die_getopt(int ch, char *const argv[])
+void
+app_die_getopt(int ch, char *const argv[])
 {
     const char *arg = argv[optind - 1];
     if (ch == ':') {
@@ -121,7 +133,8 @@ void app_die_getopt(int ch, char *const argv[])
     app_die_usage("unknown option '%s'", arg);
 }
 
-int app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t)
+int
+app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t)
 {
     int rc = app_csv_number(c, idx, t);
     if (rc != APP_CSV_OK)
@@ -135,7 +148,8 @@ int app_csv_axis(struct app_csv *c, size_t idx, size_t n, double prev, double *t
     return APP_CSV_OK;
 }
 
-int app_csv_axis_row(struct app_csv *c, size_t idx, const double *axis, size_t n, double *t)
+int
+app_csv_axis_row(struct app_csv *c, size_t idx, const double *axis, size_t n, double *t)
 {
     int rc = app_csv_read_row(c);
     if (rc == APP_CSV_EOF)

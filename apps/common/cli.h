@@ -14,7 +14,7 @@
 #include "exitcodes.h"
 
 #if defined(__GNUC__) || defined(__clang__)
-#define APP_NORETURN __attribute__((noreturn))
+#define APP_NORETURN     __attribute__((noreturn))
 #define APP_PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
 #define APP_NORETURN

@@ -6,15 +6,17 @@
 
 /* The unit suffixes of docs/cli-contract.md §2 (_km_h: vtsweep's speeds,
  * kilometres per hour). */
-static const char *const units[] = {"s",  "m",  "m_s", "m_s2", "km_h", "rad", "rad_s", "N",
+static const char *const units[] = {"s",   "m",  "m_s", "m_s2", "km_h", "rad", "rad_s", "N",
                                     "N_m", "Pa", "Hz",  "1_m",  "kg",   "1",   NULL};
 
-const char *const *app_colname_units(void)
+const char *const *
+app_colname_units(void)
 {
     return units;
 }
 
-int app_colname_valid(const char *name)
+int
+app_colname_valid(const char *name)
 {
     const char *p = name;
     if (!((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z')))
@@ -27,7 +29,8 @@ int app_colname_valid(const char *name)
     return 1;
 }
 
-size_t app_colname_split(const char *name, const char **unit)
+size_t
+app_colname_split(const char *name, const char **unit)
 {
     size_t n = strlen(name), best = 0, i;
     *unit = "";
@@ -43,7 +46,8 @@ size_t app_colname_split(const char *name, const char **unit)
     return best == 0 ? n : n - best - 1;
 }
 
-char *app_colname_make(const char *base, size_t baselen, const char *tag, const char *unit)
+char *
+app_colname_make(const char *base, size_t baselen, const char *tag, const char *unit)
 {
     size_t t = strlen(tag), u = strlen(unit);
     char *s = malloc(baselen + 1 + t + (u != 0 ? 1 + u : 0) + 1);

@@ -9,14 +9,16 @@
 #include <string.h>
 #include <sys/types.h>
 
-void app_csv_init(app_csv *c, FILE *fp, const char *name)
+void
+app_csv_init(app_csv *c, FILE *fp, const char *name)
 {
     memset(c, 0, sizeof *c);
     c->fp = fp;
     c->name = name;
 }
 
-void app_csv_free(app_csv *c)
+void
+app_csv_free(app_csv *c)
 {
     size_t i;
     if (c->names != NULL) {
@@ -32,7 +34,8 @@ void app_csv_free(app_csv *c)
     c->cap = 0;
 }
 
-int app_csv_fail(app_csv *c, unsigned long line, const char *fmt, ...)
+int
+app_csv_fail(app_csv *c, unsigned long line, const char *fmt, ...)
 {
     va_list ap;
     c->err_line = line != 0 ? line : c->line;
@@ -43,7 +46,8 @@ int app_csv_fail(app_csv *c, unsigned long line, const char *fmt, ...)
 }
 
 /* Read one line, strip "\n" / "\r\n".  OK, EOF, EIO or EDATA (NUL byte). */
-static int next_line(app_csv *c, size_t *len)
+static int
+next_line(app_csv *c, size_t *len)
 {
     ssize_t n;
     errno = 0;
@@ -69,7 +73,8 @@ static int next_line(app_csv *c, size_t *len)
 }
 
 /* Split the header line into unquoted names. */
-static int parse_header(app_csv *c, char *p)
+static int
+parse_header(app_csv *c, char *p)
 {
     size_t cap = 8, n = 0;
     char **names = malloc(cap * sizeof *names);
@@ -100,7 +105,8 @@ static int parse_header(app_csv *c, char *p)
                 *out++ = *p++;
             }
             if (*p != ',' && *p != '\0') {
-                rc = app_csv_fail(c, 0, "header: text after the closing quote of column %zu", n + 1);
+                rc =
+                    app_csv_fail(c, 0, "header: text after the closing quote of column %zu", n + 1);
                 goto fail;
             }
         } else {
@@ -160,7 +166,8 @@ fail:
     return rc;
 }
 
-int app_csv_read_header(app_csv *c)
+int
+app_csv_read_header(app_csv *c)
 {
     size_t len = 0;
     char *p;
@@ -184,7 +191,8 @@ int app_csv_read_header(app_csv *c)
     return parse_header(c, p);
 }
 
-int app_csv_read_row(app_csv *c)
+int
+app_csv_read_row(app_csv *c)
 {
     size_t len = 0, n = 0;
     char *p;
@@ -210,7 +218,8 @@ int app_csv_read_row(app_csv *c)
     return APP_CSV_OK;
 }
 
-static int all_digits(const char *s)
+static int
+all_digits(const char *s)
 {
     if (*s == '\0')
         return 0;
@@ -220,7 +229,8 @@ static int all_digits(const char *s)
     return 1;
 }
 
-int app_csv_find_column(app_csv *c, const char *spec, size_t *idx)
+int
+app_csv_find_column(app_csv *c, const char *spec, size_t *idx)
 {
     size_t i, hits = 0, at = 0;
     if (all_digits(spec)) {
@@ -233,8 +243,8 @@ int app_csv_find_column(app_csv *c, const char *spec, size_t *idx)
             k = k * 10 + (size_t)(*spec - '0');
         }
         if (k < 1 || k > c->nfields)
-            return app_csv_fail(c, c->hdr_line, "no column %zu (the header has %zu column%s)",
-                                k, c->nfields, c->nfields == 1 ? "" : "s");
+            return app_csv_fail(c, c->hdr_line, "no column %zu (the header has %zu column%s)", k,
+                                c->nfields, c->nfields == 1 ? "" : "s");
         *idx = k - 1;
         return APP_CSV_OK;
     }
@@ -247,13 +257,14 @@ int app_csv_find_column(app_csv *c, const char *spec, size_t *idx)
     if (hits == 0)
         return app_csv_fail(c, c->hdr_line, "no column '%s'", spec);
     if (hits > 1)
-        return app_csv_fail(c, c->hdr_line, "column name '%s' is not unique (%zu columns)",
-                            spec, hits);
+        return app_csv_fail(c, c->hdr_line, "column name '%s' is not unique (%zu columns)", spec,
+                            hits);
     *idx = at;
     return APP_CSV_OK;
 }
 
-int app_csv_number(app_csv *c, size_t col, double *v)
+int
+app_csv_number(app_csv *c, size_t col, double *v)
 {
     const char *s = c->fields[col];
     const char *what;
@@ -277,12 +288,14 @@ int app_csv_number(app_csv *c, size_t col, double *v)
     return app_csv_fail(c, 0, "column '%s': %s: \"%s\"", c->names[col], what, s);
 }
 
-static int lower(int ch)
+static int
+lower(int ch)
 {
     return (ch >= 'A' && ch <= 'Z') ? ch - 'A' + 'a' : ch;
 }
 
-static int word_is(const char *s, const char *w)
+static int
+word_is(const char *s, const char *w)
 {
     for (; *w != '\0'; s++, w++)
         if (lower((unsigned char)*s) != *w)
@@ -290,7 +303,8 @@ static int word_is(const char *s, const char *w)
     return *s == '\0' || *s == '(';
 }
 
-int app_csv_parse_number(const char *s, double *v)
+int
+app_csv_parse_number(const char *s, double *v)
 {
     const char *p = s;
     char *end;
@@ -337,19 +351,22 @@ int app_csv_parse_number(const char *s, double *v)
     return APP_NUM_OK;
 }
 
-int app_csv_put_text(FILE *f, const char *s, int first)
+int
+app_csv_put_text(FILE *f, const char *s, int first)
 {
     if (!first && putc(',', f) == EOF)
         return EOF;
     return fputs(s, f) < 0 ? EOF : 0;
 }
 
-int app_csv_put_number(FILE *f, double v, int digits, int first)
+int
+app_csv_put_number(FILE *f, double v, int digits, int first)
 {
     return fprintf(f, first ? "%.*g" : ",%.*g", digits, v) < 0 ? EOF : 0;
 }
 
-int app_csv_end_row(FILE *f)
+int
+app_csv_end_row(FILE *f)
 {
     return putc('\n', f) == EOF ? EOF : 0;
 }

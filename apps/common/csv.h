@@ -18,10 +18,10 @@
 /** Reader statuses. */
 enum {
     APP_CSV_OK = 0,
-    APP_CSV_EOF = 1,     /* no more rows */
-    APP_CSV_EDATA = -1,  /* malformed input: msg/err_line describe it */
-    APP_CSV_EIO = -2,    /* read error: sys_errno is set */
-    APP_CSV_ENOMEM = -3  /* out of memory */
+    APP_CSV_EOF = 1,    /* no more rows */
+    APP_CSV_EDATA = -1, /* malformed input: msg/err_line describe it */
+    APP_CSV_EIO = -2,   /* read error: sys_errno is set */
+    APP_CSV_ENOMEM = -3 /* out of memory */
 };
 
 /** Number parser statuses. */

@@ -11,7 +11,8 @@
 
 enum { MAX_THREADS = 1024 };
 
-const char *app_host_strerror(int status)
+const char *
+app_host_strerror(int status)
 {
     switch (status) {
     case APP_HOST_ENOMEM:
@@ -23,7 +24,8 @@ const char *app_host_strerror(int status)
     }
 }
 
-unsigned app_host_cpus(void)
+unsigned
+app_host_cpus(void)
 {
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     if (n < 1)
@@ -52,15 +54,16 @@ struct pass {
 };
 
 struct worker {
-    void *mem;  /* ensemble workspace */
-    void *st;   /* its handle: emd_ens_f64 * or emd_ens_f32 * */
-    void *buf;  /* one member's result */
+    void *mem; /* ensemble workspace */
+    void *st;  /* its handle: emd_ens_f64 * or emd_ens_f32 * */
+    void *buf; /* one member's result */
     struct pass *pass;
     pthread_t tid;
     int started;
 };
 
-static int compute(struct worker *w, uint32_t i)
+static int
+compute(struct worker *w, uint32_t i)
 {
     struct pass *p = w->pass;
     if (p->f32) {
@@ -81,7 +84,8 @@ static int compute(struct worker *w, uint32_t i)
  * member's rows have leading dimension n).  This is libemd's own order of
  * operations in emd_ens_decompose_*(), so the bits agree (0 + v is not v
  * when v is -0). */
-static void add(struct worker *w, uint32_t member)
+static void
+add(struct worker *w, uint32_t member)
 {
     struct pass *p = w->pass;
     size_t rows = p->ceemdan ? 1 : p->m, k, t;
@@ -104,7 +108,8 @@ static void add(struct worker *w, uint32_t member)
     }
 }
 
-static void *work(void *arg)
+static void *
+work(void *arg)
 {
     struct worker *w = arg;
     struct pass *p = w->pass;
@@ -144,7 +149,8 @@ static void *work(void *arg)
 }
 
 /* Run the members of p over nw workers (worker 0 is the calling thread). */
-static int run_pass(struct pass *p, struct worker *w, unsigned nw)
+static int
+run_pass(struct pass *p, struct worker *w, unsigned nw)
 {
     unsigned t;
     p->next_take = 0;
@@ -166,7 +172,8 @@ static int run_pass(struct pass *p, struct worker *w, unsigned nw)
 
 /* ---------------------------------------------------------------------- */
 
-static void free_workers(struct worker *w, unsigned nw)
+static void
+free_workers(struct worker *w, unsigned nw)
 {
     unsigned t;
     if (w == NULL)
@@ -178,8 +185,9 @@ static void free_workers(struct worker *w, unsigned nw)
     free(w);
 }
 
-static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                     unsigned threads, void *rows, size_t ld, size_t *n_rows)
+static int
+decompose(int f32, const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+          unsigned threads, void *rows, size_t ld, size_t *n_rows)
 {
     const size_t rsz = f32 ? sizeof(float) : sizeof(double);
     struct worker *w = NULL;
@@ -290,10 +298,10 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
         p.ceemdan = 1;
         p.x = r;
         for (k = 0; rc == EMD_OK && k + 1 < m; k++) {
-            int more = f32 ? emd_ceemdan_more_f32((const emd_ens_f32 *)w[0].st,
-                                                  (const float *)x, (const float *)r)
-                           : emd_ceemdan_more_f64((const emd_ens_f64 *)w[0].st,
-                                                  (const double *)x, (const double *)r);
+            int more = f32 ? emd_ceemdan_more_f32((const emd_ens_f32 *)w[0].st, (const float *)x,
+                                                  (const float *)r)
+                           : emd_ceemdan_more_f64((const emd_ens_f64 *)w[0].st, (const double *)x,
+                                                  (const double *)r);
             if (more < 0) {
                 rc = more;
                 break;
@@ -332,14 +340,16 @@ static int decompose(int f32, const void *x, size_t n, const emd_opts *o, const 
     return rc;
 }
 
-int app_ens_decompose_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                          unsigned threads, double *rows, size_t ld, size_t *n_rows)
+int
+app_ens_decompose_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+                      unsigned threads, double *rows, size_t ld, size_t *n_rows)
 {
     return decompose(0, x, n, o, e, threads, rows, ld, n_rows);
 }
 
-int app_ens_decompose_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                          unsigned threads, float *rows, size_t ld, size_t *n_rows)
+int
+app_ens_decompose_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
+                      unsigned threads, float *rows, size_t ld, size_t *n_rows)
 {
     return decompose(1, x, n, o, e, threads, rows, ld, n_rows);
 }

@@ -25,13 +25,14 @@ struct dft {
     size_t n;
     gsl_fft_complex_wavetable *wt; /* mixed radix */
     gsl_fft_complex_workspace *ws;
-    size_t l;     /* Bluestein: the power-of-two length >= 2 n - 1 */
+    size_t l;      /* Bluestein: the power-of-two length >= 2 n - 1 */
     double *chirp; /* exp(-i pi j^2 / n), j < n, interleaved */
     double *bf;    /* FFT of the conjugate chirp, wrapped, length l */
     double *a;     /* scratch, length l */
 };
 
-static size_t largest_prime_factor(size_t n)
+static size_t
+largest_prime_factor(size_t n)
 {
     size_t p = 1, f;
     while (n % 2 == 0) {
@@ -47,7 +48,8 @@ static size_t largest_prime_factor(size_t n)
     return n > 1 ? n : p;
 }
 
-static void dft_free(struct dft *d)
+static void
+dft_free(struct dft *d)
 {
     gsl_fft_complex_workspace_free(d->ws);
     gsl_fft_complex_wavetable_free(d->wt);
@@ -57,7 +59,8 @@ static void dft_free(struct dft *d)
 }
 
 /* 0, APP_HOST_ENOMEM or APP_HOST_EFFT; *d is always safe to dft_free(). */
-static int dft_init(struct dft *d, size_t n)
+static int
+dft_init(struct dft *d, size_t n)
 {
     size_t j, l = 1;
     memset(d, 0, sizeof *d);
@@ -95,7 +98,8 @@ static int dft_init(struct dft *d, size_t n)
 
 /* In place: the forward DFT (inverse = 0) or the inverse DFT with the 1/n
  * normalisation (inverse = 1) of z[n] (interleaved complex). */
-static int dft_run(struct dft *d, double *z, int inverse)
+static int
+dft_run(struct dft *d, double *z, int inverse)
 {
     size_t n = d->n, l = d->l, j;
     double *a = d->a;
@@ -136,8 +140,8 @@ static int dft_run(struct dft *d, double *z, int inverse)
     return 0;
 }
 
-int app_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, double *freq,
-                        double *phase)
+int
+app_hilbert_fft_f64(const double *c, size_t n, double dx, double *amp, double *freq, double *phase)
 {
     struct dft d;
     gsl_error_handler_t *old;
@@ -208,18 +212,21 @@ out:
     return rc;
 }
 
-double app_marginal_nyquist(double dx)
+double
+app_marginal_nyquist(double dx)
 {
     return 0.5 / dx;
 }
 
-double app_marginal_bin_centre(size_t b, size_t bins, double dx)
+double
+app_marginal_bin_centre(size_t b, size_t bins, double dx)
 {
     return ((double)b + 0.5) * app_marginal_nyquist(dx) / (double)bins;
 }
 
-int app_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t n, size_t ld,
-                     double dx, size_t bins, double *h, double *dropped)
+int
+app_marginal_f64(const double *amp, const double *freq, size_t n_imf, size_t n, size_t ld,
+                 double dx, size_t bins, double *h, double *dropped)
 {
     double fn, lost = 0.0;
     size_t k, i, b;

@@ -16,7 +16,8 @@
 static char g_tmp[APP_OUT_MAX][4096];
 static volatile sig_atomic_t g_tmp_live[APP_OUT_MAX];
 
-static void on_signal(int sig)
+static void
+on_signal(int sig)
 {
     int i;
     for (i = 0; i < APP_OUT_MAX; i++)
@@ -26,7 +27,8 @@ static void on_signal(int sig)
     raise(sig);
 }
 
-static void install_handlers(void)
+static void
+install_handlers(void)
 {
     static const int sigs[] = {SIGHUP, SIGINT, SIGTERM};
     static int installed;
@@ -44,7 +46,8 @@ static void install_handlers(void)
     }
 }
 
-static APP_NORETURN void die_create(const char *path, int err)
+static APP_NORETURN void
+die_create(const char *path, int err)
 {
     app_diag("%s: cannot create: %s", path, strerror(err));
     app_die(EX_CANTCREAT);
@@ -52,7 +55,8 @@ static APP_NORETURN void die_create(const char *path, int err)
 
 /* Follow symbolic links from path to the file they name (malloc'd), or
  * NULL with errno set. */
-static char *resolve_links(const char *path)
+static char *
+resolve_links(const char *path)
 {
     char *cur = malloc(strlen(path) + 1);
     int depth;
@@ -90,13 +94,15 @@ static char *resolve_links(const char *path)
     return NULL;
 }
 
-const char *app_out_name(const app_out *o)
+const char *
+app_out_name(const app_out *o)
 {
     return o->path != NULL ? o->path : "<stdout>";
 }
 
 /* A stream: FILE created or truncated now, written as the rows come. */
-static void open_stream(app_out *o, const char *path)
+static void
+open_stream(app_out *o, const char *path)
 {
     struct stat sb;
     if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
@@ -107,7 +113,8 @@ static void open_stream(app_out *o, const char *path)
 }
 
 /* Whole: a temporary file beside FILE, renamed over it by finish. */
-static void open_atomic(app_out *o, const char *path)
+static void
+open_atomic(app_out *o, const char *path)
 {
     const char *slash;
     struct stat sb;
@@ -168,7 +175,8 @@ static void open_atomic(app_out *o, const char *path)
     }
 }
 
-void app_out_open(app_out *o, const char *path, int mode)
+void
+app_out_open(app_out *o, const char *path, int mode)
 {
     o->fp = NULL;
     o->path = path;
@@ -182,7 +190,8 @@ void app_out_open(app_out *o, const char *path, int mode)
         open_atomic(o, path);
 }
 
-APP_NORETURN void app_out_write_failed(app_out *o)
+APP_NORETURN void
+app_out_write_failed(app_out *o)
 {
     int err = errno;
     if (o->fp == stdout && err == EPIPE)
@@ -195,13 +204,15 @@ APP_NORETURN void app_out_write_failed(app_out *o)
     app_die(EX_IOERR);
 }
 
-void app_out_flush(app_out *o)
+void
+app_out_flush(app_out *o)
 {
     if (fflush(o->fp) == EOF)
         app_out_write_failed(o);
 }
 
-void app_out_finish(app_out *o)
+void
+app_out_finish(app_out *o)
 {
     FILE *f = o->fp;
     if (f == NULL)
@@ -221,7 +232,8 @@ void app_out_finish(app_out *o)
     }
 }
 
-void app_out_cleanup(app_out *o)
+void
+app_out_cleanup(app_out *o)
 {
     if (o->fp != NULL && o->fp != stdout)
         fclose(o->fp);
@@ -235,14 +247,16 @@ void app_out_cleanup(app_out *o)
     o->target = NULL;
 }
 
-void app_finish_stdout(void)
+void
+app_finish_stdout(void)
 {
     app_out o;
     app_out_open(&o, NULL, APP_OUT_STREAM);
     app_out_finish(&o);
 }
 
-void app_help_exit(const char *usage_line, const char *help_text)
+void
+app_help_exit(const char *usage_line, const char *help_text)
 {
     fputs(usage_line, stdout);
     fputs("\n", stdout);

@@ -11,7 +11,8 @@
 #include "cli.h"
 #include "csv.h"
 
-void *app_alloc_aligned(size_t bytes, size_t align)
+void *
+app_alloc_aligned(size_t bytes, size_t align)
 {
     void *mem = NULL;
     if (align < sizeof(void *))
@@ -21,7 +22,8 @@ void *app_alloc_aligned(size_t bytes, size_t align)
     return mem;
 }
 
-void *app_grow(void *p, size_t *cap, size_t n, size_t sz)
+void *
+app_grow(void *p, size_t *cap, size_t n, size_t sz)
 {
     if (n == *cap) {
         size_t c = *cap != 0 ? 2 * *cap : 4;
@@ -37,7 +39,8 @@ void *app_grow(void *p, size_t *cap, size_t n, size_t sz)
     return p;
 }
 
-void *app_xrealloc(void *p, size_t n, size_t sz)
+void *
+app_xrealloc(void *p, size_t n, size_t sz)
 {
     void *g;
     if (n == 0)
@@ -50,7 +53,8 @@ void *app_xrealloc(void *p, size_t n, size_t sz)
     return g;
 }
 
-void *app_xcalloc(size_t n, size_t sz)
+void *
+app_xcalloc(size_t n, size_t sz)
 {
     void *p;
     if (n == 0)
@@ -63,7 +67,8 @@ void *app_xcalloc(size_t n, size_t sz)
     return p;
 }
 
-char *app_fmt_g(char *buf, double v, int min_digits)
+char *
+app_fmt_g(char *buf, double v, int min_digits)
 {
     int prec;
     for (prec = min_digits; prec < 17; prec++) {
@@ -75,12 +80,14 @@ char *app_fmt_g(char *buf, double v, int min_digits)
     return buf;
 }
 
-char *app_fmt_real(char *buf, double v)
+char *
+app_fmt_real(char *buf, double v)
 {
     return app_fmt_g(buf, v, 1);
 }
 
-int app_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
+int
+app_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
 {
     uint64_t v = 0;
     const char *p;
@@ -99,7 +106,8 @@ int app_parse_u32(const char *s, uint32_t lo, uint32_t hi, uint32_t *out)
     return 0;
 }
 
-int app_parse_u64(const char *s, uint64_t *out)
+int
+app_parse_u64(const char *s, uint64_t *out)
 {
     uint64_t v = 0;
     const char *p;
@@ -118,12 +126,14 @@ int app_parse_u64(const char *s, uint64_t *out)
     return 0;
 }
 
-int app_parse_real(const char *s, double *out)
+int
+app_parse_real(const char *s, double *out)
 {
     return app_csv_parse_number(s, out) == APP_NUM_OK ? 0 : -1;
 }
 
-FILE *app_open_input(const char *path, int dash_is_stdin, const char **name)
+FILE *
+app_open_input(const char *path, int dash_is_stdin, const char **name)
 {
     struct stat sb;
     FILE *f;
@@ -147,7 +157,8 @@ FILE *app_open_input(const char *path, int dash_is_stdin, const char **name)
     return f;
 }
 
-void app_close_input(FILE **fp)
+void
+app_close_input(FILE **fp)
 {
     if (*fp != NULL && *fp != stdin)
         fclose(*fp);

@@ -13,7 +13,8 @@
 
 #include "util.h"
 
-double app_spec_positive_arg(const char *opt, const char *arg, const char *what)
+double
+app_spec_positive_arg(const char *opt, const char *arg, const char *what)
 {
     double v;
     if (app_parse_real(arg, &v) != 0 || !(v > 0.0))
@@ -21,12 +22,14 @@ double app_spec_positive_arg(const char *opt, const char *arg, const char *what)
     return v;
 }
 
-void app_spec_init(app_spec *sp)
+void
+app_spec_init(app_spec *sp)
 {
     memset(sp, 0, sizeof *sp);
 }
 
-void app_spec_free(app_spec *sp)
+void
+app_spec_free(app_spec *sp)
 {
     size_t i;
     if (sp->have_csv)
@@ -48,7 +51,8 @@ void app_spec_free(app_spec *sp)
     sp->sets = NULL;
 }
 
-int app_spec_option(app_spec *sp, int ch, const char *arg)
+int
+app_spec_option(app_spec *sp, int ch, const char *arg)
 {
     switch (ch) {
     case 'p':
@@ -79,8 +83,8 @@ int app_spec_option(app_spec *sp, int ch, const char *arg)
         sp->dt_arg = arg;
         return 1;
     case APP_SPEC_OPT_INTEGRATOR:
-        if (strcmp(arg, "zhai") != 0 && strcmp(arg, "cvode") != 0 &&
-            strcmp(arg, "arkode") != 0 && strcmp(arg, "arkode-dirk") != 0)
+        if (strcmp(arg, "zhai") != 0 && strcmp(arg, "cvode") != 0 && strcmp(arg, "arkode") != 0 &&
+            strcmp(arg, "arkode-dirk") != 0)
             app_die_usage("--integrator: unknown integrator '%s' "
                           "(zhai, cvode, arkode, arkode-dirk)",
                           arg);
@@ -100,7 +104,8 @@ int app_spec_option(app_spec *sp, int ch, const char *arg)
     }
 }
 
-void app_spec_set(app_spec_run *r, const char *key, const char *text, const char *opt)
+void
+app_spec_set(app_spec_run *r, const char *key, const char *text, const char *opt)
 {
     struct spec_origin o;
     o.file = NULL;
@@ -109,7 +114,8 @@ void app_spec_set(app_spec_run *r, const char *key, const char *text, const char
     spec_apply_setting(r, key, text, &o);
 }
 
-void app_spec_set_speed(app_spec_run *r, double kmh, const char *arg)
+void
+app_spec_set_speed(app_spec_run *r, double kmh, const char *arg)
 {
     struct spec_origin o;
     char opt[96], buf[48];
@@ -120,4 +126,3 @@ void app_spec_set_speed(app_spec_run *r, double kmh, const char *arg)
     app_fmt_g(buf, kmh / 3.6, 6);
     spec_apply_setting(r, "speed_m_s", buf, &o);
 }
-

@@ -37,17 +37,18 @@ enum {
 };
 
 /* The struct option entries of those options, for a program's table. */
-#define APP_SPEC_LONG_OPTIONS                                                                      \
-    {"params", required_argument, NULL, 'p'},                                                      \
-    {"set", required_argument, NULL, 's'},                                                         \
-    {"irregularity", required_argument, NULL, 'i'},                                                \
-    {"speed", required_argument, NULL, APP_SPEC_OPT_SPEED},                                        \
-    {"length", required_argument, NULL, APP_SPEC_OPT_LENGTH},                                      \
-    {"dt", required_argument, NULL, APP_SPEC_OPT_DT},                                              \
-    {"integrator", required_argument, NULL, APP_SPEC_OPT_INTEGRATOR},                              \
-    {"rtol", required_argument, NULL, APP_SPEC_OPT_RTOL},                                          \
-    {"atol", required_argument, NULL, APP_SPEC_OPT_ATOL},                                          \
-    {"max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP}
+#define APP_SPEC_LONG_OPTIONS                                                        \
+    {"params", required_argument, NULL, 'p'}, {"set", required_argument, NULL, 's'}, \
+        {"irregularity", required_argument, NULL, 'i'},                              \
+        {"speed", required_argument, NULL, APP_SPEC_OPT_SPEED},                      \
+        {"length", required_argument, NULL, APP_SPEC_OPT_LENGTH},                    \
+        {"dt", required_argument, NULL, APP_SPEC_OPT_DT},                            \
+        {"integrator", required_argument, NULL, APP_SPEC_OPT_INTEGRATOR},            \
+        {"rtol", required_argument, NULL, APP_SPEC_OPT_RTOL},                        \
+        {"atol", required_argument, NULL, APP_SPEC_OPT_ATOL},                        \
+    {                                                                                \
+        "max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP                   \
+    }
 
 enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE };
 
@@ -123,7 +124,7 @@ int app_spec_sundials(const app_spec_run *r);
  *  usage error, then the message is for app_die_usage()) with *m NULL and
  *  a one-line message in msg.  Touches no global state. */
 int app_spec_model(const app_spec *sp, const app_spec_run *r, double delta_s, vtc_model **m,
-                 char *msg, size_t msglen);
+                   char *msg, size_t msglen);
 /** The exit status and message (into buf) for a failed libvtc call on
  *  model m (may be NULL): m's message, or "what: message (status N)" for
  *  an unexpected status. */

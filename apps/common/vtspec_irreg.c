@@ -14,8 +14,10 @@
 
 #include "util.h"
 
-static APP_NORETURN void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...) APP_PRINTF(2, 3);
-static void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
+static APP_NORETURN void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
+    APP_PRINTF(2, 3);
+static void
+bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
 {
     char msg[320];
     va_list ap;
@@ -25,7 +27,8 @@ static void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
     app_die_usage("-i '%s': %s", r->spec, msg);
 }
 
-void spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
+void
+spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
 {
     static const char *const hfields[] = {"wavelength", "depth", "from", "to", "phase", NULL};
     static const char *const cfields[] = {"wavelength", "depth", "at", NULL};
@@ -78,7 +81,7 @@ void spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
         if (names[k] == NULL)
             bad_spec(r, "unknown field '%.*s' (%s)", (int)nlen, p,
                      r->kind == APP_SPEC_IRR_HARMONIC ? "wavelength, depth, from, to, phase"
-                                             : "wavelength, depth, at");
+                                                      : "wavelength, depth, at");
         if (seen & (1u << k))
             bad_spec(r, "field '%s' given twice", names[k]);
         seen |= 1u << k;
@@ -111,7 +114,8 @@ void spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
         bad_spec(r, "from must be below to");
 }
 
-static APP_NORETURN void die_profile(app_spec *sp, const char *path, int rc)
+static APP_NORETURN void
+die_profile(app_spec *sp, const char *path, int rc)
 {
     switch (rc) {
     case APP_CSV_ENOMEM:
@@ -125,7 +129,8 @@ static APP_NORETURN void die_profile(app_spec *sp, const char *path, int rc)
     }
 }
 
-static void load_profile(app_spec *sp, struct app_spec_irreg *r)
+static void
+load_profile(app_spec *sp, struct app_spec_irreg *r)
 {
     const char *name;
     size_t ix, iz, cap = 0;
@@ -174,7 +179,8 @@ static void load_profile(app_spec *sp, struct app_spec_irreg *r)
     app_close_input(&sp->pf);
 }
 
-static void load_profiles(app_spec *sp)
+static void
+load_profiles(app_spec *sp)
 {
     size_t i, nstdin = 0;
     for (i = 0; i < sp->nirr; i++)
@@ -188,7 +194,8 @@ static void load_profiles(app_spec *sp)
 }
 
 /* The seed's case when no -i is given. */
-static void default_irreg(app_spec *sp)
+static void
+default_irreg(app_spec *sp)
 {
     struct app_spec_irreg *r;
     sp->irr = app_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
@@ -203,7 +210,8 @@ static void default_irreg(app_spec *sp)
 }
 
 /* Largest finite end of the irregularities, or -HUGE_VAL. */
-double spec_irreg_end(const app_spec *sp)
+double
+spec_irreg_end(const app_spec *sp)
 {
     double end = -HUGE_VAL;
     size_t i;
@@ -211,7 +219,7 @@ double spec_irreg_end(const app_spec *sp)
         const struct app_spec_irreg *r = &sp->irr[i];
         double e = r->kind == APP_SPEC_IRR_HARMONIC ? r->to
                    : r->kind == APP_SPEC_IRR_COSINE ? r->at + r->wavelength
-                                           : r->x[r->n - 1];
+                                                    : r->x[r->n - 1];
         if (isfinite(e) && e > end)
             end = e;
     }
@@ -219,7 +227,8 @@ double spec_irreg_end(const app_spec *sp)
 }
 
 /* Add the irregularities to m; 0 or an exit status with msg. */
-int spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
+int
+spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
 {
     size_t i;
     for (i = 0; i < sp->nirr; i++) {
@@ -247,11 +256,10 @@ int spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t 
     return 0;
 }
 
-
-void app_spec_irregularities(app_spec *sp)
+void
+app_spec_irregularities(app_spec *sp)
 {
     if (sp->nirr == 0)
         default_irreg(sp);
     load_profiles(sp);
 }
-

@@ -16,7 +16,8 @@
 #include "util.h"
 
 /* Exit status for a libvtc failure that is not the user's fault. */
-int app_spec_lib_exit(int rc)
+int
+app_spec_lib_exit(int rc)
 {
     switch (rc) {
     case VTC_ENOMEM:
@@ -37,14 +38,15 @@ int app_spec_lib_exit(int rc)
     }
 }
 
-
-double app_spec_ceil_tol(double r)
+double
+app_spec_ceil_tol(double r)
 {
     double n = ceil(r - 1e-9 * fabs(r));
     return n < 1.0 ? 1.0 : n;
 }
 
-int app_spec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n)
+int
+app_spec_model_error(const vtc_model *m, int rc, const char *what, char *buf, size_t n)
 {
     const char *msg = m != NULL ? vtc_model_errmsg(m) : NULL;
     int code = app_spec_lib_exit(rc);
@@ -57,7 +59,8 @@ int app_spec_model_error(const vtc_model *m, int rc, const char *what, char *buf
     return code;
 }
 
-void app_spec_die(int code, const char *msg)
+void
+app_spec_die(int code, const char *msg)
 {
     if (code == EX_USAGE)
         app_die_usage("%s", msg);
@@ -65,7 +68,8 @@ void app_spec_die(int code, const char *msg)
     app_die(code);
 }
 
-void app_spec_length(const app_spec *sp, app_spec_run *r)
+void
+app_spec_length(const app_spec *sp, app_spec_run *r)
 {
     double end, length;
     int rc;
@@ -101,8 +105,9 @@ void app_spec_length(const app_spec *sp, app_spec_run *r)
     spec_check_parameters(r);
 }
 
-int app_spec_model(const app_spec *sp, const app_spec_run *r, double delta, vtc_model **out,
-                 char *msg, size_t msglen)
+int
+app_spec_model(const app_spec *sp, const app_spec_run *r, double delta, vtc_model **out, char *msg,
+               size_t msglen)
 {
     vtc_model *m = NULL;
     vtc_derived d;
@@ -172,4 +177,3 @@ fail:
     vtc_model_free(m);
     return code;
 }
-

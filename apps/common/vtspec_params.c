@@ -22,17 +22,20 @@ struct enum_name {
     int value;
 };
 
-static const struct enum_name enum_names[] = {
-    {"rail_model", "element", VTC_RAIL_ELEMENT}, {"rail_model", "modal", VTC_RAIL_MODAL},
-    {"tread", "worn", VTC_TREAD_WORN},           {"tread", "conical", VTC_TREAD_CONICAL},
-    {"ballast_end", "fixed", VTC_BALLAST_END_FIXED},
-    {"ballast_end", "free", VTC_BALLAST_END_FREE},
-    {"integrator", "zhai", VTC_METHOD_ZHAI},     {"integrator", "cvode", VTC_METHOD_CVODE_BDF},
-    {"integrator", "arkode", VTC_METHOD_ARKODE_ERK},
-    {"integrator", "arkode-dirk", VTC_METHOD_ARKODE_DIRK},
-    {NULL, NULL, 0}};
+static const struct enum_name enum_names[] = {{"rail_model", "element", VTC_RAIL_ELEMENT},
+                                              {"rail_model", "modal", VTC_RAIL_MODAL},
+                                              {"tread", "worn", VTC_TREAD_WORN},
+                                              {"tread", "conical", VTC_TREAD_CONICAL},
+                                              {"ballast_end", "fixed", VTC_BALLAST_END_FIXED},
+                                              {"ballast_end", "free", VTC_BALLAST_END_FREE},
+                                              {"integrator", "zhai", VTC_METHOD_ZHAI},
+                                              {"integrator", "cvode", VTC_METHOD_CVODE_BDF},
+                                              {"integrator", "arkode", VTC_METHOD_ARKODE_ERK},
+                                              {"integrator", "arkode-dirk", VTC_METHOD_ARKODE_DIRK},
+                                              {NULL, NULL, 0}};
 
-const char *app_spec_enum_name(const char *key, double v)
+const char *
+app_spec_enum_name(const char *key, double v)
 {
     const struct enum_name *e;
     for (e = enum_names; e->key != NULL; e++)
@@ -42,7 +45,8 @@ const char *app_spec_enum_name(const char *key, double v)
 }
 
 /* "element|modal" into buf, or "" when the key has no names. */
-static void enum_list(const char *key, char *buf, size_t n)
+static void
+enum_list(const char *key, char *buf, size_t n)
 {
     const struct enum_name *e;
     size_t len = 0;
@@ -58,13 +62,15 @@ static void enum_list(const char *key, char *buf, size_t n)
     }
 }
 
-static int has_unit(const char *unit)
+static int
+has_unit(const char *unit)
 {
     return unit[0] != '\0' && strcmp(unit, "1") != 0 && strcmp(unit, "enum") != 0;
 }
 
 /* "(0, 10000] kg or 0 (auto)" */
-void app_spec_fmt_range(const vtc_param_desc *d, char *buf, size_t n)
+void
+app_spec_fmt_range(const vtc_param_desc *d, char *buf, size_t n)
 {
     char lo[32], hi[32], names[64];
     int len;
@@ -82,7 +88,8 @@ void app_spec_fmt_range(const vtc_param_desc *d, char *buf, size_t n)
         snprintf(buf + len, n - (size_t)len, " or 0 (auto)");
 }
 
-static int in_range(const vtc_param_desc *d, double v)
+static int
+in_range(const vtc_param_desc *d, double v)
 {
     if (d->zero_auto && v == 0.0)
         return 1;
@@ -95,7 +102,8 @@ static int in_range(const vtc_param_desc *d, double v)
 
 static APP_NORETURN void setting_error(const struct spec_origin *o, const char *fmt, ...)
     APP_PRINTF(2, 3);
-static void setting_error(const struct spec_origin *o, const char *fmt, ...)
+static void
+setting_error(const struct spec_origin *o, const char *fmt, ...)
 {
     char msg[512];
     va_list ap;
@@ -110,7 +118,8 @@ static void setting_error(const struct spec_origin *o, const char *fmt, ...)
 }
 
 /* Strict integer syntax: optional sign and decimal digits. */
-static int int_syntax(const char *s)
+static int
+int_syntax(const char *s)
 {
     if (*s == '+' || *s == '-')
         s++;
@@ -120,8 +129,8 @@ static int int_syntax(const char *s)
 }
 
 /* Set key (a key or an alias) from the text value. */
-void spec_apply_setting(app_spec_run *r, const char *key, const char *text,
-                          const struct spec_origin *o)
+void
+spec_apply_setting(app_spec_run *r, const char *key, const char *text, const struct spec_origin *o)
 {
     vtc_param_desc d;
     size_t idx, run_idx;
@@ -164,7 +173,8 @@ void spec_apply_setting(app_spec_run *r, const char *key, const char *text,
         r->run_length_set = 1;
 }
 
-static char *trim(char *s)
+static char *
+trim(char *s)
 {
     char *end;
     while (*s == ' ' || *s == '\t')
@@ -175,7 +185,8 @@ static char *trim(char *s)
     return s;
 }
 
-static void read_param_file(app_spec *sp, app_spec_run *r, const char *path)
+static void
+read_param_file(app_spec *sp, app_spec_run *r, const char *path)
 {
     struct spec_origin o;
     ssize_t len;
@@ -189,8 +200,7 @@ static void read_param_file(app_spec *sp, app_spec_run *r, const char *path)
         len = getline(&sp->line, &sp->line_cap, sp->pf);
         if (len < 0) {
             if (ferror(sp->pf)) {
-                app_diag_at(path, o.line + 1, "read error: %s",
-                            strerror(errno != 0 ? errno : EIO));
+                app_diag_at(path, o.line + 1, "read error: %s", strerror(errno != 0 ? errno : EIO));
                 app_die(EX_IOERR);
             }
             if (errno == ENOMEM)
@@ -224,19 +234,22 @@ static void read_param_file(app_spec *sp, app_spec_run *r, const char *path)
 }
 
 /* Name of an integrator (enum vtc_method) for messages. */
-const char *app_spec_method_name(int32_t method)
+const char *
+app_spec_method_name(int32_t method)
 {
     const char *nm = app_spec_enum_name("integrator", (double)method);
     return nm != NULL ? nm : "?";
 }
 
-int app_spec_sundials(const app_spec_run *r)
+int
+app_spec_sundials(const app_spec_run *r)
 {
     return r->p.integrator != VTC_METHOD_ZHAI;
 }
 
 /* The integrator must be built in; --dt belongs to Zhai's method. */
-static void check_integrator(const app_spec *sp, const app_spec_run *r)
+static void
+check_integrator(const app_spec *sp, const app_spec_run *r)
 {
     if (!vtc_method_available(r->p.integrator))
         app_die_usage("integrator '%s' is not available in this build (libvtc %s, SUNDIALS %s)",
@@ -248,7 +261,8 @@ static void check_integrator(const app_spec *sp, const app_spec_run *r)
                       app_spec_method_name(r->p.integrator));
 }
 
-void app_spec_apply(app_spec *sp, app_spec_run *r)
+void
+app_spec_apply(app_spec *sp, app_spec_run *r)
 {
     struct spec_origin o;
     size_t i;
@@ -303,7 +317,8 @@ void app_spec_apply(app_spec *sp, app_spec_run *r)
 
 /* After every setting: the library's own check (also the consistency of
  * the values).  The bad key is reported like a bad setting. */
-void spec_check_parameters(const app_spec_run *r)
+void
+spec_check_parameters(const app_spec_run *r)
 {
     size_t bad = 0;
     char why[256];
@@ -323,4 +338,3 @@ void spec_check_parameters(const app_spec_run *r)
         app_die_usage("%s = %s: out of range %s", d.key, val, range);
     app_die_usage("%s", why[0] ? why : "inconsistent parameters (see libvtc(3))");
 }
-

@@ -16,7 +16,8 @@
 
 struct iemd_state G;
 
-static void cleanup(void)
+static void
+cleanup(void)
 {
     size_t i, k;
     app_out_cleanup(&G.out);
@@ -45,7 +46,8 @@ static void cleanup(void)
     G.cfg.cols = NULL;
 }
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     emd_opts o;
     emd_ens_opts e;
@@ -102,4 +104,3 @@ int main(int argc, char **argv)
     cleanup();
     return EX_OK;
 }
-

@@ -26,11 +26,11 @@ enum { HHT_FFT = 0, HHT_NHT = 1 };
 
 /* Overrides given on the command line, applied on top of the preset. */
 struct config {
-    const char *axis;     /* -x, NULL = column 1 */
-    const char **cols;    /* -c, repeated */
+    const char *axis;  /* -x, NULL = column 1 */
+    const char **cols; /* -c, repeated */
     size_t ncols;
-    const char *output;   /* -o */
-    const char *input;    /* operand, NULL or "-" = stdin */
+    const char *output; /* -o */
+    const char *input;  /* operand, NULL or "-" = stdin */
     int32_t preset;
     int use_float, stats, show_opts;
     /* each override: flag, value, and the argument text for messages */
@@ -59,20 +59,20 @@ struct config {
     int strict;
     int classic;
     /* ensembles */
-    int32_t ens;          /* ENS_NONE or enum emd_ens_method */
-    const char *ens_opt;  /* the first ensemble option given (for messages) */
+    int32_t ens;         /* ENS_NONE or enum emd_ens_method */
+    const char *ens_opt; /* the first ensemble option given (for messages) */
     int have_members;
     uint32_t members;
     int have_noise;
     double noise;
     int have_seed;
     uint64_t seed;
-    unsigned threads;     /* 0 = one per CPU */
+    unsigned threads; /* 0 = one per CPU */
     /* Hilbert */
     int hilbert;
     int32_t hht_method;
     int have_marginal;
-    int have_lowpass;   /* --lowpass F: cut-off in cycles per axis unit */
+    int have_lowpass; /* --lowpass F: cut-off in cycles per axis unit */
     double lowpass;
     const char *lowpass_arg;
     uint32_t bins;
@@ -80,7 +80,6 @@ struct config {
     int have_block, have_overlap;
     uint32_t block, overlap;
 };
-
 
 /* One selected column: its samples and what the decomposition gives. */
 struct column {
@@ -106,7 +105,7 @@ struct iemd_state {
     size_t ncol;
     size_t axis_idx;
     size_t n, cap;
-    double dx;        /* Hilbert: sample spacing (1 for an axis that is not _m or _s) */
+    double dx;         /* Hilbert: sample spacing (1 for an axis that is not _m or _s) */
     const char *funit; /* unit of frequencies: "1_m", "Hz" or "1" (cycles per sample) */
 };
 

@@ -87,7 +87,6 @@ static const char help_text[] =
     "65 bad data, 66 cannot open input, 70 internal error, 71 out of memory,\n"
     "73 cannot create output, 74 I/O error.\n";
 
-
 /* ---------------------------------------------------------------------- */
 /* options */
 
@@ -179,10 +178,11 @@ static const struct name_val endses[] = {{"mirror", EMD_ENDS_MIRROR},
                                          {"none", EMD_ENDS_NONE},
                                          {NULL, 0}};
 static const struct name_val means[] = {{"env", EMD_MEAN_ENV}, {"efm", EMD_MEAN_EFM}, {NULL, 0}};
-static const struct name_val kinds[] = {{"emd", EMD_METHOD_EMD}, {"iemd", EMD_METHOD_IEMD},
-                                        {NULL, 0}};
+static const struct name_val kinds[] = {
+    {"emd", EMD_METHOD_EMD}, {"iemd", EMD_METHOD_IEMD}, {NULL, 0}};
 
-static int lookup(const struct name_val *t, const char *s, int32_t *v)
+static int
+lookup(const struct name_val *t, const char *s, int32_t *v)
 {
     for (; t->name != NULL; t++) {
         if (strcmp(t->name, s) == 0) {
@@ -193,7 +193,8 @@ static int lookup(const struct name_val *t, const char *s, int32_t *v)
     return -1;
 }
 
-static const char *rlookup(const struct name_val *t, int32_t v)
+static const char *
+rlookup(const struct name_val *t, int32_t v)
 {
     for (; t->name != NULL; t++)
         if (t->val == v)
@@ -203,7 +204,8 @@ static const char *rlookup(const struct name_val *t, int32_t v)
 
 /* Overrides given on the command line, applied on top of the preset. */
 
-static void parse_stop(struct config *cfg, const char *arg)
+static void
+parse_stop(struct config *cfg, const char *arg)
 {
     char rule[16];
     const char *colon = strchr(arg, ':');
@@ -252,17 +254,18 @@ static void parse_stop(struct config *cfg, const char *arg)
     return;
 bad:
     app_die_usage("--stop: unknown rule '%s' (rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], "
-              "fixed[:K])",
-              arg);
+                  "fixed[:K])",
+                  arg);
 badval:
     app_die_usage("--stop: bad parameters in '%s'%s", arg,
-              v == EMD_STOP_RILLING ? " (want rilling:T1,T2,ALPHA)"
-              : v == EMD_STOP_SD    ? " (want sd:TOL)"
-              : v == EMD_STOP_FIXED ? " (want fixed:K)"
-                                    : " (want snumber:S)");
+                  v == EMD_STOP_RILLING ? " (want rilling:T1,T2,ALPHA)"
+                  : v == EMD_STOP_SD    ? " (want sd:TOL)"
+                  : v == EMD_STOP_FIXED ? " (want fixed:K)"
+                                        : " (want snumber:S)");
 }
 
-static void parse_ends(struct config *cfg, const char *arg)
+static void
+parse_ends(struct config *cfg, const char *arg)
 {
     int32_t v;
     cfg->ends_arg = arg;
@@ -283,7 +286,8 @@ static void parse_ends(struct config *cfg, const char *arg)
 
 enum { MAX_THREADS = 1024, MAX_BINS = 1000000 };
 
-void iemd_parse_args(int argc, char **argv, struct config *cfg)
+void
+iemd_parse_args(int argc, char **argv, struct config *cfg)
 {
     int ch;
     size_t cap = 0;
@@ -417,7 +421,8 @@ void iemd_parse_args(int argc, char **argv, struct config *cfg)
         case OPT_LOWPASS:
             if (app_parse_real(optarg, &cfg->lowpass) != 0 || !(cfg->lowpass > 0.0))
                 app_die_usage("--lowpass: bad cut-off '%s' (want a number > 0, cycles per "
-                              "axis unit)", optarg);
+                              "axis unit)",
+                              optarg);
             cfg->have_lowpass = 1;
             cfg->lowpass_arg = optarg;
             break;
@@ -429,8 +434,7 @@ void iemd_parse_args(int argc, char **argv, struct config *cfg)
             break;
         case OPT_OVERLAP:
             if (app_parse_u32(optarg, 0, UINT32_MAX, &cfg->overlap) != 0)
-                app_die_usage("--overlap: bad overlap '%s' (want an integer >= 0 samples)",
-                              optarg);
+                app_die_usage("--overlap: bad overlap '%s' (want an integer >= 0 samples)", optarg);
             cfg->have_overlap = 1;
             break;
         case ':':
@@ -461,7 +465,8 @@ void iemd_parse_args(int argc, char **argv, struct config *cfg)
 
 /* Preset, then the command-line overrides one by one: emd_opts_check()
  * after each names the option that made the set invalid. */
-void iemd_build_opts(const struct config *cfg, emd_opts *o)
+void
+iemd_build_opts(const struct config *cfg, emd_opts *o)
 {
     if (emd_opts_preset(o, cfg->preset) != EMD_OK || emd_opts_check(o) != EMD_OK) {
         app_diag("libemd rejects its own preset %d", (int)cfg->preset);
@@ -494,7 +499,7 @@ void iemd_build_opts(const struct config *cfg, emd_opts *o)
         }
         if (emd_opts_check(o) != EMD_OK)
             app_die_usage("--stop: parameters of '%s' rejected by libemd (see iemd(1))",
-                      cfg->stop_arg);
+                          cfg->stop_arg);
     }
     if (cfg->have_ends) {
         o->ends = cfg->ends;
@@ -502,7 +507,7 @@ void iemd_build_opts(const struct config *cfg, emd_opts *o)
             o->mirror_n = cfg->mirror_n;
         if (emd_opts_check(o) != EMD_OK)
             app_die_usage("--ends: '%s' rejected by libemd (mirror:N needs N = 1..16)",
-                      cfg->ends_arg);
+                          cfg->ends_arg);
     }
     if (cfg->have_spline)
         o->spline = cfg->spline;
@@ -524,7 +529,8 @@ void iemd_build_opts(const struct config *cfg, emd_opts *o)
 }
 
 /* The ensemble options (-m eemd, -m ceemdan). */
-void iemd_build_ens(const struct config *cfg, emd_ens_opts *e)
+void
+iemd_build_ens(const struct config *cfg, emd_ens_opts *e)
 {
     emd_ens_opts_init(e);
     e->method = cfg->ens;
@@ -543,23 +549,27 @@ void iemd_build_ens(const struct config *cfg, emd_ens_opts *e)
         app_die_usage("libemd rejects these ensemble options");
 }
 
-static void show_kv(const char *k, const char *v)
+static void
+show_kv(const char *k, const char *v)
 {
     printf("%s = %s\n", k, v != NULL ? v : "?");
 }
 
-static void show_u(const char *k, uint32_t v)
+static void
+show_u(const char *k, uint32_t v)
 {
     printf("%s = %lu\n", k, (unsigned long)v);
 }
 
-static void show_r(const char *k, double v)
+static void
+show_r(const char *k, double v)
 {
     char buf[32];
     printf("%s = %s\n", k, app_fmt_real(buf, v));
 }
 
-static void show_opts(const emd_opts *o)
+static void
+show_opts(const emd_opts *o)
 {
     show_kv("method", rlookup(kinds, o->method));
     show_kv("mean", rlookup(means, o->mean));
@@ -589,7 +599,8 @@ static void show_opts(const emd_opts *o)
     show_r("residue_tol", o->residue_tol);
 }
 
-static void show_ens(const emd_ens_opts *e)
+static void
+show_ens(const emd_ens_opts *e)
 {
     show_kv("ensemble", rlookup(ens_methods, e->method));
     show_u("members", e->members);
@@ -598,7 +609,8 @@ static void show_ens(const emd_ens_opts *e)
     show_r("noise", e->noise);
 }
 
-void iemd_show_opts(const struct config *cfg, const emd_opts *o, const emd_ens_opts *e)
+void
+iemd_show_opts(const struct config *cfg, const emd_opts *o, const emd_ens_opts *e)
 {
     show_opts(o);
     if (e != NULL)

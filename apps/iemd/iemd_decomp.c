@@ -17,11 +17,12 @@
 #include "hilbert_fft.h"
 #include "util.h"
 
-static APP_NORETURN void die_lib(const struct column *col, const char *fn, int rc)
+static APP_NORETURN void
+die_lib(const struct column *col, const char *fn, int rc)
 {
     if (rc == EMD_EMAXSIFT) {
-        app_diag("%s: column '%s': IMF %zu reached the sift cap (--max-sifts) with --strict",
-                 G.src, col->name, col->n_imf + 1);
+        app_diag("%s: column '%s': IMF %zu reached the sift cap (--max-sifts) with --strict", G.src,
+                 col->name, col->n_imf + 1);
         app_die(EX_FAIL);
     }
     app_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn, emd_strerror(rc), rc);
@@ -29,7 +30,8 @@ static APP_NORETURN void die_lib(const struct column *col, const char *fn, int r
 }
 
 /* Make room for one more component (an IMF or the residue) of col. */
-static double *new_component(struct column *col)
+static double *
+new_component(struct column *col)
 {
     double *p;
     if (col->n_imf + 1 >= col->cap) {
@@ -47,14 +49,16 @@ static double *new_component(struct column *col)
 }
 
 /* A guard against a library that never says EMD_DONE. */
-static size_t imf_limit(const emd_opts *o)
+static size_t
+imf_limit(const emd_opts *o)
 {
     return 4 * emd_max_rows(G.n, o) + 64;
 }
 
 /* --block: the rows of emd_block_* (IMFs + residue) for the stream col->x,
  * fed in chunks of block - overlap samples as a logger's DMA would. */
-size_t iemd_block_rows(const struct config *cfg)
+size_t
+iemd_block_rows(const struct config *cfg)
 {
     size_t l = 0;
     if (cfg->have_max_imfs && cfg->max_imfs > 0 && cfg->max_imfs < UINT32_MAX)
@@ -85,85 +89,108 @@ struct prec {
     int (*block_push)(void *st, const void *x, size_t n, size_t *used, void *out, size_t ld,
                       size_t *nout);
     int (*block_flush)(void *st, void *out, size_t ld, size_t *nout);
-    int (*ens)(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-               unsigned threads, void *rows, size_t ld, size_t *n_rows);
+    int (*ens)(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e, unsigned threads,
+               void *rows, size_t ld, size_t *n_rows);
     void (*to_native)(const double *x, void *dst, size_t n);
     void (*from_native)(const void *src, double *dst, size_t n);
 };
 
 /* The adapters of one precision S (f64, f32) with sample type T: libemd's
  * typed entry points behind the void * signatures of struct prec. */
-#define PREC_ADAPTERS(S, T)                                                                  \
-    static int init_##S(void **st, void *mem, size_t bytes, size_t n, const emd_opts *o)     \
-    {                                                                                        \
-        emd_##S *s = NULL;                                                                   \
-        int rc = emd_init_##S(&s, mem, bytes, n, o);                                         \
-        *st = s;                                                                             \
-        return rc;                                                                           \
-    }                                                                                        \
-    static int begin_##S(void *st, const void *x)                                            \
-    {                                                                                        \
-        return emd_begin_##S(st, x);                                                         \
-    }                                                                                        \
-    static int next_##S(void *st, void *imf, emd_imf_info *info)                             \
-    {                                                                                        \
-        return emd_next_##S(st, imf, info);                                                  \
-    }                                                                                        \
-    static int residual_##S(const void *st, void *res)                                       \
-    {                                                                                        \
-        return emd_residual_##S(st, res);                                                    \
-    }                                                                                        \
-    static int block_init_##S(void **st, void *mem, size_t bytes, size_t N, size_t M,        \
-                              size_t rows, const emd_opts *o)                                \
-    {                                                                                        \
-        emd_block_##S *s = NULL;                                                             \
-        int rc = emd_block_init_##S(&s, mem, bytes, N, M, rows, o);                          \
-        *st = s;                                                                             \
-        return rc;                                                                           \
-    }                                                                                        \
-    static int block_push_##S(void *st, const void *x, size_t n, size_t *used, void *out,    \
-                              size_t ld, size_t *nout)                                       \
-    {                                                                                        \
-        return emd_block_push_##S(st, x, n, used, out, ld, nout);                            \
-    }                                                                                        \
-    static int block_flush_##S(void *st, void *out, size_t ld, size_t *nout)                 \
-    {                                                                                        \
-        return emd_block_flush_##S(st, out, ld, nout);                                       \
-    }                                                                                        \
-    static int ens_##S(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,    \
-                       unsigned threads, void *rows, size_t ld, size_t *n_rows)              \
-    {                                                                                        \
-        return app_ens_decompose_##S(x, n, o, e, threads, rows, ld, n_rows);                 \
-    }                                                                                        \
-    static void to_##S(const double *x, void *dst, size_t n)                                 \
-    {                                                                                        \
-        T *d = dst;                                                                          \
-        size_t i;                                                                            \
-        for (i = 0; i < n; i++)                                                              \
-            d[i] = (T)x[i];                                                                  \
-    }                                                                                        \
-    static void from_##S(const void *src, double *dst, size_t n)                             \
-    {                                                                                        \
-        const T *v = src;                                                                    \
-        size_t i;                                                                            \
-        for (i = 0; i < n; i++)                                                              \
-            dst[i] = (double)v[i];                                                           \
+#define PREC_ADAPTERS(S, T)                                                                        \
+    static int init_##S(void **st, void *mem, size_t bytes, size_t n, const emd_opts *o)           \
+    {                                                                                              \
+        emd_##S *s = NULL;                                                                         \
+        int rc = emd_init_##S(&s, mem, bytes, n, o);                                               \
+        *st = s;                                                                                   \
+        return rc;                                                                                 \
+    }                                                                                              \
+    static int begin_##S(void *st, const void *x)                                                  \
+    {                                                                                              \
+        return emd_begin_##S(st, x);                                                               \
+    }                                                                                              \
+    static int next_##S(void *st, void *imf, emd_imf_info *info)                                   \
+    {                                                                                              \
+        return emd_next_##S(st, imf, info);                                                        \
+    }                                                                                              \
+    static int residual_##S(const void *st, void *res)                                             \
+    {                                                                                              \
+        return emd_residual_##S(st, res);                                                          \
+    }                                                                                              \
+    static int block_init_##S(void **st, void *mem, size_t bytes, size_t N, size_t M, size_t rows, \
+                              const emd_opts *o)                                                   \
+    {                                                                                              \
+        emd_block_##S *s = NULL;                                                                   \
+        int rc = emd_block_init_##S(&s, mem, bytes, N, M, rows, o);                                \
+        *st = s;                                                                                   \
+        return rc;                                                                                 \
+    }                                                                                              \
+    static int block_push_##S(void *st, const void *x, size_t n, size_t *used, void *out,          \
+                              size_t ld, size_t *nout)                                             \
+    {                                                                                              \
+        return emd_block_push_##S(st, x, n, used, out, ld, nout);                                  \
+    }                                                                                              \
+    static int block_flush_##S(void *st, void *out, size_t ld, size_t *nout)                       \
+    {                                                                                              \
+        return emd_block_flush_##S(st, out, ld, nout);                                             \
+    }                                                                                              \
+    static int ens_##S(const void *x, size_t n, const emd_opts *o, const emd_ens_opts *e,          \
+                       unsigned threads, void *rows, size_t ld, size_t *n_rows)                    \
+    {                                                                                              \
+        return app_ens_decompose_##S(x, n, o, e, threads, rows, ld, n_rows);                       \
+    }                                                                                              \
+    static void to_##S(const double *x, void *dst, size_t n)                                       \
+    {                                                                                              \
+        T *d = dst;                                                                                \
+        size_t i;                                                                                  \
+        for (i = 0; i < n; i++)                                                                    \
+            d[i] = (T)x[i];                                                                        \
+    }                                                                                              \
+    static void from_##S(const void *src, double *dst, size_t n)                                   \
+    {                                                                                              \
+        const T *v = src;                                                                          \
+        size_t i;                                                                                  \
+        for (i = 0; i < n; i++)                                                                    \
+            dst[i] = (double)v[i];                                                                 \
     }
 
 PREC_ADAPTERS(f64, double)
 PREC_ADAPTERS(f32, float)
 
-static const struct prec P64 = {"double", "f64", sizeof(double), emd_workspace_size_f64,
-                                init_f64, begin_f64, next_f64, residual_f64,
-                                emd_block_size_f64, block_init_f64, block_push_f64,
-                                block_flush_f64, ens_f64, to_f64, from_f64};
-static const struct prec P32 = {"single", "f32", sizeof(float), emd_workspace_size_f32,
-                                init_f32, begin_f32, next_f32, residual_f32,
-                                emd_block_size_f32, block_init_f32, block_push_f32,
-                                block_flush_f32, ens_f32, to_f32, from_f32};
+static const struct prec P64 = {"double",
+                                "f64",
+                                sizeof(double),
+                                emd_workspace_size_f64,
+                                init_f64,
+                                begin_f64,
+                                next_f64,
+                                residual_f64,
+                                emd_block_size_f64,
+                                block_init_f64,
+                                block_push_f64,
+                                block_flush_f64,
+                                ens_f64,
+                                to_f64,
+                                from_f64};
+static const struct prec P32 = {"single",
+                                "f32",
+                                sizeof(float),
+                                emd_workspace_size_f32,
+                                init_f32,
+                                begin_f32,
+                                next_f32,
+                                residual_f32,
+                                emd_block_size_f32,
+                                block_init_f32,
+                                block_push_f32,
+                                block_flush_f32,
+                                ens_f32,
+                                to_f32,
+                                from_f32};
 
 /* "emd_next_f64" etc. for messages */
-static const char *fn_name(char buf[48], const char *stem, const struct prec *p)
+static const char *
+fn_name(char buf[48], const char *stem, const struct prec *p)
 {
     snprintf(buf, 48, "%s%s", stem, p->sfx);
     return buf;
@@ -174,7 +201,8 @@ struct bufs {
     void *mem, *x, *out;
 };
 
-static void free_bufs(struct bufs *b)
+static void
+free_bufs(struct bufs *b)
 {
     free(b->mem);
     free(b->x);
@@ -187,7 +215,8 @@ static void free_bufs(struct bufs *b)
 
 /* The whole record: emd_init, emd_begin, emd_next until EMD_DONE (or
  * EMD_TRUNCATED: -n reached, the residue holds the rest), emd_residual. */
-static void decompose_whole(struct column *col, const emd_opts *o, const struct prec *p)
+static void
+decompose_whole(struct column *col, const emd_opts *o, const struct prec *p)
 {
     size_t n = G.n;
     size_t bytes = p->ws_size(n, o);
@@ -248,7 +277,8 @@ static void decompose_whole(struct column *col, const emd_opts *o, const struct 
 
 /* --block: the rows of emd_block_* (IMFs + residue) for the stream col->x,
  * fed in chunks of block - overlap samples as a logger's DMA would. */
-static void decompose_block(struct column *col, const emd_opts *o, const struct prec *p)
+static void
+decompose_block(struct column *col, const emd_opts *o, const struct prec *p)
 {
     const struct config *cfg = &G.cfg;
     size_t N = cfg->block, M = cfg->overlap, rows = iemd_block_rows(cfg), n = G.n;
@@ -296,8 +326,7 @@ static void decompose_block(struct column *col, const emd_opts *o, const struct 
             fn_name(fn, "emd_block_flush_", p);
             rc = p->block_flush(st, b.out, N, &nout);
         } else {
-            rc = p->block_push(st, (const char *)b.x + pos * p->elem, want, &used, b.out, N,
-                               &nout);
+            rc = p->block_push(st, (const char *)b.x + pos * p->elem, want, &used, b.out, N, &nout);
         }
         if (rc < 0 || done + nout > n) {
             free_bufs(&b);
@@ -332,7 +361,8 @@ static void decompose_block(struct column *col, const emd_opts *o, const struct 
     }
 }
 
-static APP_NORETURN void die_ens(const struct column *col, const char *fn, int rc)
+static APP_NORETURN void
+die_ens(const struct column *col, const char *fn, int rc)
 {
     if (rc == APP_HOST_ENOMEM)
         app_die_nomem();
@@ -342,15 +372,15 @@ static APP_NORETURN void die_ens(const struct column *col, const char *fn, int r
                  G.src, col->name);
         app_die(EX_FAIL);
     }
-    app_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn,
-             app_host_strerror(rc), rc);
+    app_diag("%s: column '%s': %s: %s (status %d)", G.src, col->name, fn, app_host_strerror(rc),
+             rc);
     app_die(rc == EMD_ENONFINITE || rc == EMD_ESHORT ? EX_DATAERR : EX_SOFTWARE);
 }
 
 /* EEMD or CEEMDAN of one column with the host's threads: M - 1 IMF rows
  * (trailing ones may be 0) and the residue. */
-static void decompose_ens(struct column *col, const emd_opts *o, const emd_ens_opts *e,
-                          const struct prec *p)
+static void
+decompose_ens(struct column *col, const emd_opts *o, const emd_ens_opts *e, const struct prec *p)
 {
     size_t n = G.n, m = emd_ens_rows(n, e), got = m, k;
     struct bufs b = {NULL, NULL, NULL};
@@ -397,7 +427,8 @@ static void decompose_ens(struct column *col, const emd_opts *o, const emd_ens_o
     free_bufs(&b);
 }
 
-void iemd_decompose(struct column *col, const emd_opts *o, const emd_ens_opts *e)
+void
+iemd_decompose(struct column *col, const emd_opts *o, const emd_ens_opts *e)
 {
     const struct prec *p = G.cfg.use_float ? &P32 : &P64;
     if (G.cfg.ens != ENS_NONE)
@@ -408,7 +439,8 @@ void iemd_decompose(struct column *col, const emd_opts *o, const emd_ens_opts *e
         decompose_whole(col, o, p);
 }
 
-void iemd_check_finite(const struct column *col)
+void
+iemd_check_finite(const struct column *col)
 {
     size_t k, i;
     for (k = 0; k <= col->n_imf; k++) {
@@ -429,7 +461,8 @@ void iemd_check_finite(const struct column *col)
     }
 }
 
-static int all_zero(const double *c, size_t n)
+static int
+all_zero(const double *c, size_t n)
 {
     size_t i;
     for (i = 0; i < n; i++)
@@ -438,7 +471,8 @@ static int all_zero(const double *c, size_t n)
     return 1;
 }
 
-void iemd_hilbert(struct column *col)
+void
+iemd_hilbert(struct column *col)
 {
     size_t n = G.n, kn = col->n_imf, k, i;
     void *mem = NULL;
@@ -482,8 +516,8 @@ void iemd_hilbert(struct column *col)
             free(mem);
             if (rc == APP_HOST_ENOMEM)
                 app_die_nomem();
-            app_diag("%s: column '%s': IMF %zu: %s: %s (status %d)", G.src, col->name, k + 1,
-                     fn, app_host_strerror(rc), rc);
+            app_diag("%s: column '%s': IMF %zu: %s: %s (status %d)", G.src, col->name, k + 1, fn,
+                     app_host_strerror(rc), rc);
             app_die(EX_SOFTWARE);
         }
         for (i = 0; i < n; i++) {
@@ -499,4 +533,3 @@ void iemd_hilbert(struct column *col)
     }
     free(mem);
 }
-

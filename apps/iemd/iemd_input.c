@@ -16,17 +16,20 @@
 #include "colname.h"
 #include "util.h"
 
-APP_NORETURN void iemd_die_csv(int rc)
+APP_NORETURN void
+iemd_die_csv(int rc)
 {
     app_die_csv(&G.csv, rc);
 }
 
-void iemd_open_input(void)
+void
+iemd_open_input(void)
 {
     G.in = app_open_input(G.cfg.input, 1, &G.src);
 }
 
-void iemd_select_columns(void)
+void
+iemd_select_columns(void)
 {
     app_csv *c = &G.csv;
     size_t axis = 0, i, j;
@@ -55,8 +58,7 @@ void iemd_select_columns(void)
         if ((rc = app_csv_find_column(c, spec, &idx)) != APP_CSV_OK)
             iemd_die_csv(rc);
         if (!app_colname_valid(c->names[idx])) {
-            app_csv_fail(c, c->hdr_line,
-                         "column name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
+            app_csv_fail(c, c->hdr_line, "column name \"%s\" does not match [A-Za-z][A-Za-z0-9_]*",
                          c->names[idx]);
             iemd_die_csv(APP_CSV_EDATA);
         }
@@ -69,7 +71,8 @@ void iemd_select_columns(void)
     G.axis_idx = axis;
 }
 
-void iemd_read_rows(void)
+void
+iemd_read_rows(void)
 {
     app_csv *c = &G.csv;
     size_t i;
@@ -91,8 +94,8 @@ void iemd_read_rows(void)
             if ((rc = app_csv_number(c, G.col[i].idx, &v)) != APP_CSV_OK)
                 iemd_die_csv(rc);
             if (G.cfg.use_float && fabs(v) > fmax) {
-                app_csv_fail(c, 0, "column '%s': out of range for --float: \"%s\"",
-                             G.col[i].name, c->fields[G.col[i].idx]);
+                app_csv_fail(c, 0, "column '%s': out of range for --float: \"%s\"", G.col[i].name,
+                             c->fields[G.col[i].idx]);
                 iemd_die_csv(APP_CSV_EDATA);
             }
             G.col[i].x[G.n] = v;
@@ -104,17 +107,17 @@ void iemd_read_rows(void)
         iemd_die_csv(APP_CSV_EDATA);
     }
     if (G.n < (size_t)EMD_MIN_SAMPLES) {
-        app_csv_fail(c, c->line + 1, "%zu data row%s, at least %d needed", G.n,
-                     G.n == 1 ? "" : "s", (int)EMD_MIN_SAMPLES);
+        app_csv_fail(c, c->line + 1, "%zu data row%s, at least %d needed", G.n, G.n == 1 ? "" : "s",
+                     (int)EMD_MIN_SAMPLES);
         iemd_die_csv(APP_CSV_EDATA);
     }
 }
 
-
 /* The frequency unit of the axis, and its spacing: the Hilbert analysis
  * needs equally spaced samples.  An axis whose unit is neither _m nor _s is
  * not looked at: frequencies are then in cycles per sample. */
-void iemd_check_uniform(void)
+void
+iemd_check_uniform(void)
 {
     const char *unit;
     double d0;
@@ -138,8 +141,8 @@ void iemd_check_uniform(void)
             app_diag_at(G.src, G.csv.hdr_line + 1 + (unsigned long)i,
                         "axis '%s' is not uniform: step %s from %s, the first step is %s "
                         "(the Hilbert analysis needs equally spaced samples; resample first)",
-                        G.csv.names[G.axis_idx], app_fmt_real(a, d),
-                        app_fmt_real(b, G.axis[i - 1]), app_fmt_real(c, d0));
+                        G.csv.names[G.axis_idx], app_fmt_real(a, d), app_fmt_real(b, G.axis[i - 1]),
+                        app_fmt_real(c, d0));
             app_die(EX_DATAERR);
         }
     }
@@ -149,7 +152,8 @@ void iemd_check_uniform(void)
 /* --lowpass F: every selected column through the zero-phase Butterworth
  * low-pass before the decomposition (an anti-alias / band-limiting step:
  * the sum of the IMFs and the residue is then the filtered column). */
-void iemd_lowpass(void)
+void
+iemd_lowpass(void)
 {
     double r = G.cfg.lowpass * G.dx;
     if (!(r < 0.5)) {
@@ -168,4 +172,3 @@ void iemd_lowpass(void)
         }
     free(w);
 }
-

@@ -14,19 +14,21 @@
 #include "colname.h"
 #include "hilbert_fft.h"
 
-static APP_NORETURN void write_failed(void)
+static APP_NORETURN void
+write_failed(void)
 {
     app_out_write_failed(&G.out);
 }
 
-#define PUT(expr)                                                                            \
-    do {                                                                                     \
-        if ((expr) == EOF)                                                                   \
-            write_failed();                                                                  \
+#define PUT(expr)           \
+    do {                    \
+        if ((expr) == EOF)  \
+            write_failed(); \
     } while (0)
 
 /* The header field BASE_TAG_UNIT of column name (base: its length). */
-static void put_name(const char *name, size_t base, const char *tag, const char *unit)
+static void
+put_name(const char *name, size_t base, const char *tag, const char *unit)
 {
     char *field = app_colname_make(name, base, tag, unit);
     int rc;
@@ -37,7 +39,8 @@ static void put_name(const char *name, size_t base, const char *tag, const char 
     PUT(rc);
 }
 
-void iemd_write_samples(void)
+void
+iemd_write_samples(void)
 {
     const int digits = G.cfg.use_float ? 9 : 17;
     size_t i, j, k;
@@ -80,7 +83,8 @@ void iemd_write_samples(void)
 }
 
 /* Sign changes between consecutive samples, exact zeros skipped. */
-static size_t zero_crossings(const double *c, size_t n)
+static size_t
+zero_crossings(const double *c, size_t n)
 {
     size_t i, nzc = 0;
     int last = 0;
@@ -99,7 +103,8 @@ static size_t zero_crossings(const double *c, size_t n)
  * frequency of IMF k over the interior: the record less one mean period at
  * each end, the period being that of the zero crossings, 2 (n - 1) / N_zc
  * samples (the whole record when that leaves nothing or N_zc = 0). */
-static void freq_stats(const struct column *c, size_t k, size_t nzc, double out[3])
+static void
+freq_stats(const struct column *c, size_t k, size_t nzc, double out[3])
 {
     const double *a = c->amp + k * G.n, *f = c->freq + k * G.n;
     size_t lo = 0, hi = G.n, i;
@@ -127,7 +132,8 @@ static void freq_stats(const struct column *c, size_t k, size_t nzc, double out[
     out[2] = fmax;
 }
 
-void iemd_write_stats(void)
+void
+iemd_write_stats(void)
 {
     const char *fname;
     double span;
@@ -164,8 +170,7 @@ void iemd_write_stats(void)
         const struct column *c = &G.col[j];
         size_t m = c->n_imf + 1;
         double *pct = calloc(m, sizeof *pct);
-        double *rows = m <= SIZE_MAX / sizeof(double) / G.n ? malloc(m * G.n * sizeof *rows)
-                                                              : NULL;
+        double *rows = m <= SIZE_MAX / sizeof(double) / G.n ? malloc(m * G.n * sizeof *rows) : NULL;
         double cross = 0.0, xx = 0.0, io, io_emd = 0.0;
         int rc;
         if (pct == NULL || rows == NULL) {
@@ -208,8 +213,8 @@ void iemd_write_stats(void)
                 rc = emd_end_effect_f64(c->comp[k], G.n, ends);
                 if (rc != EMD_OK && rc != EMD_DONE) {
                     free(pct);
-                    app_diag("%s: column '%s': IMF %zu: emd_end_effect_f64: %s (status %d)",
-                             G.src, c->name, k + 1, emd_strerror(rc), rc);
+                    app_diag("%s: column '%s': IMF %zu: emd_end_effect_f64: %s (status %d)", G.src,
+                             c->name, k + 1, emd_strerror(rc), rc);
                     app_die(EX_SOFTWARE);
                 }
             }
@@ -250,7 +255,8 @@ void iemd_write_stats(void)
 }
 
 /* --marginal B: the bin centres and one marginal spectrum per column. */
-void iemd_write_marginal(void)
+void
+iemd_write_marginal(void)
 {
     const int digits = G.cfg.use_float ? 9 : 17;
     size_t bins = G.cfg.bins, j, b;
@@ -261,9 +267,8 @@ void iemd_write_marginal(void)
         app_die_nomem();
     for (j = 0; j < G.ncol; j++) {
         const struct column *c = &G.col[j];
-        if (c->n_imf > 0 &&
-            app_marginal_f64(c->amp, c->freq, c->n_imf, G.n, G.n, G.dx, bins, h + j * bins,
-                             NULL) != EMD_OK) {
+        if (c->n_imf > 0 && app_marginal_f64(c->amp, c->freq, c->n_imf, G.n, G.n, G.dx, bins,
+                                             h + j * bins, NULL) != EMD_OK) {
             free(h);
             app_diag("%s: column '%s': app_marginal_f64 failed", G.src, c->name);
             app_die(EX_SOFTWARE);
@@ -303,4 +308,3 @@ fail:
     free(h);
     write_failed();
 }
-

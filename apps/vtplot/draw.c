@@ -16,14 +16,14 @@
 #include "vtplot.h"
 
 /* geometry, px */
-#define TITLE_H 30.0
-#define TOP_PAD 10.0
-#define XLABEL_H 22.0
-#define ROW_H 170.0
-#define LEFT_M 72.0
-#define RIGHT_M 16.0
-#define CBAR_M 86.0
-#define PANEL_TOP 8.0
+#define TITLE_H      30.0
+#define TOP_PAD      10.0
+#define XLABEL_H     22.0
+#define ROW_H        170.0
+#define LEFT_M       72.0
+#define RIGHT_M      16.0
+#define CBAR_M       86.0
+#define PANEL_TOP    8.0
 #define PANEL_BOTTOM 22.0
 
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
@@ -34,7 +34,8 @@ static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"
 
 static const char *const extra_units[] = {"km_h", NULL};
 
-const char *vtplot_unit(const char *name, size_t *baselen)
+const char *
+vtplot_unit(const char *name, size_t *baselen)
 {
     const char *unit;
     size_t n = strlen(name), i;
@@ -50,7 +51,8 @@ const char *vtplot_unit(const char *name, size_t *baselen)
     return unit;
 }
 
-static void append(char *buf, size_t cap, size_t *len, const char *s)
+static void
+append(char *buf, size_t cap, size_t *len, const char *s)
 {
     size_t n = strlen(s);
     if (*len + n + 1 > cap)
@@ -60,11 +62,12 @@ static void append(char *buf, size_t cap, size_t *len, const char *s)
     buf[*len] = '\0';
 }
 
-void vtplot_unit_text(char *buf, size_t cap, const char *unit)
+void
+vtplot_unit_text(char *buf, size_t cap, const char *unit)
 {
-    static const char *const sup[] = {"\xe2\x81\xb0", "\xc2\xb9", "\xc2\xb2", "\xc2\xb3",
-                                      "\xe2\x81\xb4", "\xe2\x81\xb5", "\xe2\x81\xb6",
-                                      "\xe2\x81\xb7", "\xe2\x81\xb8", "\xe2\x81\xb9"};
+    static const char *const sup[] = {
+        "\xe2\x81\xb0", "\xc2\xb9",     "\xc2\xb2",     "\xc2\xb3",     "\xe2\x81\xb4",
+        "\xe2\x81\xb5", "\xe2\x81\xb6", "\xe2\x81\xb7", "\xe2\x81\xb8", "\xe2\x81\xb9"};
     static const struct {
         const char *suffix, *text;
     } known[] = {{"N_m", "N\xc2\xb7m"}, {"1", ""}, {NULL, NULL}};
@@ -93,7 +96,8 @@ void vtplot_unit_text(char *buf, size_t cap, const char *unit)
     }
 }
 
-void vtplot_label(char *buf, size_t cap, const char *name)
+void
+vtplot_label(char *buf, size_t cap, const char *name)
 {
     size_t base, len = 0;
     const char *unit = vtplot_unit(name, &base);
@@ -114,19 +118,36 @@ void vtplot_label(char *buf, size_t cap, const char *name)
 /* ---------------------------------------------------------------------- */
 /* XML text: escaped, control characters and bad UTF-8 replaced */
 
-static void put_text(FILE *f, const char *s)
+static void
+put_text(FILE *f, const char *s)
 {
     const unsigned char *p = (const unsigned char *)s;
     while (*p != '\0') {
         unsigned c = *p;
         size_t len = 0, i;
         switch (c) {
-        case '&': fputs("&amp;", f); p++; continue;
-        case '<': fputs("&lt;", f); p++; continue;
-        case '>': fputs("&gt;", f); p++; continue;
-        case '"': fputs("&quot;", f); p++; continue;
-        case '\'': fputs("&apos;", f); p++; continue;
-        default: break;
+        case '&':
+            fputs("&amp;", f);
+            p++;
+            continue;
+        case '<':
+            fputs("&lt;", f);
+            p++;
+            continue;
+        case '>':
+            fputs("&gt;", f);
+            p++;
+            continue;
+        case '"':
+            fputs("&quot;", f);
+            p++;
+            continue;
+        case '\'':
+            fputs("&apos;", f);
+            p++;
+            continue;
+        default:
+            break;
         }
         if (c < 0x20) {
             fputc('?', f);
@@ -162,7 +183,8 @@ static void put_text(FILE *f, const char *s)
 /* ---------------------------------------------------------------------- */
 /* ticks */
 
-static double nice_step(double range, double target)
+static double
+nice_step(double range, double target)
 {
     double raw, e, f, nf;
     if (target < 1.0)
@@ -175,7 +197,8 @@ static double nice_step(double range, double target)
 }
 
 /* the tick label of v for ticks step apart */
-static void tick_text(char *buf, size_t cap, double v, double step)
+static void
+tick_text(char *buf, size_t cap, double v, double step)
 {
     double mag = fabs(v);
     if (fabs(v) < step * 1e-9)
@@ -198,7 +221,8 @@ static void tick_text(char *buf, size_t cap, double v, double step)
 }
 
 /* widen [lo, hi] to multiples of the tick step */
-static void nice_range(double *lo, double *hi, double target, double *step)
+static void
+nice_range(double *lo, double *hi, double target, double *step)
 {
     double a = *lo, b = *hi;
     if (!(b > a)) {
@@ -222,17 +246,20 @@ struct box {
     double y0, y1;     /* value range */
 };
 
-static double map_x(const struct box *bx, double x)
+static double
+map_x(const struct box *bx, double x)
 {
     return bx->l + (x - bx->x0) / (bx->x1 - bx->x0) * (bx->r - bx->l);
 }
 
-static double map_y(const struct box *bx, double v)
+static double
+map_y(const struct box *bx, double v)
 {
     return bx->b - (v - bx->y0) / (bx->y1 - bx->y0) * (bx->b - bx->t);
 }
 
-static void axes(FILE *f, const struct box *bx, double xstep, double ystep, int xlabels)
+static void
+axes(FILE *f, const struct box *bx, double xstep, double ystep, int xlabels)
 {
     double v;
     long k, k0, k1;
@@ -282,7 +309,8 @@ static void axes(FILE *f, const struct box *bx, double xstep, double ystep, int 
     fprintf(f, "</g>\n");
 }
 
-static void frame(FILE *f, const struct box *bx)
+static void
+frame(FILE *f, const struct box *bx)
 {
     fprintf(f,
             "<rect class=\"frame\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
@@ -290,7 +318,8 @@ static void frame(FILE *f, const struct box *bx)
             bx->l, bx->t, bx->r - bx->l, bx->b - bx->t);
 }
 
-static void ylabel(FILE *f, const struct box *bx, const char *text)
+static void
+ylabel(FILE *f, const struct box *bx, const char *text)
 {
     double x = bx->l - 52.0, y = (bx->t + bx->b) / 2.0;
     fprintf(f,
@@ -301,7 +330,8 @@ static void ylabel(FILE *f, const struct box *bx, const char *text)
     fputs("</text>\n", f);
 }
 
-static void xlabel(FILE *f, const struct box *bx, const char *text)
+static void
+xlabel(FILE *f, const struct box *bx, const char *text)
 {
     fprintf(f, "<text class=\"xlabel\" x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">",
             (bx->l + bx->r) / 2.0, bx->b + 32.0);
@@ -316,8 +346,9 @@ struct rows {
 
 /* Polyline of one series, decimated per pixel column: the first, the
  * smallest, the largest and the last sample of each column, in order. */
-static void series(FILE *f, const struct box *bx, const double *x, const double *v,
-                   struct rows rw, const char *colour, size_t clip)
+static void
+series(FILE *f, const struct box *bx, const double *x, const double *v, struct rows rw,
+       const char *colour, size_t clip)
 {
     size_t i, start = rw.lo;
     int col = -1;
@@ -325,8 +356,9 @@ static void series(FILE *f, const struct box *bx, const double *x, const double 
     fputs("<polyline class=\"series\"", f);
     if (clip != 0)
         fprintf(f, " clip-path=\"url(#clip-%zu)\"", clip);
-    fprintf(f, " fill=\"none\" stroke=\"%s\" stroke-width=\"1\" "
-               "stroke-linejoin=\"round\" points=\"",
+    fprintf(f,
+            " fill=\"none\" stroke=\"%s\" stroke-width=\"1\" "
+            "stroke-linejoin=\"round\" points=\"",
             colour);
     for (i = rw.lo; i <= rw.hi; i++) {
         int c = i < rw.hi ? (int)floor(map_x(bx, x[i]) - bx->l) : -2;
@@ -362,7 +394,8 @@ static void series(FILE *f, const struct box *bx, const double *x, const double 
     fputs("\"/>\n", f);
 }
 
-static void legend(FILE *f, const struct box *bx, const struct plot *p, const struct panel *pn)
+static void
+legend(FILE *f, const struct box *bx, const struct plot *p, const struct panel *pn)
 {
     size_t i, wmax = 0;
     double w, h, x, y;
@@ -403,15 +436,17 @@ static void legend(FILE *f, const struct box *bx, const struct plot *p, const st
 }
 
 /* a frequency unit: the columns of iemd --hilbert's _freq_ */
-static int is_frequency(const char *name)
+static int
+is_frequency(const char *name)
 {
     size_t base;
     const char *u = vtplot_unit(name, &base);
     return strcmp(u, "1_m") == 0 || strcmp(u, "Hz") == 0;
 }
 
-static void lines_panel(FILE *f, struct box *bx, const struct plot *p, const struct panel *pn,
-                        struct rows rw, int xlabels, const char *axis_label, size_t k)
+static void
+lines_panel(FILE *f, struct box *bx, const struct plot *p, const struct panel *pn, struct rows rw,
+            int xlabels, const char *axis_label, size_t k)
 {
     double lo = HUGE_VAL, hi = -HUGE_VAL, ystep, xstep;
     size_t i, j, clip = 0;
@@ -461,7 +496,8 @@ static void lines_panel(FILE *f, struct box *bx, const struct plot *p, const str
 }
 
 /* viridis, 9 stops, linear interpolation */
-static void colour(double t, char out[8])
+static void
+colour(double t, char out[8])
 {
     static const unsigned char stops[9][3] = {{68, 1, 84},    {71, 45, 123},  {59, 82, 139},
                                               {44, 114, 142}, {33, 145, 140}, {40, 174, 128},
@@ -486,7 +522,8 @@ static void colour(double t, char out[8])
 #define NLEVELS 64
 
 /* the colour level of a cell value, -1 for an empty cell */
-static int level(double g, double vmax)
+static int
+level(double g, double vmax)
 {
     int k;
     if (!(g > 0.0))
@@ -495,14 +532,16 @@ static int level(double g, double vmax)
     return k >= NLEVELS ? NLEVELS - 1 : k;
 }
 
-static int cmp_double(const void *a, const void *b)
+static int
+cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return x < y ? -1 : x > y ? 1 : 0;
 }
 
-static int spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const struct panel *pn,
-                          struct rows rw, int xlabels, const char *axis_label)
+static int
+spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const struct panel *pn,
+               struct rows rw, int xlabels, const char *axis_label)
 {
     size_t nf = p->bins, nx = 2 * (size_t)p->bins, i, k, ix, jf;
     double fmax = p->fmax, vmax = 0.0, xstep, fstep, cstep, lo, hi;
@@ -523,8 +562,8 @@ static int spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const s
                     all[m++] = p->data[pn->freq[k]][i];
         if (m == 0) {
             free(all);
-            app_diag_at(p->src, p->hdr_line,
-                        "--spectrum '%s': no positive frequencies to draw", pn->prefix);
+            app_diag_at(p->src, p->hdr_line, "--spectrum '%s': no positive frequencies to draw",
+                        pn->prefix);
             return EX_DATAERR;
         }
         qsort(all, m, sizeof *all, cmp_double);
@@ -648,13 +687,15 @@ static int spectrum_panel(FILE *f, struct box *bx, const struct plot *p, const s
 /* ---------------------------------------------------------------------- */
 /* the document */
 
-static char *fmt_num(char buf[32], double v)
+static char *
+fmt_num(char buf[32], double v)
 {
     snprintf(buf, 32, "%.10g", v);
     return buf;
 }
 
-int vtplot_draw(FILE *f, const struct plot *p)
+int
+vtplot_draw(FILE *f, const struct plot *p)
 {
     unsigned ncolumns = p->columns;
     size_t rows, s, npanel = 0, last[2] = {0, 0};

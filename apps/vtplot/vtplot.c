@@ -139,8 +139,8 @@ static struct {
     size_t svglen;
 } G;
 
-
-static void cleanup(void)
+static void
+cleanup(void)
 {
     size_t i;
     app_out_cleanup(&G.out);
@@ -170,11 +170,11 @@ static void cleanup(void)
     C.req = NULL;
 }
 
-
 /* ---------------------------------------------------------------------- */
 /* options */
 
-static void add_request(int kind, const char *arg)
+static void
+add_request(int kind, const char *arg)
 {
     if (C.nreq == C.capreq) {
         C.capreq = C.capreq != 0 ? 2 * C.capreq : 8;
@@ -185,7 +185,8 @@ static void add_request(int kind, const char *arg)
     C.nreq++;
 }
 
-static unsigned parse_px(const char *opt, const char *arg, uint32_t lo, uint32_t hi)
+static unsigned
+parse_px(const char *opt, const char *arg, uint32_t lo, uint32_t hi)
 {
     uint32_t v;
     if (app_parse_u32(arg, lo, hi, &v) != 0)
@@ -194,7 +195,8 @@ static unsigned parse_px(const char *opt, const char *arg, uint32_t lo, uint32_t
     return (unsigned)v;
 }
 
-static void check_list(const char *arg)
+static void
+check_list(const char *arg)
 {
     const char *p = arg;
     for (;;) {
@@ -210,7 +212,8 @@ static void check_list(const char *arg)
     }
 }
 
-static void parse_args(int argc, char **argv)
+static void
+parse_args(int argc, char **argv)
 {
     int ch;
     opterr = 0;
@@ -302,23 +305,27 @@ static void parse_args(int argc, char **argv)
 /* ---------------------------------------------------------------------- */
 /* input */
 
-static APP_NORETURN void die_csv(int rc)
+static APP_NORETURN void
+die_csv(int rc)
 {
     app_die_csv(&G.csv, rc);
 }
 
-static APP_NORETURN void die_header(const char *fmt, const char *a, const char *b)
+static APP_NORETURN void
+die_header(const char *fmt, const char *a, const char *b)
 {
     app_csv_fail(&G.csv, G.csv.hdr_line, fmt, a, b);
     die_csv(APP_CSV_EDATA);
 }
 
-static void open_input(void)
+static void
+open_input(void)
 {
     G.in = app_open_input(C.input, 1, &G.src);
 }
 
-static struct panel *new_panel(int kind)
+static struct panel *
+new_panel(int kind)
 {
     struct panel *p;
     G.panels = app_xrealloc(G.panels, G.npanels + 1, sizeof *G.panels);
@@ -328,12 +335,14 @@ static struct panel *new_panel(int kind)
     return p;
 }
 
-static size_t *grow_idx(size_t *a, size_t n)
+static size_t *
+grow_idx(size_t *a, size_t n)
 {
     return app_xrealloc(a, n + 1, sizeof *a);
 }
 
-static void panel_list(const char *list)
+static void
+panel_list(const char *list)
 {
     struct panel *p = new_panel(PANEL_LINES);
     const char *s = list;
@@ -372,7 +381,8 @@ static void panel_list(const char *list)
     }
 }
 
-static void panel_each(const char *pattern)
+static void
+panel_each(const char *pattern)
 {
     size_t i, found = 0;
     for (i = 0; i < G.csv.nfields; i++) {
@@ -391,7 +401,8 @@ static void panel_each(const char *pattern)
 
 /* PREFIX_imfK_amp_UNIT / PREFIX_imfK_freq_UNIT: K, and 'a' or 'f'; 0 when
  * name is neither */
-static unsigned long imf_part(const char *name, const char *prefix, int *what)
+static unsigned long
+imf_part(const char *name, const char *prefix, int *what)
 {
     size_t n = strlen(prefix);
     const char *p;
@@ -412,7 +423,8 @@ static unsigned long imf_part(const char *name, const char *prefix, int *what)
     return k;
 }
 
-static void panel_spectrum(const char *prefix)
+static void
+panel_spectrum(const char *prefix)
 {
     struct panel *p = new_panel(PANEL_SPECTRUM);
     size_t i, j;
@@ -451,7 +463,8 @@ static void panel_spectrum(const char *prefix)
     }
 }
 
-static void select_panels(void)
+static void
+select_panels(void)
 {
     size_t i;
     int rc;
@@ -487,7 +500,8 @@ static void select_panels(void)
         app_die_usage("--gap: nothing but gaps to draw");
 }
 
-static void need_column(size_t idx)
+static void
+need_column(size_t idx)
 {
     if (G.data[idx] == NULL) {
         G.data[idx] = malloc(1); /* a marker; grown with the rows */
@@ -496,7 +510,8 @@ static void need_column(size_t idx)
     }
 }
 
-static void read_rows(void)
+static void
+read_rows(void)
 {
     app_csv *c = &G.csv;
     size_t i, j;
@@ -542,7 +557,8 @@ static void read_rows(void)
 /* ---------------------------------------------------------------------- */
 /* output */
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     struct plot p;
     FILE *mem;

@@ -22,22 +22,22 @@ struct panel {
 
 /* what draw.c needs from the input */
 struct plot {
-    size_t n;              /* rows */
-    const double *axis;    /* n axis values, strictly increasing */
+    size_t n;                  /* rows */
+    const double *axis;        /* n axis values, strictly increasing */
     const double *const *data; /* per header column: n values, or NULL */
-    char *const *names;    /* header names */
+    char *const *names;        /* header names */
     size_t axis_idx;
     const struct panel *panels; /* slots in layout order (gaps included) */
     size_t nslots;
-    unsigned columns;      /* 1 or 2 */
-    const char *title;     /* NULL: none */
+    unsigned columns;       /* 1 or 2 */
+    const char *title;      /* NULL: none */
     unsigned width, height; /* px; height 0: automatic */
     int have_xmin, have_xmax;
     double xmin, xmax;
     int have_fmax;
     double fmax;
     unsigned bins;
-    const char *src;       /* input name for messages */
+    const char *src; /* input name for messages */
     unsigned long hdr_line;
 };
 

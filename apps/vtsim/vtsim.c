@@ -89,28 +89,21 @@ static const char help_text[] =
 /* ---------------------------------------------------------------------- */
 /* configuration */
 
-enum {
-    OPT_DX = APP_SPEC_OPT_END,
-    OPT_FS,
-    OPT_CHANNELS,
-    OPT_LIST_PARAMS,
-    OPT_LIST_CHANNELS
-};
+enum { OPT_DX = APP_SPEC_OPT_END, OPT_FS, OPT_CHANNELS, OPT_LIST_PARAMS, OPT_LIST_CHANNELS };
 
-static const struct option long_opts[] = {
-    APP_SPEC_LONG_OPTIONS,
-    {"output", required_argument, NULL, 'o'},
-    {"help", no_argument, NULL, 'h'},
-    {"version", no_argument, NULL, 'V'},
-    {"dx", required_argument, NULL, OPT_DX},
-    {"fs", required_argument, NULL, OPT_FS},
-    {"channels", required_argument, NULL, OPT_CHANNELS},
-    {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
-    {"list-channels", no_argument, NULL, OPT_LIST_CHANNELS},
-    {NULL, 0, NULL, 0}};
+static const struct option long_opts[] = {APP_SPEC_LONG_OPTIONS,
+                                          {"output", required_argument, NULL, 'o'},
+                                          {"help", no_argument, NULL, 'h'},
+                                          {"version", no_argument, NULL, 'V'},
+                                          {"dx", required_argument, NULL, OPT_DX},
+                                          {"fs", required_argument, NULL, OPT_FS},
+                                          {"channels", required_argument, NULL, OPT_CHANNELS},
+                                          {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
+                                          {"list-channels", no_argument, NULL, OPT_LIST_CHANNELS},
+                                          {NULL, 0, NULL, 0}};
 
 struct config {
-    app_spec spec;          /* -p, -s, -i, --speed, --length, --dt, ... */
+    app_spec spec; /* -p, -s, -i, --speed, --length, --dt, ... */
     const char *dx_arg, *fs_arg;
     double dx, fs;
     const char *channels; /* --channels */
@@ -133,7 +126,8 @@ static struct {
     char *chan_copy;
 } G;
 
-static void cleanup(void)
+static void
+cleanup(void)
 {
     app_out_cleanup(&G.out);
     vtc_sim_free(G.s);
@@ -152,23 +146,25 @@ static void cleanup(void)
 /* ---------------------------------------------------------------------- */
 /* output: a stream (apps/common/outfile), the rows handed over as computed */
 
-#define PUT(expr)                                                                            \
-    do {                                                                                     \
-        if ((expr) == EOF)                                                                   \
-            app_out_write_failed(&G.out);                                                    \
+#define PUT(expr)                         \
+    do {                                  \
+        if ((expr) == EOF)                \
+            app_out_write_failed(&G.out); \
     } while (0)
 
 /* ---------------------------------------------------------------------- */
 /* option parsing */
 
-static void print_version(void)
+static void
+print_version(void)
 {
     printf("vtsim %s (libvtc %s, SUNDIALS %s)\n", VTC_VERSION, vtc_version_string(),
            vtc_sundials_version_string());
     app_finish_stdout();
 }
 
-static void parse_args(int argc, char **argv, struct config *cfg)
+static void
+parse_args(int argc, char **argv, struct config *cfg)
 {
     int ch;
 
@@ -211,7 +207,7 @@ static void parse_args(int argc, char **argv, struct config *cfg)
     }
     if (optind < argc)
         app_die_usage("unexpected operand '%s' (vtsim reads no input; see -i profile:FILE)",
-                  argv[optind]);
+                      argv[optind]);
     if (cfg->dx_arg != NULL && cfg->fs_arg != NULL)
         app_die_usage("--dx and --fs exclude each other");
 }
@@ -219,7 +215,8 @@ static void parse_args(int argc, char **argv, struct config *cfg)
 /* ---------------------------------------------------------------------- */
 /* model and simulation */
 
-static APP_NORETURN void die_model(int rc, const char *what)
+static APP_NORETURN void
+die_model(int rc, const char *what)
 {
     char msg[512];
     app_spec_die(app_spec_model_error(G.m, rc, what, msg, sizeof msg), msg);
@@ -229,7 +226,8 @@ static double g_delta; /* output interval (s) */
 
 /* Run length and parameter check, the output interval, then the model
  * (app_spec_model(): irregularities, Zhai's step dividing the interval). */
-static void run_setup(void)
+static void
+run_setup(void)
 {
     char msg[512];
     int code;
@@ -251,17 +249,19 @@ static void run_setup(void)
 /* ---------------------------------------------------------------------- */
 /* listings */
 
-static void list_params(void)
+static void
+list_params(void)
 {
     size_t n = vtc_param_count(), i, j;
-    static const char *const preferred[] = {"vehicle", "contact", "track", "ballast",
-                                            "discretisation", "run", NULL};
+    static const char *const preferred[] = {"vehicle",        "contact", "track", "ballast",
+                                            "discretisation", "run",     NULL};
     const char *groups[24];
     size_t ngroups = 0;
     vtc_derived d;
     char a[32], b[32];
 
-    printf("# vtsim parameters: set with -p FILE ('key = value') or -s KEY=VALUE, by key or alias\n");
+    printf(
+        "# vtsim parameters: set with -p FILE ('key = value') or -s KEY=VALUE, by key or alias\n");
     printf("# %-29s %-6s %-10s %-17s %-17s %-26s %s\n", "key", "alias", "unit", "value", "default",
            "range", "meaning");
     for (j = 0; preferred[j] != NULL; j++)
@@ -324,8 +324,8 @@ static void list_params(void)
            d.contact_stiffness_N_m);
     printf("  Mb = %.5g kg  ballast mass used (pyramid formula %.5g kg)\n", d.ballast_mass_kg,
            d.ballast_mass_formula_kg);
-    printf("  Kb = %.5g N/m  ballast stiffness used (formula %.5g N/m)\n",
-           d.ballast_stiffness_N_m, d.ballast_stiffness_formula_N_m);
+    printf("  Kb = %.5g N/m  ballast stiffness used (formula %.5g N/m)\n", d.ballast_stiffness_N_m,
+           d.ballast_stiffness_formula_N_m);
     printf("  Kf = %.5g N/m  subgrade stiffness used (formula %.5g N/m)\n",
            d.subgrade_stiffness_N_m, d.subgrade_stiffness_formula_N_m);
     printf("  h0 = %.5g m  depth below which neighbouring ballast cones overlap\n",
@@ -351,9 +351,10 @@ static void list_params(void)
         char c[32], e[32], f[32];
         printf("  integrator = %s  adaptive steps: rtol %s, atol %s m and %s m/s, largest step %s "
                "(output interval %s s; dt_s not used)\n",
-               app_spec_method_name(G.run.p.integrator), app_fmt_g(a, G.run.p.rtol, 6), app_fmt_g(b, G.run.p.atol_m, 6),
-               app_fmt_g(c, G.run.p.atol_m_s, 6),
-               G.run.p.max_step_s > 0.0 ? strcat(app_fmt_g(e, G.run.p.max_step_s, 6), " s") : "none",
+               app_spec_method_name(G.run.p.integrator), app_fmt_g(a, G.run.p.rtol, 6),
+               app_fmt_g(b, G.run.p.atol_m, 6), app_fmt_g(c, G.run.p.atol_m_s, 6),
+               G.run.p.max_step_s > 0.0 ? strcat(app_fmt_g(e, G.run.p.max_step_s, 6), " s")
+                                        : "none",
                app_fmt_real(f, g_delta));
     } else {
         printf("  dt = %s s  step used (output interval %s s)\n", app_fmt_real(a, d.dt_s),
@@ -382,7 +383,8 @@ static const struct {
     {"z0_w#_m", "irregularity under wheel # (positive: a dip)"},
     {NULL, NULL}};
 
-static int match_channel(const char *pat, const char *name, char *digit)
+static int
+match_channel(const char *pat, const char *name, char *digit)
 {
     *digit = '?';
     for (; *pat != '\0'; pat++, name++) {
@@ -397,14 +399,15 @@ static int match_channel(const char *pat, const char *name, char *digit)
     return *name == '\0';
 }
 
-static const char *unit_text(const char *name)
+static const char *
+unit_text(const char *name)
 {
     static const struct {
         const char *suffix, *text;
-    } units[] = {{"s", "s"},         {"m", "m"},         {"m_s", "m/s"}, {"m_s2", "m/s^2"},
-                 {"rad", "rad"},     {"rad_s", "rad/s"}, {"N", "N"},     {"N_m", "N/m"},
-                 {"Pa", "Pa"},       {"Hz", "Hz"},       {"1_m", "1/m"}, {"kg", "kg"},
-                 {"1", "1"},         {NULL, NULL}};
+    } units[] = {{"s", "s"},     {"m", "m"},         {"m_s", "m/s"}, {"m_s2", "m/s^2"},
+                 {"rad", "rad"}, {"rad_s", "rad/s"}, {"N", "N"},     {"N_m", "N/m"},
+                 {"Pa", "Pa"},   {"Hz", "Hz"},       {"1_m", "1/m"}, {"kg", "kg"},
+                 {"1", "1"},     {NULL, NULL}};
     const char *u;
     size_t i;
     app_colname_split(name, &u);
@@ -414,7 +417,8 @@ static const char *unit_text(const char *name)
     return "-";
 }
 
-static void list_channels(void)
+static void
+list_channels(void)
 {
     size_t n = vtc_sim_probe_count(G.s), i, k;
     for (i = 0; i < n; i++) {
@@ -438,7 +442,8 @@ static void list_channels(void)
 /* ---------------------------------------------------------------------- */
 /* the run */
 
-static void select_channels(void)
+static void
+select_channels(void)
 {
     size_t n = vtc_sim_probe_count(G.s), i, j;
     char *p, *tok;
@@ -480,7 +485,8 @@ static void select_channels(void)
     }
 }
 
-static APP_NORETURN void run_failed(int rc)
+static APP_NORETURN void
+run_failed(int rc)
 {
     const char *msg = vtc_sim_errmsg(G.s);
     if (msg == NULL || *msg == '\0')
@@ -497,7 +503,8 @@ static APP_NORETURN void run_failed(int rc)
     app_die(app_spec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : app_spec_lib_exit(rc));
 }
 
-static void run(void)
+static void
+run(void)
 {
     size_t np = vtc_sim_probe_count(G.s), j;
     double k, kmax = app_spec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
@@ -534,7 +541,8 @@ static void run(void)
 
 /* ---------------------------------------------------------------------- */
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     int rc;
 

@@ -26,7 +26,8 @@ struct data {
     size_t n;
 };
 
-static int f_res(const gsl_vector *p, void *user, gsl_vector *f)
+static int
+f_res(const gsl_vector *p, void *user, gsl_vector *f)
 {
     const struct data *D = user;
     double C = gsl_vector_get(p, 0), b = gsl_vector_get(p, 1), d = gsl_vector_get(p, 2);
@@ -36,7 +37,8 @@ static int f_res(const gsl_vector *p, void *user, gsl_vector *f)
     return GSL_SUCCESS;
 }
 
-static int f_jac(const gsl_vector *p, void *user, gsl_matrix *J)
+static int
+f_jac(const gsl_vector *p, void *user, gsl_matrix *J)
 {
     const struct data *D = user;
     double C = gsl_vector_get(p, 0), b = gsl_vector_get(p, 1);
@@ -50,15 +52,16 @@ static int f_jac(const gsl_vector *p, void *user, gsl_matrix *J)
     return GSL_SUCCESS;
 }
 
-static int cmp_double(const void *a, const void *b)
+static int
+cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
 }
 
 /* Linear least squares of y on (u^b, 1): C, d and the residual sum. */
-static double linear_cd(const double *u, const double *y, size_t n, double b, double *C,
-                        double *d)
+static double
+linear_cd(const double *u, const double *y, size_t n, double b, double *C, double *d)
 {
     double mt = 0.0, my = 0.0, stt = 0.0, sty = 0.0, sse = 0.0;
     size_t i;
@@ -84,13 +87,14 @@ static double linear_cd(const double *u, const double *y, size_t n, double b, do
     return sse;
 }
 
-double vts_fit_eval(const vts_fit *f, double x)
+double
+vts_fit_eval(const vts_fit *f, double x)
 {
     return f->c * pow(x, f->b) + f->d;
 }
 
-int vts_fit_power(const double *x, const double *y, size_t n, vts_fit *out, char *msg,
-                  size_t msglen)
+int
+vts_fit_power(const double *x, const double *y, size_t n, vts_fit *out, char *msg, size_t msglen)
 {
     double *u = NULL, *s = NULL, xs = 0.0, best = HUGE_VAL, C0 = 0.0, b0 = 0.0, d0 = 0.0;
     double C, b, d, chi2, scale, my = 0.0, sst = 0.0;
@@ -129,8 +133,8 @@ int vts_fit_power(const double *x, const double *y, size_t n, vts_fit *out, char
     free(s);
     if (distinct < 4) {
         free(u);
-        snprintf(msg, msglen, "%zu distinct abscissa%s, at least 4 needed for c, b and d",
-                 distinct, distinct == 1 ? "" : "e");
+        snprintf(msg, msglen, "%zu distinct abscissa%s, at least 4 needed for c, b and d", distinct,
+                 distinct == 1 ? "" : "e");
         return VTS_FIT_EFEW;
     }
     for (i = 0; i < n; i++)
@@ -183,8 +187,7 @@ int vts_fit_power(const double *x, const double *y, size_t n, vts_fit *out, char
     /* GSL_ENOPROG: no step lowers the cost any more, i.e. converged to
      * rounding */
     if (status != GSL_SUCCESS && status != GSL_ENOPROG) {
-        snprintf(msg, msglen, "the least-squares fit did not converge: %s",
-                 gsl_strerror(status));
+        snprintf(msg, msglen, "the least-squares fit did not converge: %s", gsl_strerror(status));
         rc = VTS_FIT_ECONVERGE;
         goto done;
     }

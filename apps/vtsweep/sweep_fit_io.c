@@ -19,7 +19,8 @@
 
 /* Common unit of the names, "" when they have none; a usage error when
  * they differ. */
-const char *sweep_common_unit(const char *const *names, size_t n)
+const char *
+sweep_common_unit(const char *const *names, size_t n)
 {
     const char *unit = NULL, *u;
     size_t i;
@@ -35,14 +36,16 @@ const char *sweep_common_unit(const char *const *names, size_t n)
     return unit != NULL ? unit : "";
 }
 
-static void put_name(app_out *f, const char *base, const char *unit, int first)
+static void
+put_name(app_out *f, const char *base, const char *unit, int first)
 {
     char buf[160];
     snprintf(buf, sizeof buf, "%s%s%s", base, unit[0] != '\0' ? "_" : "", unit);
     PUT(f, app_csv_put_text(f->fp, buf, first));
 }
 
-static void fit_header(app_out *f, const char *unit)
+static void
+fit_header(app_out *f, const char *unit)
 {
     PUT(f, app_csv_put_text(f->fp, "column_1", 1));
     PUT(f, app_csv_put_text(f->fp, "n_1", 0));
@@ -58,8 +61,8 @@ static void fit_header(app_out *f, const char *unit)
 }
 
 /* Fit column name (data x, y, n); exit 1 on failure (nothing written). */
-static void fit_one(const char *name, const char *xname, const double *x, const double *y,
-                    size_t n, vts_fit *r)
+static void
+fit_one(const char *name, const char *xname, const double *x, const double *y, size_t n, vts_fit *r)
 {
     char msg[256];
     int rc = vts_fit_power(x, y, n, r, msg, sizeof msg);
@@ -72,7 +75,8 @@ static void fit_one(const char *name, const char *xname, const double *x, const 
     }
 }
 
-static void fit_row(app_out *f, const char *name, const vts_fit *r)
+static void
+fit_row(app_out *f, const char *name, const vts_fit *r)
 {
     char nb[32];
     snprintf(nb, sizeof nb, "%zu", r->n);
@@ -91,8 +95,9 @@ static void fit_row(app_out *f, const char *name, const vts_fit *r)
 
 /* Fit every column (ny columns of n values, one after the other in y),
  * then write the table to f. */
-void sweep_fit_table(app_out *f, const char *const *names, size_t ny, const char *xname,
-                      const double *x, const double *y, size_t n)
+void
+sweep_fit_table(app_out *f, const char *const *names, size_t ny, const char *xname, const double *x,
+                const double *y, size_t n)
 {
     vts_fit *r = app_xcalloc(ny, sizeof *r);
     const char *unit = sweep_common_unit(names, ny);
@@ -107,7 +112,8 @@ void sweep_fit_table(app_out *f, const char *const *names, size_t ny, const char
 }
 
 /* Before a sweep: at least 4 distinct positive values. */
-void sweep_fit_precheck(void)
+void
+sweep_fit_precheck(void)
 {
     size_t i, j, distinct = 0;
     for (i = 0; i < G.ncases; i++) {
@@ -132,12 +138,14 @@ void sweep_fit_precheck(void)
 /* ---------------------------------------------------------------------- */
 /* fit-only mode */
 
-static APP_NORETURN void die_csv(int rc)
+static APP_NORETURN void
+die_csv(int rc)
 {
     app_die_csv(&G.csv, rc);
 }
 
-void sweep_fit_only(void)
+void
+sweep_fit_only(void)
 {
     const char *name;
     size_t ix, *iy, ny, i, j, n = 0, cap = 0;
@@ -222,4 +230,3 @@ void sweep_fit_only(void)
     sweep_create_file(&G.fout, G.fit_output != NULL ? G.fit_output : G.output, APP_OUT_ATOMIC);
     sweep_fit_table(&G.fout, ynames, ny, G.csv.names[ix], G.fx, G.fy, n);
 }
-

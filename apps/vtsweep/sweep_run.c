@@ -23,7 +23,8 @@
 #include "colname.h"
 #include "util.h"
 
-void sweep_progress_clear(void)
+void
+sweep_progress_clear(void)
 {
     if (G.progress_len > 0) {
         fprintf(stderr, "\r%*s\r", G.progress_len, "");
@@ -32,7 +33,8 @@ void sweep_progress_clear(void)
     }
 }
 
-void sweep_stop_workers(void)
+void
+sweep_stop_workers(void)
 {
     size_t i;
     if (G.nthreads == 0)
@@ -51,7 +53,8 @@ void sweep_stop_workers(void)
 /* Parse LIST (comma list or A:B:STEP) into G.cases; opt names the option
  * in messages.  Values of a range are rounded to 12 significant digits
  * (150:350:10 gives 150, 160, ... exactly). */
-static void parse_list(const char *opt, const char *list, int numeric_only)
+static void
+parse_list(const char *opt, const char *list, int numeric_only)
 {
     const char *colon = strchr(list, ':');
     const char *whole = list;
@@ -71,8 +74,7 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
         memcpy(b, colon + 1, (size_t)(c2 - colon - 1));
         b[c2 - colon - 1] = '\0';
         strcpy(st, c2 + 1);
-        if (app_parse_real(a, &A) != 0 || app_parse_real(b, &B) != 0 ||
-            app_parse_real(st, &S) != 0)
+        if (app_parse_real(a, &A) != 0 || app_parse_real(b, &B) != 0 || app_parse_real(st, &S) != 0)
             app_die_usage("%s: bad range '%s' (want numbers A:B:STEP)", opt, list);
         if (!(S > 0.0) || !(B >= A))
             app_die_usage("%s: bad range '%s' (want A <= B and STEP > 0)", opt, list);
@@ -116,7 +118,8 @@ static void parse_list(const char *opt, const char *list, int numeric_only)
 /* ---------------------------------------------------------------------- */
 /* sweep set-up */
 
-static void make_cases(void)
+static void
+make_cases(void)
 {
     size_t i;
     if (G.speeds != NULL && G.param != NULL)
@@ -140,10 +143,8 @@ static void make_cases(void)
             app_die_usage("--param: unknown parameter '%.*s'", (int)klen, G.param);
         memcpy(G.param_key, G.param, klen);
         G.param_key[klen] = '\0';
-        if (vtc_param_index(G.param_key, &idx) != VTC_OK ||
-            vtc_param_describe(idx, &d) != VTC_OK)
-            app_die_usage("--param: unknown parameter '%s' (see vtsim --list-params)",
-                          G.param_key);
+        if (vtc_param_index(G.param_key, &idx) != VTC_OK || vtc_param_describe(idx, &d) != VTC_OK)
+            app_die_usage("--param: unknown parameter '%s' (see vtsim --list-params)", G.param_key);
         snprintf(G.param_key, sizeof G.param_key, "%s", d.key);
         G.first_col = G.param_key;
         parse_list("--param", eq + 1, 0);
@@ -198,7 +199,8 @@ static void make_cases(void)
 
 /* Channels, checked against the probes of the first case's sim; the
  * header names. */
-static void select_channels(void)
+static void
+select_channels(void)
 {
     vtc_model *m = NULL;
     vtc_sim *s = NULL;
@@ -283,7 +285,8 @@ static void select_channels(void)
 /* ---------------------------------------------------------------------- */
 /* one case (any thread: no exit, no output) */
 
-static int aborted(void)
+static int
+aborted(void)
 {
     int a;
     if (!G.threaded)
@@ -294,14 +297,16 @@ static int aborted(void)
     return a;
 }
 
-static void case_fail(struct sweep_case *c, int code, const char *what)
+static void
+case_fail(struct sweep_case *c, int code, const char *what)
 {
     c->code = code;
     snprintf(c->msg, sizeof c->msg, "case %zu (%s = %s): %s", (size_t)(c - G.cases) + 1,
              G.first_col, c->text, what);
 }
 
-static void run_case(struct sweep_case *c)
+static void
+run_case(struct sweep_case *c)
 {
     vtc_model *m = NULL;
     vtc_sim *s = NULL;
@@ -354,8 +359,8 @@ static void run_case(struct sweep_case *c)
         }
         for (j = 0; j < G.nch; j++) {
             if (!isfinite(row[G.probe[j]])) {
-                snprintf(msg, sizeof msg, "t = %.6g s: channel '%s' is not finite",
-                         kk * G.delta, G.chan[j]);
+                snprintf(msg, sizeof msg, "t = %.6g s: channel '%s' is not finite", kk * G.delta,
+                         G.chan[j]);
                 case_fail(c, EX_FAIL, msg);
                 goto done;
             }
@@ -386,7 +391,8 @@ done:
     vtc_model_free(m);
 }
 
-static void *worker(void *arg)
+static void *
+worker(void *arg)
 {
     (void)arg;
     pthread_mutex_lock(&G.mu);
@@ -402,7 +408,8 @@ static void *worker(void *arg)
     return NULL;
 }
 
-static void start_workers(void)
+static void
+start_workers(void)
 {
     size_t i, n = G.jobs < G.ncases ? G.jobs : G.ncases;
     if (n <= 1)
@@ -426,7 +433,8 @@ static void start_workers(void)
     }
 }
 
-static void wait_case(size_t k)
+static void
+wait_case(size_t k)
 {
     if (!G.threaded) {
         run_case(&G.cases[k]);
@@ -438,13 +446,14 @@ static void wait_case(size_t k)
     pthread_mutex_unlock(&G.mu);
 }
 
-static void progress(size_t k)
+static void
+progress(size_t k)
 {
     int len;
     if (!G.progress)
         return;
-    len = fprintf(stderr, "\rvtsweep: case %zu/%zu (%s = %s) ...", k + 1, G.ncases,
-                  G.first_col, G.cases[k].text);
+    len = fprintf(stderr, "\rvtsweep: case %zu/%zu (%s = %s) ...", k + 1, G.ncases, G.first_col,
+                  G.cases[k].text);
     if (len > 0 && len - 1 < G.progress_len)
         fprintf(stderr, "%*s", G.progress_len - (len - 1), "");
     if (len > 0 && len - 1 > G.progress_len)
@@ -452,16 +461,18 @@ static void progress(size_t k)
     fflush(stderr);
 }
 
-void sweep_run(void)
+void
+sweep_run(void)
 {
     size_t k, j;
     make_cases();
     select_channels();
     if (G.fit) {
         if (G.fit_output == NULL && G.output == NULL)
-            app_die_usage("--fit: the case table and the fit table would both go to the "
-                          "standard output: give -o FILE or --fit-output FILE (fit-only mode: -x, -c "
-                          "or FILE)");
+            app_die_usage(
+                "--fit: the case table and the fit table would both go to the "
+                "standard output: give -o FILE or --fit-output FILE (fit-only mode: -x, -c "
+                "or FILE)");
         if (G.fit_output != NULL && strcmp(G.fit_output, "-") == 0 && G.output == NULL)
             app_die_usage("--fit-output -: the case table goes there too: give -o FILE");
         if (G.fit_output != NULL && G.output != NULL && strcmp(G.fit_output, G.output) == 0)
@@ -529,4 +540,3 @@ void sweep_run(void)
         sweep_fit_table(&G.fout, names, G.nch, G.first_col, x, y, G.ncases);
     }
 }
-

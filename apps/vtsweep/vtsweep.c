@@ -101,26 +101,26 @@ enum {
     OPT_JOBS
 };
 
-static const struct option long_opts[] = {
-    APP_SPEC_LONG_OPTIONS,
-    {"output", required_argument, NULL, 'o'},
-    {"help", no_argument, NULL, 'h'},
-    {"version", no_argument, NULL, 'V'},
-    {"axis", required_argument, NULL, 'x'},
-    {"column", required_argument, NULL, 'c'},
-    {"speeds", required_argument, NULL, OPT_SPEEDS},
-    {"param", required_argument, NULL, OPT_PARAM},
-    {"channels", required_argument, NULL, OPT_CHANNELS},
-    {"from", required_argument, NULL, OPT_FROM},
-    {"to", required_argument, NULL, OPT_TO},
-    {"fit", required_argument, NULL, OPT_FIT},
-    {"fit-output", required_argument, NULL, OPT_FIT_OUTPUT},
-    {"jobs", required_argument, NULL, OPT_JOBS},
-    {NULL, 0, NULL, 0}};
+static const struct option long_opts[] = {APP_SPEC_LONG_OPTIONS,
+                                          {"output", required_argument, NULL, 'o'},
+                                          {"help", no_argument, NULL, 'h'},
+                                          {"version", no_argument, NULL, 'V'},
+                                          {"axis", required_argument, NULL, 'x'},
+                                          {"column", required_argument, NULL, 'c'},
+                                          {"speeds", required_argument, NULL, OPT_SPEEDS},
+                                          {"param", required_argument, NULL, OPT_PARAM},
+                                          {"channels", required_argument, NULL, OPT_CHANNELS},
+                                          {"from", required_argument, NULL, OPT_FROM},
+                                          {"to", required_argument, NULL, OPT_TO},
+                                          {"fit", required_argument, NULL, OPT_FIT},
+                                          {"fit-output", required_argument, NULL, OPT_FIT_OUTPUT},
+                                          {"jobs", required_argument, NULL, OPT_JOBS},
+                                          {NULL, 0, NULL, 0}};
 
 struct sweep_state G;
 
-static void cleanup(void)
+static void
+cleanup(void)
 {
     size_t i;
     sweep_stop_workers();
@@ -170,7 +170,8 @@ static void cleanup(void)
 /* output (apps/common/outfile): the case table is a stream, the fit table
  * is written whole */
 
-APP_NORETURN void sweep_write_failed(app_out *o)
+APP_NORETURN void
+sweep_write_failed(app_out *o)
 {
     int err = errno;
     sweep_progress_clear();
@@ -179,7 +180,8 @@ APP_NORETURN void sweep_write_failed(app_out *o)
 }
 
 /* Open path for writing ("-" or NULL: stdout). */
-void sweep_create_file(app_out *o, const char *path, int mode)
+void
+sweep_create_file(app_out *o, const char *path, int mode)
 {
     app_out_open(o, path == NULL || strcmp(path, "-") == 0 ? NULL : path, mode);
 }
@@ -187,14 +189,16 @@ void sweep_create_file(app_out *o, const char *path, int mode)
 /* ---------------------------------------------------------------------- */
 /* options */
 
-static void print_version(void)
+static void
+print_version(void)
 {
     printf("vtsweep %s (libvtc %s, SUNDIALS %s)\n", VTC_VERSION, vtc_version_string(),
            vtc_sundials_version_string());
     app_finish_stdout();
 }
 
-static void parse_args(int argc, char **argv)
+static void
+parse_args(int argc, char **argv)
 {
     int ch;
     uint32_t v;
@@ -277,7 +281,8 @@ static void parse_args(int argc, char **argv)
 
 /* ---------------------------------------------------------------------- */
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     app_cli_init("vtsweep", usage_line);
     app_cli_atexit(cleanup);
@@ -290,4 +295,3 @@ int main(int argc, char **argv)
     cleanup();
     return EX_OK;
 }
-

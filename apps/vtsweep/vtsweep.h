@@ -19,8 +19,8 @@
 #include "vtspec.h"
 
 struct sweep_case {
-    double value;     /* the first column */
-    char text[40];    /* the value as given, for settings and messages */
+    double value;  /* the first column */
+    char text[40]; /* the value as given, for settings and messages */
     app_spec_run run;
     /* results, written by the worker that ran the case */
     int done, code;
@@ -83,10 +83,10 @@ extern struct sweep_state G;
 /* vtsweep.c: the outputs */
 /** A write to o failed (the progress line cleared first). */
 APP_NORETURN void sweep_write_failed(app_out *o);
-#define PUT(o, expr)                                                                         \
-    do {                                                                                     \
-        if ((expr) == EOF)                                                                   \
-            sweep_write_failed(o);                                                           \
+#define PUT(o, expr)               \
+    do {                           \
+        if ((expr) == EOF)         \
+            sweep_write_failed(o); \
     } while (0)
 /** Open path for writing ("-" or NULL: stdout) in an outfile mode. */
 void sweep_create_file(app_out *o, const char *path, int mode);

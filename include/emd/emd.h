@@ -112,7 +112,7 @@ enum emd_preset {
 
 /** opts.flags bits */
 enum emd_flags {
-    EMD_F_STRICT = 1,       /* an IMF that hits max_sifts fails with EMD_EMAXSIFT */
+    EMD_F_STRICT = 1,        /* an IMF that hits max_sifts fails with EMD_EMAXSIFT */
     EMD_F_SMALL_NATURAL = 2, /* splines through exactly 3 knots are natural (PyEMD), not
                                 the parabola of not-a-knot */
     EMD_F_CLASSIC = 4,       /* emd.m's exact stop conditions: |N_ext - N_zc| <= 1 and
@@ -161,13 +161,13 @@ typedef struct emd_opts {
 
 /** Per-IMF diagnostics written by emd_next_*() (may be NULL there). */
 typedef struct emd_imf_info {
-    uint32_t size;       /* sizeof(emd_imf_info): set by the caller before the call */
-    uint32_t sifts;      /* sifts used (summed over merged candidates) */
-    uint32_t n_segments; /* segments of the generalized IMF (1 = classic IMF) */
-    uint32_t n_merged;   /* candidates merged into this IMF */
+    uint32_t size;         /* sizeof(emd_imf_info): set by the caller before the call */
+    uint32_t sifts;        /* sifts used (summed over merged candidates) */
+    uint32_t n_segments;   /* segments of the generalized IMF (1 = classic IMF) */
+    uint32_t n_merged;     /* candidates merged into this IMF */
     uint32_t max_sift_hit; /* 1 if a candidate stopped at max_sifts */
     uint32_t reserved;
-    double scale;        /* median half-wave length on the support, samples (0 = n/a) */
+    double scale; /* median half-wave length on the support, samples (0 = n/a) */
 } emd_imf_info;
 
 typedef struct emd_f32 emd_f32; /* opaque; lives at the start of the caller's memory */
@@ -230,10 +230,10 @@ EMD_API int emd_residual_f64(const emd_f64 *st, double *res);
  *  than 3 extrema; the rows still sum to x), or an error of begin/next.
  *  info, if not NULL, receives one emd_imf_info per IMF (capacity *n_rows);
  *  the caller sets info[0].size = sizeof(emd_imf_info), which is the stride. */
-EMD_API int emd_decompose_f32(emd_f32 *st, const float *x, float *rows, size_t ld,
-                              size_t *n_rows, emd_imf_info *info);
-EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t ld,
-                              size_t *n_rows, emd_imf_info *info);
+EMD_API int emd_decompose_f32(emd_f32 *st, const float *x, float *rows, size_t ld, size_t *n_rows,
+                              emd_imf_info *info);
+EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t ld, size_t *n_rows,
+                              emd_imf_info *info);
 
 /** emd_decompose_*() for a workspace initialised with EMD_F_LEAN (the
  *  others: EMD_ESTATE): the same rows, statuses and infos, bit for bit, with
@@ -267,12 +267,12 @@ enum emd_ens_method {
 
 /** Ensemble options; fill with emd_ens_opts_init() first.  Append-only. */
 typedef struct emd_ens_opts {
-    uint32_t size;     /* sizeof(emd_ens_opts), set by emd_ens_opts_init() */
-    int32_t method;    /* enum emd_ens_method (EEMD) */
-    uint32_t members;  /* ensemble size, >= 1 (100) */
-    uint32_t rows;     /* output rows including the residue, >= 2; 0 = floor(log2 n) (0) */
-    uint64_t seed;     /* noise seed (0) */
-    double noise;      /* noise amplitude relative to the standard deviation, >= 0 (0.2) */
+    uint32_t size;    /* sizeof(emd_ens_opts), set by emd_ens_opts_init() */
+    int32_t method;   /* enum emd_ens_method (EEMD) */
+    uint32_t members; /* ensemble size, >= 1 (100) */
+    uint32_t rows;    /* output rows including the residue, >= 2; 0 = floor(log2 n) (0) */
+    uint64_t seed;    /* noise seed (0) */
+    double noise;     /* noise amplitude relative to the standard deviation, >= 0 (0.2) */
 } emd_ens_opts;
 
 typedef struct emd_ens_f32 emd_ens_f32; /* opaque, at the start of the caller's memory */
@@ -341,7 +341,7 @@ typedef struct emd_hht_opts {
     int32_t method;    /* enum emd_hht_method (NHT_DQ) */
     uint32_t max_norm; /* normalisation passes, >= 1 (10) */
     uint32_t reserved;
-    double dx;         /* sample spacing of the axis, > 0 (1): frequency in 1/axis unit */
+    double dx; /* sample spacing of the axis, > 0 (1): frequency in 1/axis unit */
 } emd_hht_opts;
 
 EMD_API void emd_hht_opts_init(emd_hht_opts *h);
@@ -416,7 +416,8 @@ EMD_API int emd_energy_f64(const double *rows, size_t n_rows, size_t n, size_t l
 /** Orthogonality index of the rows (emd.m): 0.5 sum_{i != j} |<c_i, c_j>| / <x, x>,
  *  x = the sum of the rows (pass the residue row too to include it, as emd.m
  *  does); into *io.  EMD_OK, or EMD_DONE with 0 when x = 0. */
-EMD_API int emd_orthogonality_f32(const float *rows, size_t n_rows, size_t n, size_t ld, double *io);
+EMD_API int emd_orthogonality_f32(const float *rows, size_t n_rows, size_t n, size_t ld,
+                                  double *io);
 EMD_API int emd_orthogonality_f64(const double *rows, size_t n_rows, size_t n, size_t ld,
                                   double *io);
 /** End effect of one IMF: ratio[0] = |first extremum| / |second extremum| at

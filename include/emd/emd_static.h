@@ -59,7 +59,7 @@
 #define EMD_STATIC_ENS_HDR_BYTES_F64 256u
 /** The largest opts.mirror_n and the smallest opts.min_seg_halfwaves that
  *  emd_opts_check() accepts. */
-#define EMD_STATIC_MAX_MIRROR 16u
+#define EMD_STATIC_MAX_MIRROR        16u
 #define EMD_STATIC_MIN_SEG_HALFWAVES 2u
 /** The largest n of the f32 API (sample positions exact in float). */
 #define EMD_STATIC_MAX_N_F32 (EMD_STATIC_SZ(1) << 24)
@@ -126,14 +126,14 @@
 
 #define EMD_WORKSPACE_F32_IEMD_EFM(n) EMD_WORKSPACE_IEMD_EFM(n, 4u)
 #define EMD_WORKSPACE_F32_IEMD_ENV(n) EMD_WORKSPACE_IEMD_ENV(n, 4u)
-#define EMD_WORKSPACE_F32_EMD(n) EMD_WORKSPACE_EMD(n, 4u)
-#define EMD_WORKSPACE_F32_PYEMD(n) EMD_WORKSPACE_PYEMD(n, 4u)
-#define EMD_WORKSPACE_F32_EEMD(n) EMD_WORKSPACE_EEMD(n, 4u)
+#define EMD_WORKSPACE_F32_EMD(n)      EMD_WORKSPACE_EMD(n, 4u)
+#define EMD_WORKSPACE_F32_PYEMD(n)    EMD_WORKSPACE_PYEMD(n, 4u)
+#define EMD_WORKSPACE_F32_EEMD(n)     EMD_WORKSPACE_EEMD(n, 4u)
 #define EMD_WORKSPACE_F64_IEMD_EFM(n) EMD_WORKSPACE_IEMD_EFM(n, 8u)
 #define EMD_WORKSPACE_F64_IEMD_ENV(n) EMD_WORKSPACE_IEMD_ENV(n, 8u)
-#define EMD_WORKSPACE_F64_EMD(n) EMD_WORKSPACE_EMD(n, 8u)
-#define EMD_WORKSPACE_F64_PYEMD(n) EMD_WORKSPACE_PYEMD(n, 8u)
-#define EMD_WORKSPACE_F64_EEMD(n) EMD_WORKSPACE_EEMD(n, 8u)
+#define EMD_WORKSPACE_F64_EMD(n)      EMD_WORKSPACE_EMD(n, 8u)
+#define EMD_WORKSPACE_F64_PYEMD(n)    EMD_WORKSPACE_PYEMD(n, 8u)
+#define EMD_WORKSPACE_F64_EEMD(n)     EMD_WORKSPACE_EEMD(n, 8u)
 
 /**
  * EMD_WORKSPACE_LEAN(n, elem, mirror_n) == emd_workspace_size_f32 / _f64
@@ -143,13 +143,12 @@
  *                                   cap = n/2 + 1 + 2 K, K = mirror_n + 2
  *   about 2 reals per sample: f32, mirror_n 2: 8 n + 456 bytes at most.
  */
-#define EMD_WORKSPACE_LEAN(n, elem, mirror_n)                                              \
-    (EMD_STATIC_N_OK(n, elem)                                                              \
-         ? EMD_STATIC_HDR_BYTES +                                                          \
-               EMD_STATIC_ALIGN8((4u * (EMD_STATIC_SZ(n) / 2u + 1u +                       \
-                                        2u * (EMD_STATIC_SZ(mirror_n) + 2u)) +             \
-                                  6u * (EMD_STATIC_SZ(mirror_n) + 2u)) *                   \
-                                 (elem))                                                   \
+#define EMD_WORKSPACE_LEAN(n, elem, mirror_n)                                                     \
+    (EMD_STATIC_N_OK(n, elem)                                                                     \
+         ? EMD_STATIC_HDR_BYTES + EMD_STATIC_ALIGN8((4u * (EMD_STATIC_SZ(n) / 2u + 1u +           \
+                                                           2u * (EMD_STATIC_SZ(mirror_n) + 2u)) + \
+                                                     6u * (EMD_STATIC_SZ(mirror_n) + 2u)) *       \
+                                                    (elem))                                       \
          : EMD_STATIC_SZ(0))
 /** The lean EMD, PYEMD and EEMD presets (mirror_n 2) with EMD_F_LEAN set. */
 #define EMD_WORKSPACE_F32_LEAN(n) EMD_WORKSPACE_LEAN(n, 4u, 2u)
@@ -176,13 +175,11 @@
 #define EMD_STATIC_LOG2_4(n, k)                                                \
     (((EMD_STATIC_ULL(n) >> (k)) >= 2u) + ((EMD_STATIC_ULL(n) >> (k)) >= 4u) + \
      ((EMD_STATIC_ULL(n) >> (k)) >= 8u) + ((EMD_STATIC_ULL(n) >> (k)) >= 16u))
-#define EMD_STATIC_FLOOR_LOG2(n)                                        \
-    EMD_STATIC_SZ(EMD_STATIC_LOG2_4(n, 0) + EMD_STATIC_LOG2_4(n, 4) +   \
-                  EMD_STATIC_LOG2_4(n, 8) + EMD_STATIC_LOG2_4(n, 12) +  \
-                  EMD_STATIC_LOG2_4(n, 16) + EMD_STATIC_LOG2_4(n, 20) + \
-                  EMD_STATIC_LOG2_4(n, 24) + EMD_STATIC_LOG2_4(n, 28) + \
-                  EMD_STATIC_LOG2_4(n, 32) + EMD_STATIC_LOG2_4(n, 36) + \
-                  EMD_STATIC_LOG2_4(n, 40) + EMD_STATIC_LOG2_4(n, 44))
+#define EMD_STATIC_FLOOR_LOG2(n)                                                                   \
+    EMD_STATIC_SZ(EMD_STATIC_LOG2_4(n, 0) + EMD_STATIC_LOG2_4(n, 4) + EMD_STATIC_LOG2_4(n, 8) +    \
+                  EMD_STATIC_LOG2_4(n, 12) + EMD_STATIC_LOG2_4(n, 16) + EMD_STATIC_LOG2_4(n, 20) + \
+                  EMD_STATIC_LOG2_4(n, 24) + EMD_STATIC_LOG2_4(n, 28) + EMD_STATIC_LOG2_4(n, 32) + \
+                  EMD_STATIC_LOG2_4(n, 36) + EMD_STATIC_LOG2_4(n, 40) + EMD_STATIC_LOG2_4(n, 44))
 
 /** == emd_max_rows(n, o) for o.max_imfs = max_imfs (n >= EMD_MIN_SAMPLES):
  *  max_imfs + 1, or 2 floor(log2 n) + 8 when max_imfs is 0.  A rows buffer
@@ -200,11 +197,11 @@
 #define EMD_STATIC_HHT_N_OK(n, elem)                              \
     (EMD_STATIC_SZ(n) >= EMD_MIN_SAMPLES &&                       \
      ((elem) != 4 || EMD_STATIC_SZ(n) <= EMD_STATIC_MAX_N_F32) && \
-     EMD_STATIC_SZ(n) <= (SIZE_MAX / (elem) - 64u) / 6u - 16u)
-#define EMD_HHT_WORKSPACE(n, elem)                                                \
-    (EMD_STATIC_HHT_N_OK(n, elem)                                                 \
-         ? EMD_STATIC_ALIGN8((2u * EMD_STATIC_SZ(n) +                             \
-                              4u * ((EMD_STATIC_SZ(n) + 9u) / 2u * 2u)) * (elem)) \
+     EMD_STATIC_SZ(n) <= (SIZE_MAX / (elem)-64u) / 6u - 16u)
+#define EMD_HHT_WORKSPACE(n, elem)                                                                \
+    (EMD_STATIC_HHT_N_OK(n, elem)                                                                 \
+         ? EMD_STATIC_ALIGN8((2u * EMD_STATIC_SZ(n) + 4u * ((EMD_STATIC_SZ(n) + 9u) / 2u * 2u)) * \
+                             (elem))                                                              \
          : EMD_STATIC_SZ(0))
 #define EMD_HHT_WORKSPACE_F32(n) EMD_HHT_WORKSPACE(n, 4u)
 #define EMD_HHT_WORKSPACE_F64(n) EMD_HHT_WORKSPACE(n, 8u)
@@ -215,12 +212,11 @@
  *  these five fields and any valid e (the size depends on neither the
  *  members, the method, the rows nor the seed): the ensemble header, one
  *  inner EMD workspace and two vectors of n reals. */
-#define EMD_ENS_WORKSPACE_BYTES(n, elem, method, mean, stop, mirror_n, min_seg_halfwaves) \
-    (EMD_STATIC_N_OK(n, elem)                                                             \
-         ? ((elem) == 4 ? EMD_STATIC_ENS_HDR_BYTES_F32 : EMD_STATIC_ENS_HDR_BYTES_F64) +  \
-               EMD_WORKSPACE_BYTES(n, elem, method, mean, stop, mirror_n,                 \
-                                   min_seg_halfwaves) +                                   \
-               2u * EMD_STATIC_ALIGN8(EMD_STATIC_SZ(n) * (elem))                          \
+#define EMD_ENS_WORKSPACE_BYTES(n, elem, method, mean, stop, mirror_n, min_seg_halfwaves)      \
+    (EMD_STATIC_N_OK(n, elem)                                                                  \
+         ? ((elem) == 4 ? EMD_STATIC_ENS_HDR_BYTES_F32 : EMD_STATIC_ENS_HDR_BYTES_F64) +       \
+               EMD_WORKSPACE_BYTES(n, elem, method, mean, stop, mirror_n, min_seg_halfwaves) + \
+               2u * EMD_STATIC_ALIGN8(EMD_STATIC_SZ(n) * (elem))                               \
          : EMD_STATIC_SZ(0))
 #define EMD_ENS_WORKSPACE_BYTES_F32(n, method, mean, stop, mirror_n, min_seg_halfwaves) \
     EMD_ENS_WORKSPACE_BYTES(n, 4u, method, mean, stop, mirror_n, min_seg_halfwaves)

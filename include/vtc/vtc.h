@@ -46,33 +46,33 @@ extern "C" {
 /** Status codes.  Values never change. */
 enum vtc_status {
     VTC_OK = 0,
-    VTC_STOP = 1,          /* reserved: the run reached its end */
-    VTC_EINVAL = -1,       /* NULL pointer, bad size field, bad argument */
-    VTC_ENOMEM = -2,       /* out of memory */
-    VTC_ESTATE = -3,       /* call not valid now (model in use by a sim, ...) */
-    VTC_EUNSUP = -4,       /* not built into this library */
-    VTC_ENONFINITE = -5,   /* NaN or infinity given */
-    VTC_EKEY = -6,         /* unknown parameter key */
-    VTC_ERANGE = -7,       /* value out of range or non-physical */
-    VTC_ESTEP = -8,        /* time step above the stability limit */
-    VTC_EDIVERGED = -9,    /* the state became non-finite or ran away */
-    VTC_ESOLVER = -10,     /* a linear solve failed (singular system) */
-    VTC_ECALLBACK = -11,   /* a user callback returned an error */
-    VTC_ESPACE = -12,      /* output buffer too small */
-    VTC_ETRACK = -13       /* a wheel reached the end of the (fixed) modal rail */
+    VTC_STOP = 1,        /* reserved: the run reached its end */
+    VTC_EINVAL = -1,     /* NULL pointer, bad size field, bad argument */
+    VTC_ENOMEM = -2,     /* out of memory */
+    VTC_ESTATE = -3,     /* call not valid now (model in use by a sim, ...) */
+    VTC_EUNSUP = -4,     /* not built into this library */
+    VTC_ENONFINITE = -5, /* NaN or infinity given */
+    VTC_EKEY = -6,       /* unknown parameter key */
+    VTC_ERANGE = -7,     /* value out of range or non-physical */
+    VTC_ESTEP = -8,      /* time step above the stability limit */
+    VTC_EDIVERGED = -9,  /* the state became non-finite or ran away */
+    VTC_ESOLVER = -10,   /* a linear solve failed (singular system) */
+    VTC_ECALLBACK = -11, /* a user callback returned an error */
+    VTC_ESPACE = -12,    /* output buffer too small */
+    VTC_ETRACK = -13     /* a wheel reached the end of the (fixed) modal rail */
 };
 
 /** params.rail_model */
 enum vtc_rail_model {
-    VTC_RAIL_ELEMENT = 0,  /* Hermite Euler-beam elements in a track section that
+    VTC_RAIL_ELEMENT = 0, /* Hermite Euler-beam elements in a track section that
                               travels with the vehicle (default) */
-    VTC_RAIL_MODAL = 1     /* Zhai's modal rail: simply supported, fixed length */
+    VTC_RAIL_MODAL = 1    /* Zhai's modal rail: simply supported, fixed length */
 };
 
 /** params.tread: which Hertz constant formula (when hertz_G_m_N23 = 0) */
 enum vtc_tread {
-    VTC_TREAD_WORN = 0,    /* G = 4.57e-8 R^-0.149 (LM tread) */
-    VTC_TREAD_CONICAL = 1  /* G = 3.86e-8 R^-0.115 */
+    VTC_TREAD_WORN = 0,   /* G = 4.57e-8 R^-0.149 (LM tread) */
+    VTC_TREAD_CONICAL = 1 /* G = 3.86e-8 R^-0.115 */
 };
 
 /** params.ballast_end: the missing neighbour of the end ballast blocks */
@@ -89,67 +89,67 @@ enum vtc_ballast_end {
  * means "derived" (formula or discretisation rule).
  */
 typedef struct vtc_params {
-    uint32_t size;                     /* sizeof(vtc_params), set by vtc_params_init() */
-    int32_t rail_model;                /* enum vtc_rail_model */
-    int32_t rail_modes;                /* modal rail: number of modes, 0 = auto (L/l_s) */
-    int32_t rail_elements_per_bay;     /* element rail: elements per sleeper bay (>= 2) */
-    int32_t tread;                     /* enum vtc_tread */
-    int32_t ballast_end;               /* enum vtc_ballast_end */
-    int32_t ballast_overlap;           /* 1: pyramid formulas with overlapping cones */
-    int32_t rail_lumped_mass;          /* element rail: 1 = lumped mass (diagonal), 0 = consistent */
+    uint32_t size;                 /* sizeof(vtc_params), set by vtc_params_init() */
+    int32_t rail_model;            /* enum vtc_rail_model */
+    int32_t rail_modes;            /* modal rail: number of modes, 0 = auto (L/l_s) */
+    int32_t rail_elements_per_bay; /* element rail: elements per sleeper bay (>= 2) */
+    int32_t tread;                 /* enum vtc_tread */
+    int32_t ballast_end;           /* enum vtc_ballast_end */
+    int32_t ballast_overlap;       /* 1: pyramid formulas with overlapping cones */
+    int32_t rail_lumped_mass;      /* element rail: 1 = lumped mass (diagonal), 0 = consistent */
     /* vehicle (full-car masses; suspension per side) */
-    double car_mass_kg;                /* M_c */
-    double car_pitch_inertia_kg_m2;    /* J_c */
-    double bogie_mass_kg;              /* M_t */
-    double bogie_pitch_inertia_kg_m2;  /* J_t */
-    double wheelset_mass_kg;           /* M_w */
-    double primary_stiffness_N_m;      /* K_pz, per axle box */
-    double primary_damping_N_s_m;      /* C_pz */
-    double secondary_stiffness_N_m;    /* K_sz, per bogie side */
-    double secondary_damping_N_s_m;    /* C_sz */
-    double half_bogie_spacing_m;       /* l_c */
-    double half_wheelbase_m;           /* l_t */
-    double wheel_radius_m;             /* R */
-    double speed_m_s;                  /* v */
+    double car_mass_kg;               /* M_c */
+    double car_pitch_inertia_kg_m2;   /* J_c */
+    double bogie_mass_kg;             /* M_t */
+    double bogie_pitch_inertia_kg_m2; /* J_t */
+    double wheelset_mass_kg;          /* M_w */
+    double primary_stiffness_N_m;     /* K_pz, per axle box */
+    double primary_damping_N_s_m;     /* C_pz */
+    double secondary_stiffness_N_m;   /* K_sz, per bogie side */
+    double secondary_damping_N_s_m;   /* C_sz */
+    double half_bogie_spacing_m;      /* l_c */
+    double half_wheelbase_m;          /* l_t */
+    double wheel_radius_m;            /* R */
+    double speed_m_s;                 /* v */
     /* rail and supports (per rail seat) */
-    double rail_mass_kg_m;             /* m_r */
-    double rail_EI_N_m2;               /* EI */
-    double pad_stiffness_N_m;          /* K_p */
-    double pad_damping_N_s_m;          /* C_p */
-    double sleeper_mass_kg;            /* M_s (half sleeper) */
-    double sleeper_spacing_m;          /* l_s */
-    double ballast_stiffness_N_m;      /* K_b, 0 = formula */
-    double ballast_damping_N_s_m;      /* C_b */
-    double ballast_mass_kg;            /* M_b, 0 = formula */
+    double rail_mass_kg_m;              /* m_r */
+    double rail_EI_N_m2;                /* EI */
+    double pad_stiffness_N_m;           /* K_p */
+    double pad_damping_N_s_m;           /* C_p */
+    double sleeper_mass_kg;             /* M_s (half sleeper) */
+    double sleeper_spacing_m;           /* l_s */
+    double ballast_stiffness_N_m;       /* K_b, 0 = formula */
+    double ballast_damping_N_s_m;       /* C_b */
+    double ballast_mass_kg;             /* M_b, 0 = formula */
     double ballast_shear_stiffness_N_m; /* K_w */
     double ballast_shear_damping_N_s_m; /* C_w */
-    double subgrade_stiffness_N_m;     /* K_f, 0 = formula */
-    double subgrade_damping_N_s_m;     /* C_f */
-    double ballast_density_kg_m3;      /* rho_b */
-    double ballast_modulus_Pa;         /* E_b */
-    double ballast_thickness_m;        /* h_b */
-    double ballast_angle_deg;          /* alpha, stress-distribution angle */
-    double sleeper_support_length_m;   /* l_e, effective support length of half sleeper */
-    double sleeper_width_m;            /* l_b, average sleeper bottom width */
-    double subgrade_K30_Pa_m;          /* E_f */
-    double hertz_G_m_N23;              /* G, 0 = formula from wheel_radius_m and tread */
-    double gravity_m_s2;               /* g */
+    double subgrade_stiffness_N_m;      /* K_f, 0 = formula */
+    double subgrade_damping_N_s_m;      /* C_f */
+    double ballast_density_kg_m3;       /* rho_b */
+    double ballast_modulus_Pa;          /* E_b */
+    double ballast_thickness_m;         /* h_b */
+    double ballast_angle_deg;           /* alpha, stress-distribution angle */
+    double sleeper_support_length_m;    /* l_e, effective support length of half sleeper */
+    double sleeper_width_m;             /* l_b, average sleeper bottom width */
+    double subgrade_K30_Pa_m;           /* E_f */
+    double hertz_G_m_N23;               /* G, 0 = formula from wheel_radius_m and tread */
+    double gravity_m_s2;                /* g */
     /* discretisation and run */
-    double rail_length_m;              /* element: section length; modal: rail length; 0 = auto */
-    double rail_margin_m;              /* rail beyond the outer wheelsets (auto lengths) */
-    double run_length_m;               /* distance of the run; sizes the auto modal rail */
-    double sleeper_x_m;                /* track position of one sleeper (the grid's phase) */
-    double x_start_m;                  /* track position of wheelset 1 at t = 0 */
-    double dt_s;                       /* Zhai step, 0 = auto */
-    double zhai_psi;                   /* Zhai's psi */
-    double zhai_phi;                   /* Zhai's phi */
-    double runaway_m;                  /* divergence: |displacement| above this */
+    double rail_length_m; /* element: section length; modal: rail length; 0 = auto */
+    double rail_margin_m; /* rail beyond the outer wheelsets (auto lengths) */
+    double run_length_m;  /* distance of the run; sizes the auto modal rail */
+    double sleeper_x_m;   /* track position of one sleeper (the grid's phase) */
+    double x_start_m;     /* track position of wheelset 1 at t = 0 */
+    double dt_s;          /* Zhai step, 0 = auto */
+    double zhai_psi;      /* Zhai's psi */
+    double zhai_phi;      /* Zhai's phi */
+    double runaway_m;     /* divergence: |displacement| above this */
     /* integrators (append-only from here) */
-    double rtol;                       /* SUNDIALS: relative tolerance (1e-6) */
-    double atol_m;                     /* SUNDIALS: absolute tolerance of displacements (1e-9 m) */
-    double atol_m_s;                   /* SUNDIALS: absolute tolerance of velocities (1e-6 m/s) */
-    double max_step_s;                 /* SUNDIALS: largest step, 0 = none */
-    int32_t integrator;                /* enum vtc_method (VTC_METHOD_ZHAI) */
+    double rtol;        /* SUNDIALS: relative tolerance (1e-6) */
+    double atol_m;      /* SUNDIALS: absolute tolerance of displacements (1e-9 m) */
+    double atol_m_s;    /* SUNDIALS: absolute tolerance of velocities (1e-6 m/s) */
+    double max_step_s;  /* SUNDIALS: largest step, 0 = none */
+    int32_t integrator; /* enum vtc_method (VTC_METHOD_ZHAI) */
     int32_t reserved1;
 } vtc_params;
 
@@ -163,67 +163,67 @@ enum vtc_method {
 
 /** Counters of a run (vtc_sim_stats()). */
 typedef struct vtc_sim_stats {
-    uint32_t size;            /* sizeof(vtc_sim_stats): set by the caller */
+    uint32_t size; /* sizeof(vtc_sim_stats): set by the caller */
     uint32_t reserved;
-    int64_t steps;            /* integrator steps */
-    int64_t rhs_evals;        /* right-hand-side evaluations (Zhai: one per step) */
-    int64_t jac_evals;        /* Jacobian evaluations */
-    int64_t lin_setups;       /* linear solver setups (factorisations) */
-    int64_t nonlin_iters;     /* Newton iterations */
-    int64_t err_fails;        /* error-test failures */
-    int64_t restarts;         /* re-initialisations (contact changes, section shifts) */
+    int64_t steps;        /* integrator steps */
+    int64_t rhs_evals;    /* right-hand-side evaluations (Zhai: one per step) */
+    int64_t jac_evals;    /* Jacobian evaluations */
+    int64_t lin_setups;   /* linear solver setups (factorisations) */
+    int64_t nonlin_iters; /* Newton iterations */
+    int64_t err_fails;    /* error-test failures */
+    int64_t restarts;     /* re-initialisations (contact changes, section shifts) */
 } vtc_sim_stats;
 
 /** Description of one parameter (vtc_param_describe()). */
 typedef struct vtc_param_desc {
-    const char *key;      /* "car_mass_kg" */
-    const char *symbol;   /* the seed's symbol, "Mc", also accepted as key; "" if none */
-    const char *unit;     /* "kg", "N/m", "1" for dimensionless, "enum" for choices */
-    const char *group;    /* "vehicle", "track", "ballast", "contact", "discretisation", "run" */
-    const char *help;     /* one line; says what 0 means when 0 is "auto" */
-    double def, lo, hi;   /* default and range */
-    int32_t is_integer;   /* 1: stored in an int32_t field */
-    int32_t lo_open;      /* 1: the value must be > lo (strictly) */
-    int32_t zero_auto;    /* 1: 0 is accepted and means "derived / automatic" */
+    const char *key;    /* "car_mass_kg" */
+    const char *symbol; /* the seed's symbol, "Mc", also accepted as key; "" if none */
+    const char *unit;   /* "kg", "N/m", "1" for dimensionless, "enum" for choices */
+    const char *group;  /* "vehicle", "track", "ballast", "contact", "discretisation", "run" */
+    const char *help;   /* one line; says what 0 means when 0 is "auto" */
+    double def, lo, hi; /* default and range */
+    int32_t is_integer; /* 1: stored in an int32_t field */
+    int32_t lo_open;    /* 1: the value must be > lo (strictly) */
+    int32_t zero_auto;  /* 1: 0 is accepted and means "derived / automatic" */
     int32_t reserved;
 } vtc_param_desc;
 
 /** Derived quantities of a model (vtc_model_derived()). */
 typedef struct vtc_derived {
-    uint32_t size;                /* sizeof(vtc_derived): set by the caller */
-    int32_t n_modes;              /* modal rail modes (0 for the element rail) */
-    int32_t n_supports;           /* sleepers in the rail / section */
-    int32_t n_rail_dof;           /* rail unknowns (modes, or nodal w and theta) */
-    int32_t n_dof;                /* all unknowns: rail + 2 n_supports + 10 */
+    uint32_t size;      /* sizeof(vtc_derived): set by the caller */
+    int32_t n_modes;    /* modal rail modes (0 for the element rail) */
+    int32_t n_supports; /* sleepers in the rail / section */
+    int32_t n_rail_dof; /* rail unknowns (modes, or nodal w and theta) */
+    int32_t n_dof;      /* all unknowns: rail + 2 n_supports + 10 */
     int32_t reserved;
-    double hertz_G_m_N23;         /* G used */
-    double static_wheel_load_N;   /* P0 = g (Mc/8 + Mt/4 + Mw/2) */
-    double static_compression_m;  /* delta0 = G P0^(2/3) */
-    double contact_stiffness_N_m; /* kH = 1.5 P0^(1/3) / G */
-    double ballast_mass_kg;       /* used */
-    double ballast_stiffness_N_m; /* used */
-    double subgrade_stiffness_N_m; /* used */
-    double ballast_mass_formula_kg;        /* pyramid formula (overlap as set) */
+    double hertz_G_m_N23;           /* G used */
+    double static_wheel_load_N;     /* P0 = g (Mc/8 + Mt/4 + Mw/2) */
+    double static_compression_m;    /* delta0 = G P0^(2/3) */
+    double contact_stiffness_N_m;   /* kH = 1.5 P0^(1/3) / G */
+    double ballast_mass_kg;         /* used */
+    double ballast_stiffness_N_m;   /* used */
+    double subgrade_stiffness_N_m;  /* used */
+    double ballast_mass_formula_kg; /* pyramid formula (overlap as set) */
     double ballast_stiffness_formula_N_m;
     double subgrade_stiffness_formula_N_m;
-    double cone_overlap_depth_m;  /* h0 = (l_s - l_b) / (2 tan alpha) */
-    double primary_static_deflection_m;    /* (Mc/4 + Mt/2) g / (2 Kpz) */
-    double secondary_static_deflection_m;  /* (Mc/2) g / (2 Ksz) */
-    double rail_length_m;         /* modal: rail; element: section */
-    double element_length_m;      /* element rail (0 for modal) */
-    double omega_max_rad_s;       /* highest frequency with linearised contact */
-    double zeta_max;              /* damping ratio estimated for that mode */
-    double dt_limit_s;            /* step refused above this */
-    double dt_s;                  /* step a sim uses (auto or the given one) */
+    double cone_overlap_depth_m;          /* h0 = (l_s - l_b) / (2 tan alpha) */
+    double primary_static_deflection_m;   /* (Mc/4 + Mt/2) g / (2 Kpz) */
+    double secondary_static_deflection_m; /* (Mc/2) g / (2 Ksz) */
+    double rail_length_m;                 /* modal: rail; element: section */
+    double element_length_m;              /* element rail (0 for modal) */
+    double omega_max_rad_s;               /* highest frequency with linearised contact */
+    double zeta_max;                      /* damping ratio estimated for that mode */
+    double dt_limit_s;                    /* step refused above this */
+    double dt_s;                          /* step a sim uses (auto or the given one) */
 } vtc_derived;
 
 /** Compressed sparse column matrix (vtc_model_matrix()). */
 typedef struct vtc_csc {
     int64_t nrows, ncols;
-    int64_t nnz;          /* in: capacity of rowind/val; out: entries */
-    int64_t *colptr;      /* ncols + 1 */
-    int64_t *rowind;      /* nnz */
-    double *val;          /* nnz */
+    int64_t nnz;     /* in: capacity of rowind/val; out: entries */
+    int64_t *colptr; /* ncols + 1 */
+    int64_t *rowind; /* nnz */
+    double *val;     /* nnz */
 } vtc_csc;
 
 /** vtc_model_matrix() which */
@@ -295,12 +295,11 @@ VTC_API int vtc_model_set_dt(vtc_model *m, double dt_s);
 /** z0 = A (1 - cos(2 pi (x - from)/L + phase)) / 2 on from <= x <= to; from
  *  and to may be -HUGE_VAL / HUGE_VAL for the whole track (with from =
  *  -HUGE_VAL the phase counts from x = 0: z0 = A (1 - cos(2 pi x/L + phase)) / 2). */
-VTC_API int vtc_model_add_harmonic(vtc_model *m, double wavelength_m, double depth_m,
-                                   double from_m, double to_m, double phase_rad);
+VTC_API int vtc_model_add_harmonic(vtc_model *m, double wavelength_m, double depth_m, double from_m,
+                                   double to_m, double phase_rad);
 /** One cosine dip (depth > 0) or bump (depth < 0): z0 = A (1 - cos(2 pi (x - at)/L)) / 2
  *  on at <= x <= at + L. */
-VTC_API int vtc_model_add_cosine(vtc_model *m, double wavelength_m, double depth_m,
-                                 double at_m);
+VTC_API int vtc_model_add_cosine(vtc_model *m, double wavelength_m, double depth_m, double at_m);
 /** Measured profile (copied): x strictly increasing, n >= 2; natural cubic
  *  spline inside, the end values held outside. */
 VTC_API int vtc_model_add_profile(vtc_model *m, const double *x_m, const double *z_m, size_t n);

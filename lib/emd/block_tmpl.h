@@ -35,14 +35,14 @@ typedef struct emdi_blk {
     uint64_t have_tail;            /* the tail holds the previous block's rows */
     uint64_t blocks;               /* blocks decomposed in this stream */
     uint64_t off_x, off_tail, off_ws, ws_bytes;
-    emd_opts o;                    /* validated options, max_imfs = rows - 1 */
+    emd_opts o; /* validated options, max_imfs = rows - 1 */
 } emdi_blk;
 /* emd_static.h's number for it (C99: an array of negative size on drift) */
-typedef char emdi_static_block_hdr[EMD_STATIC_BLOCK_HDR_BYTES ==
-                                           (sizeof(emdi_blk) + (EMD_ALIGN - 1)) / EMD_ALIGN *
-                                               EMD_ALIGN
-                                       ? 1
-                                       : -1];
+typedef char
+    emdi_static_block_hdr[EMD_STATIC_BLOCK_HDR_BYTES ==
+                                  (sizeof(emdi_blk) + (EMD_ALIGN - 1)) / EMD_ALIGN * EMD_ALIGN
+                              ? 1
+                              : -1];
 /* The layout part of the header (kept small: frames on an MCU). */
 typedef struct emdi_blk_off {
     uint64_t off_x, off_tail, off_ws, ws_bytes;
@@ -176,8 +176,8 @@ FN(emd_block_attach)(BST **out, void *mem, size_t bytes)
     if (c->size != sizeof(emd_opts) || emd_opts_check(c) != EMD_OK ||
         (uint64_t)c->max_imfs + 1u != st->b.rows)
         return EMD_ESTATE;
-    size_t need = FN(blk_layout)((size_t)st->b.block, (size_t)st->b.overlap, (size_t)st->b.rows,
-                                 c, &chk);
+    size_t need =
+        FN(blk_layout)((size_t)st->b.block, (size_t)st->b.overlap, (size_t)st->b.rows, c, &chk);
     if (need == 0 || need != st->b.bytes || chk.off_x != st->b.off_x ||
         chk.off_tail != st->b.off_tail || chk.off_ws != st->b.off_ws ||
         chk.ws_bytes != st->b.ws_bytes)

@@ -60,8 +60,8 @@ emdi_load_sized(void *dst, size_t dst_size, const void *src)
 /* ------------------------------------------------------------------------ */
 
 #define EMDI_D_SIGN ((uint64_t)1 << 63)
-#define EMDI_D_EXP ((uint64_t)0x7FF << 52)
-#define EMDI_D_MAN (((uint64_t)1 << 52) - 1u)
+#define EMDI_D_EXP  ((uint64_t)0x7FF << 52)
+#define EMDI_D_MAN  (((uint64_t)1 << 52) - 1u)
 
 static uint64_t
 dbits(double d)
@@ -126,7 +126,7 @@ emdi_d2f(double d)
     } else if (ex == 0) {
         b = 0; /* zero or a double subnormal: below half the least float */
     } else {
-        int e = ex - 1023;        /* d = m 2^(e - 52) */
+        int e = ex - 1023; /* d = m 2^(e - 52) */
         uint64_t m = man | ((uint64_t)1 << 52);
         int sh = e >= -126 ? 29 : -97 - e; /* bits dropped: 24-bit or subnormal result */
         if (e > 127) {
@@ -284,8 +284,8 @@ emdi_opts_load(emd_opts *dst, const emd_opts *src)
         return EMD_EINVAL;
     if (o->min_seg_halfwaves < 2 || o->merge > 1)
         return EMD_EINVAL;
-    if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL | EMD_F_CLASSIC |
-                                EMD_F_LEAN)) != 0)
+    if ((o->flags & ~(uint32_t)(EMD_F_STRICT | EMD_F_SMALL_NATURAL | EMD_F_CLASSIC | EMD_F_LEAN)) !=
+        0)
         return EMD_EINVAL;
     /* the lean workspace has the classic EMD's envelope mean only */
     if ((o->flags & EMD_F_LEAN) && (o->method != EMD_METHOD_EMD || o->mean != EMD_MEAN_ENV))

@@ -15,7 +15,11 @@ void *memmove(void *dst, const void *src, size_t n);
 void *memset(void *dst, int c, size_t n);
 
 #ifdef EMD_DEBUG
-#define EMD_ASSERT(c) do { if (!(c)) __builtin_trap(); } while (0)
+#define EMD_ASSERT(c)         \
+    do {                      \
+        if (!(c))             \
+            __builtin_trap(); \
+    } while (0)
 #else
 #define EMD_ASSERT(c) ((void)0)
 #endif
@@ -65,9 +69,9 @@ int emdi_hht_opts_load(emd_hht_opts *dst, const emd_hht_opts *src);
  * double arithmetic (hht_common.c). */
 float emdi_hht_dx_f32(const emd_hht_opts *o);
 
-#define EMDI_MAGIC_F32 0x454d4433u /* "EMD3" */
-#define EMDI_MAGIC_F64 0x454d4436u /* "EMD6" */
-#define EMDI_ABI 1u
+#define EMDI_MAGIC_F32  0x454d4433u /* "EMD3" */
+#define EMDI_MAGIC_F64  0x454d4436u /* "EMD6" */
+#define EMDI_ABI        1u
 #define EMDI_MAX_MIRROR 16u
 
 /* Run state of a workspace. */
@@ -78,21 +82,21 @@ enum { EMDI_READY = 1, EMDI_RUNNING = 2, EMDI_FINISHED = 3 };
 typedef struct emdi_hdr {
     uint32_t magic;
     uint32_t abi;
-    uint32_t elem;        /* sizeof(real) */
+    uint32_t elem; /* sizeof(real) */
     uint32_t state;
     uint64_t n;
-    uint64_t bytes;       /* bytes actually used */
-    emd_opts o;           /* validated copy of the options */
+    uint64_t bytes; /* bytes actually used */
+    emd_opts o;     /* validated copy of the options */
     /* run state */
-    uint32_t n_imfs;      /* IMFs returned by emd_next */
-    uint32_t n_extract;   /* candidates extracted (merged ones included) */
-    uint32_t pending;     /* h holds the next IMF candidate (not yet subtracted) */
+    uint32_t n_imfs;    /* IMFs returned by emd_next */
+    uint32_t n_extract; /* candidates extracted (merged ones included) */
+    uint32_t pending;   /* h holds the next IMF candidate (not yet subtracted) */
     uint32_t pend_sifts, pend_segments, pend_maxhit;
-    uint32_t truncated;   /* stopped by max_imfs while more IMFs were possible */
-    uint32_t exhausted;   /* a look-ahead found no further candidate */
+    uint32_t truncated; /* stopped by max_imfs while more IMFs were possible */
+    uint32_t exhausted; /* a look-ahead found no further candidate */
     double pend_scale;
-    double prev_scale;    /* scale of the last IMF returned (merge rule), <= 0: none */
-    double xmax;          /* max |x| of the input */
+    double prev_scale; /* scale of the last IMF returned (merge rule), <= 0: none */
+    double xmax;       /* max |x| of the input */
     /* array offsets in bytes from the header, and capacities in elements */
     uint64_t off_r, off_h, off_m, off_a, off_k[5], off_seg;
     uint64_t cap_k, cap_seg;

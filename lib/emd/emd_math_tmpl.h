@@ -29,18 +29,19 @@
 
 #if EMD_R_IS_F32
 typedef uint32_t FN(emdi_bits);
-#define MB_MANT 23
-#define MB_BIAS 127
+#define MB_MANT    23
+#define MB_BIAS    127
 #define MB_EXPMASK 0xffu
 #else
 typedef uint64_t FN(emdi_bits);
-#define MB_MANT 52
-#define MB_BIAS 1023
+#define MB_MANT    52
+#define MB_BIAS    1023
 #define MB_EXPMASK 0x7ffu
 #endif
 
 /* x = m 2^e with m in [1, 2) for normal positive x */
-static inline R FN(emdi_frexp)(R x, int *e)
+static inline R
+FN(emdi_frexp)(R x, int *e)
 {
     FN(emdi_bits) u;
     int adj = 0;
@@ -57,7 +58,8 @@ static inline R FN(emdi_frexp)(R x, int *e)
 }
 
 /* 2^e for e in the normal range */
-static inline R FN(emdi_pow2)(int e)
+static inline R
+FN(emdi_pow2)(int e)
 {
     FN(emdi_bits) u = (FN(emdi_bits))(e + MB_BIAS) << MB_MANT;
     R x;
@@ -65,7 +67,8 @@ static inline R FN(emdi_pow2)(int e)
     return x;
 }
 
-static inline R FN(emdi_sqrt)(R x)
+static inline R
+FN(emdi_sqrt)(R x)
 {
     if (!(x > (R)0))
         return (R)0;
@@ -84,7 +87,8 @@ static inline R FN(emdi_sqrt)(R x)
     return y * FN(emdi_pow2)(e / 2);
 }
 
-static inline R FN(emdi_log)(R x)
+static inline R
+FN(emdi_log)(R x)
 {
     if (!(x > (R)0))
         return -R_MAX;
@@ -105,7 +109,8 @@ static inline R FN(emdi_log)(R x)
     return (R)2 * sum + (R)e * (R)0.69314718055994530942;
 }
 
-static inline void FN(emdi_sincos)(R x, R *s, R *c)
+static inline void
+FN(emdi_sincos)(R x, R *s, R *c)
 {
     /* k = nearest integer to x / (pi/2); r = x - k pi/2 (two-part pi/2) */
     R q = x * (R)0.63661977236758134308;
@@ -144,7 +149,8 @@ static inline void FN(emdi_sincos)(R x, R *s, R *c)
 }
 
 /* atan(t) for 0 <= t <= 1 */
-static inline R FN(emdi_atan01)(R t)
+static inline R
+FN(emdi_atan01)(R t)
 {
     /* two halvings atan t = 2 atan(t / (1 + sqrt(1 + t^2))): |t| <= 0.199 */
     R u = t / ((R)1 + FN(emdi_sqrt)((R)1 + t * t));
@@ -157,7 +163,8 @@ static inline R FN(emdi_atan01)(R t)
     return (R)4 * sum;
 }
 
-static inline R FN(emdi_atan2)(R y, R x)
+static inline R
+FN(emdi_atan2)(R y, R x)
 {
     static const R pi = (R)3.14159265358979323846, half_pi = (R)1.57079632679489661923;
     R ay = y < (R)0 ? -y : y, ax = x < (R)0 ? -x : x;

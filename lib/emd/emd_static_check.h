@@ -14,11 +14,8 @@
 #include "emd_internal.h"
 #include "emd/emd_static.h"
 
-typedef char emdi_static_hdr_bytes[EMD_STATIC_HDR_BYTES ==
-                                           (sizeof(emdi_hdr) + (EMD_ALIGN - 1)) / EMD_ALIGN *
-                                               EMD_ALIGN
-                                       ? 1
-                                       : -1];
+typedef char emdi_static_hdr_bytes
+    [EMD_STATIC_HDR_BYTES == (sizeof(emdi_hdr) + (EMD_ALIGN - 1)) / EMD_ALIGN * EMD_ALIGN ? 1 : -1];
 typedef char emdi_static_max_mirror[EMD_STATIC_MAX_MIRROR == EMDI_MAX_MIRROR ? 1 : -1];
 typedef char emdi_static_align[EMD_ALIGN == 8 ? 1 : -1];
 

@@ -16,7 +16,7 @@ struct ST {
     emdi_hdr h;
 };
 
-#define PTR(st, off) ((R *)(void *)((unsigned char *)(st) + (size_t)(off)))
+#define PTR(st, off)  ((R *)(void *)((unsigned char *)(st) + (size_t)(off)))
 #define CPTR(st, off) ((const R *)(const void *)((const unsigned char *)(st) + (size_t)(off)))
 
 /* ------------------------------------------------------------------------ */
@@ -187,8 +187,8 @@ plateau_pos(size_t a, size_t b, int plat)
  * The strict-extremum loop is branch-free (stores are unconditional, the
  * counts advance by the predicate); plateaus take a slow path. */
 static void
-scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm,
-     R *s1, R *s2, scanres *res)
+scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1, R *s2,
+     scanres *res)
 {
     size_t ne = 0, nzc = 0;
     const int plat = o->plateau;
@@ -300,8 +300,8 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
 
 /* Merge the max and min lists into one position-ordered list (p, v, ismax). */
 static size_t
-merge_lists(const R *pM, const R *vM, size_t nM, const R *pm, const R *vm, size_t nm, R *p,
-            R *v, int *first_max)
+merge_lists(const R *pM, const R *vM, size_t nM, const R *pm, const R *vm, size_t nm, R *p, R *v,
+            int *first_max)
 {
     size_t i = 0, j = 0, k = 0;
     *first_max = (nM > 0 && (nm == 0 || pM[0] < pm[0]));
@@ -675,7 +675,8 @@ mirror_side(const side *s, const R *x, size_t L, uint32_t nb, R *DA, R *zA, size
         qb.count = nB;
     }
     /* mirrored knots must reach beyond the end, else mirror about the end */
-    if (ds > (R)0 && (sel_min_mirror(&qb, ds, s, 0) > (R)0 || sel_min_mirror(&qa, ds, s, 1) > (R)0)) {
+    if (ds > (R)0 &&
+        (sel_min_mirror(&qb, ds, s, 0) > (R)0 || sel_min_mirror(&qa, ds, s, 1) > (R)0)) {
         if (a_first) {
             qa.from = 0;
             qa.count = nA < nb ? nA : nb;
@@ -764,8 +765,8 @@ place_side(R *t, size_t *lo, size_t *hi, size_t c, int left, size_t L)
  * place in (t, z) around the real extrema at offset pad.  Returns start and
  * count. */
 static EMDI_NOINLINE void
-env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t nA, R *tB,
-          R *zB, size_t nB, size_t pad, size_t *sA, size_t *kA, size_t *sB, size_t *kB)
+env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t nA, R *tB, R *zB,
+          size_t nB, size_t pad, size_t *sA, size_t *kA, size_t *sB, size_t *kB)
 {
     /* the virtual knots go straight into the pad regions of (t, z): at most
      * mirror_n + 1 < pad per side, nearest to the end first */
@@ -778,8 +779,7 @@ env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t
         size_t iA = left ? lo_A - 1 : hi_A, iB = left ? lo_B - 1 : hi_B;
         ptrdiff_t st = left ? -1 : 1;
         if (e == EMD_ENDS_MIRROR) {
-            mirror_side(&s, x, L, c->o->mirror_n, tA + iA, zA + iA, &cA, tB + iB, zB + iB, &cB,
-                        st);
+            mirror_side(&s, x, L, c->o->mirror_n, tA + iA, zA + iA, &cA, tB + iB, zB + iB, &cB, st);
         } else {
             cA = simple_side(e, &s, x, L, 1, tA + iA, zA + iA);
             cB = simple_side(e, &s, x, L, 0, tB + iB, zB + iB);
@@ -1061,8 +1061,8 @@ mean_efm(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
 /* Local mean of segment x[0..L-1] after scan() filled the extrema regions.
  * Returns 0 when the segment has too few extrema for a mean. */
 static int
-local_mean(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms,
-           R *as, sums *sm)
+local_mean(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode, R *ms, R *as,
+           sums *sm)
 {
     if (sr->nM == 0 || sr->nm == 0 || sr->nM + sr->nm < 3)
         return 0;
@@ -1135,8 +1135,8 @@ segment(ctx *c, int first)
     size_t pad = (size_t)o->mirror_n + 2u;
     R *p = c->k[2], *d = c->k[3];
     int fm;
-    size_t K = merge_lists(c->k[0] + pad, NULL, sr.nM, c->k[0] + c->half + pad, NULL, sr.nm, p,
-                           NULL, &fm);
+    size_t K =
+        merge_lists(c->k[0] + pad, NULL, sr.nM, c->k[0] + c->half + pad, NULL, sr.nm, p, NULL, &fm);
     size_t mseg = o->min_seg_halfwaves;
     if (K < 2 * mseg)
         return;
@@ -1482,8 +1482,8 @@ imf_scale(ctx *c)
     size_t pad = (size_t)c->o->mirror_n + 2u;
     R *p = c->k[2], *v = c->k[3];
     int fm;
-    size_t K = merge_lists(c->k[0] + pad, NULL, sr.nM, c->k[0] + c->half + pad, NULL, sr.nm, p,
-                           NULL, &fm);
+    size_t K =
+        merge_lists(c->k[0] + pad, NULL, sr.nM, c->k[0] + c->half + pad, NULL, sr.nm, p, NULL, &fm);
     if (K < 3)
         return (R)0;
     size_t q = 0, si = 0;
@@ -1873,8 +1873,7 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
 }
 
 EMD_API int
-FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows,
-                       emd_imf_info *info)
+FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
 {
     size_t isz;
     int rc = decompose_args(st, x, rows, ld, n_rows, info, 1, &isz);

@@ -27,18 +27,18 @@ int emdi_ens_opts_load(emd_ens_opts *dst, const emd_ens_opts *src);
 struct EST {
     uint32_t magic;
     uint32_t abi;
-    uint32_t elem; /* sizeof(R) */
+    uint32_t elem;  /* sizeof(R) */
     uint32_t state; /* EMDI_READY */
     uint64_t n;
-    uint64_t bytes;    /* bytes used, header included */
-    uint64_t rows;     /* M: IMF rows + the residue */
-    uint64_t off_emd;  /* inner EMD workspace, bytes from the header */
+    uint64_t bytes;   /* bytes used, header included */
+    uint64_t rows;    /* M: IMF rows + the residue */
+    uint64_t off_emd; /* inner EMD workspace, bytes from the header */
     uint64_t emd_bytes;
     uint64_t off_a, off_b; /* two vectors of n reals */
-    emd_opts o;        /* validated inner options, max_imfs = M - 1 */
-    emd_ens_opts e;    /* validated ensemble options */
-    R noise;           /* e.noise in R */
-    R tol;             /* residue tolerance of the inner EMD in R (f32: >= 1e-5,
+    emd_opts o;            /* validated inner options, max_imfs = M - 1 */
+    emd_ens_opts e;        /* validated ensemble options */
+    R noise;               /* e.noise in R */
+    R tol;                 /* residue tolerance of the inner EMD in R (f32: >= 1e-5,
                           as emd_tmpl.h ctx_load) */
 };
 
@@ -339,8 +339,8 @@ FN(emd_ens_init)(EST **out, void *mem, size_t bytes, size_t n, const emd_opts *o
         return EMD_ESPACE;
     size_t off = emdi_align_up(sizeof(EST));
     ST *inner = NULL;
-    int rc = FN(emd_init)(&inner, (unsigned char *)mem + off, FN(emd_workspace_size)(n, &io), n,
-                          &io);
+    int rc =
+        FN(emd_init)(&inner, (unsigned char *)mem + off, FN(emd_workspace_size)(n, &io), n, &io);
     if (rc != EMD_OK)
         return rc;
     EST *st = (EST *)mem;

@@ -113,7 +113,7 @@ FN(hhti_end_vertex)(const R *x, size_t n, int left, R *pos, R *val, int *is_max)
  * *first_max the kind of the first (kinds alternate).  At least one free
  * slot stays before *t / *z and after the last one. */
 static size_t
-FN(hhti_extrema)(FN(hhti) *w, int want_v, R **t, R **z, int *first_max)
+FN(hhti_extrema)(FN(hhti) * w, int want_v, R **t, R **z, int *first_max)
 {
     scanres sr;
     size_t pad = (size_t)FN(hhti_pad), n = w->n;
@@ -212,7 +212,7 @@ FN(hhti_apply)(const spl *sp, R *F, R *E, size_t n, R floor)
  * F /= e, E *= e.  Returns 0 (nothing done) when F has < 2 extrema, else 1
  * with max |e - 1| in *dev. */
 static EMDI_NOINLINE int
-FN(hhti_pass)(FN(hhti) *w, R *dev)
+FN(hhti_pass)(FN(hhti) * w, R *dev)
 {
     size_t n = w->n;
     int first_max;
@@ -314,8 +314,8 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
     w.V = w.P + cap;
     /* scan() reads only plateau and refine; a constant, not a copy on the
      * stack (small frames on an MCU) */
-    static const emd_opts so = {.size = sizeof(emd_opts), .plateau = EMD_PLATEAU_CENTER,
-                                .refine = 1};
+    static const emd_opts so = {
+        .size = sizeof(emd_opts), .plateau = EMD_PLATEAU_CENTER, .refine = 1};
     w.so = &so;
 #if EMD_R_IS_F32
     w.knot_tol = (R)1e-4 + (R)n * (R)4 * FLT_EPSILON; /* as the sifting (emd_tmpl.h) */

@@ -64,8 +64,7 @@ lean_rev(R *v, size_t a, size_t b)
 /* One extremum (position p, kind ismax) found by the walk: scan()'s value
  * and parabolic refinement, the same operations in the same order. */
 static EMDI_NOINLINE void
-lean_emit(const R *x, const emd_opts *o, R p, int ismax, int want_max, const lean *q,
-          lscan *s)
+lean_emit(const R *x, const emd_opts *o, R p, int ismax, int want_max, const lean *q, lscan *s)
 {
     R v = x[(size_t)p];
     if (o->refine) {
@@ -201,11 +200,9 @@ lean_env(ctx *c, const R *x, size_t L, int want_max, const lean *q, const lscan 
         size_t cnt, cdum;
         if (e == EMD_ENDS_MIRROR) {
             if (want_max)
-                mirror_side(&sd, x, L, (uint32_t)nb, q->t + iw, q->z + iw, &cnt, dD, dz, &cdum,
-                            st);
+                mirror_side(&sd, x, L, (uint32_t)nb, q->t + iw, q->z + iw, &cnt, dD, dz, &cdum, st);
             else
-                mirror_side(&sd, x, L, (uint32_t)nb, dD, dz, &cdum, q->t + iw, q->z + iw, &cnt,
-                            st);
+                mirror_side(&sd, x, L, (uint32_t)nb, dD, dz, &cdum, q->t + iw, q->z + iw, &cnt, st);
         } else {
             cnt = simple_side(e, &sd, x, L, want_max, q->t + iw, q->z + iw);
         }

@@ -18,7 +18,8 @@ typedef struct asm3 {
     vtci_trip K, C, M;
 } asm3;
 
-static int add2(vtci_trip *t, int64_t a, int64_t b, double k)
+static int
+add2(vtci_trip *t, int64_t a, int64_t b, double k)
 {
     /* k (e_a - e_b)(e_a - e_b)^T, b may be -1 (ground) */
     int rc = vtci_trip_add(t, a, a, k);
@@ -31,7 +32,8 @@ static int add2(vtci_trip *t, int64_t a, int64_t b, double k)
 }
 
 /* spring between linear combinations: k (c.x)(c.x)^T */
-static int addvec(vtci_trip *t, const int64_t *ix, const double *c, int n, double k)
+static int
+addvec(vtci_trip *t, const int64_t *ix, const double *c, int n, double k)
 {
     for (int a = 0; a < n; a++)
         for (int b = 0; b < n; b++)
@@ -40,7 +42,8 @@ static int addvec(vtci_trip *t, const int64_t *ix, const double *c, int n, doubl
     return VTC_OK;
 }
 
-static int assemble(vtc_model *m)
+static int
+assemble(vtc_model *m)
 {
     const vtc_params *p = &m->p;
     asm3 A;
@@ -77,7 +80,8 @@ static int assemble(vtc_model *m)
                     /* half the element's mass on each node's w; rotary inertia
                      * m h^3 / 4 per element end (m h^3 / 2 per interior node) */
                     if (g[a] >= 0)
-                        rc |= vtci_trip_add(&A.M, g[a], g[a], (a % 2 == 0) ? 0.5 * mr * h : 0.25 * mr * h * h * h);
+                        rc |= vtci_trip_add(&A.M, g[a], g[a],
+                                            (a % 2 == 0) ? 0.5 * mr * h : 0.25 * mr * h * h * h);
                 }
         }
         /* pads at the sleeper nodes i e, i = 1..nb-1 */
@@ -230,7 +234,8 @@ static int assemble(vtc_model *m)
     return VTC_OK;
 }
 
-void vtci_model_minv(const vtc_model *m, double *r)
+void
+vtci_model_minv(const vtc_model *m, double *r)
 {
     size_t i0 = 0;
     if (m->mband.l) {
@@ -242,7 +247,8 @@ void vtci_model_minv(const vtc_model *m, double *r)
         r[i] *= mi[i];
 }
 
-void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double *r)
+void
+vtci_model_kc(const vtc_model *m, const double *x, const double *v, double *r)
 {
     const size_t *ptr = m->kc_ptr;
     const int32_t *col = m->kc_col;
@@ -258,7 +264,8 @@ void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double 
 /* The element rail's interior nodes 2..J-2 (w_j at 2j-1, theta_j at 2j),
  * the pads, sleepers and ballast blocks evaluated from their equations
  * (docs/vtc-model.md §3) instead of the matrix; check_vtc compares both. */
-void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double *r)
+void
+vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double *r)
 {
     if (!m->structured) {
         memcpy(r, m->fg, m->n * sizeof *r);
@@ -315,7 +322,8 @@ void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, do
 
 /* CSR of K and C on the union of their patterns (both are symmetric, so
  * the columns of the CSC are the rows). */
-static int build_kc(vtc_model *m)
+static int
+build_kc(vtc_model *m)
 {
     size_t n = m->n;
     const vtc_csc *K = &m->K, *C = &m->C;
@@ -366,7 +374,8 @@ static int build_kc(vtc_model *m)
     return VTC_OK;
 }
 
-int vtci_assemble(vtc_model *m)
+int
+vtci_assemble(vtc_model *m)
 {
     int rc = assemble(m);
     return rc ? rc : build_kc(m);

@@ -8,15 +8,17 @@
 #include "vtci_contact.h"
 #include "vtci_csc.h"
 
-double vtc_hertz_constant(double R, int32_t tread)
+double
+vtc_hertz_constant(double R, int32_t tread)
 {
     if (!(R > 0.0) || !isfinite(R))
         return 0.0;
     return tread == VTC_TREAD_CONICAL ? 3.86e-8 * pow(R, -0.115) : 4.57e-8 * pow(R, -0.149);
 }
 
-int vtci_contact_block_add(vtc_csc *J, const int64_t *idx, const double *w, size_t c,
-                           int64_t zw, double k, const double *scale)
+int
+vtci_contact_block_add(vtc_csc *J, const int64_t *idx, const double *w, size_t c, int64_t zw,
+                       double k, const double *scale)
 {
     /* the order of the operations is the SUNDIALS Jacobian's (bit for bit) */
     double *v = J->val;

@@ -5,7 +5,8 @@
 
 #include "vtci_csc.h"
 
-int vtci_trip_add(vtci_trip *t, int64_t i, int64_t j, double v)
+int
+vtci_trip_add(vtci_trip *t, int64_t i, int64_t j, double v)
 {
     if (v == 0.0)
         return VTC_OK;
@@ -32,7 +33,8 @@ int vtci_trip_add(vtci_trip *t, int64_t i, int64_t j, double v)
     return VTC_OK;
 }
 
-void vtci_trip_free(vtci_trip *t)
+void
+vtci_trip_free(vtci_trip *t)
 {
     free(t->i);
     free(t->j);
@@ -40,7 +42,8 @@ void vtci_trip_free(vtci_trip *t)
     memset(t, 0, sizeof *t);
 }
 
-void vtci_csc_free(vtc_csc *a)
+void
+vtci_csc_free(vtc_csc *a)
 {
     free(a->colptr);
     free(a->rowind);
@@ -48,7 +51,8 @@ void vtci_csc_free(vtc_csc *a)
     memset(a, 0, sizeof *a);
 }
 
-int vtci_csc_from_trip(const vtci_trip *t, int64_t nrows, int64_t ncols, double drop, vtc_csc *out)
+int
+vtci_csc_from_trip(const vtci_trip *t, int64_t nrows, int64_t ncols, double drop, vtc_csc *out)
 {
     size_t nc = (size_t)ncols, nt = t->n;
     int64_t *cnt = calloc(nc + 1, sizeof *cnt);
@@ -148,7 +152,8 @@ int vtci_csc_from_trip(const vtci_trip *t, int64_t nrows, int64_t ncols, double 
     return VTC_OK;
 }
 
-void vtci_csc_gaxpy(const vtc_csc *a, double alpha, const double *x, double *y)
+void
+vtci_csc_gaxpy(const vtc_csc *a, double alpha, const double *x, double *y)
 {
     const int64_t *cp = a->colptr, *ri = a->rowind;
     const double *v = a->val;
@@ -162,7 +167,8 @@ void vtci_csc_gaxpy(const vtc_csc *a, double alpha, const double *x, double *y)
 }
 
 /* Band Cholesky A = L L^T, L stored row-major: row i holds L[i][i-b..i]. */
-int vtci_band_factor(vtci_band *a)
+int
+vtci_band_factor(vtci_band *a)
 {
     size_t n = a->n, b = a->b, w = b + 1;
     double *l = a->l;
@@ -187,7 +193,8 @@ int vtci_band_factor(vtci_band *a)
     return VTC_OK;
 }
 
-void vtci_band_solve(const vtci_band *a, double *x)
+void
+vtci_band_solve(const vtci_band *a, double *x)
 {
     size_t n = a->n, b = a->b, w = b + 1;
     const double *l = a->l;
@@ -207,7 +214,8 @@ void vtci_band_solve(const vtci_band *a, double *x)
     }
 }
 
-int64_t vtci_csc_find(const vtc_csc *a, int64_t r, int64_t c)
+int64_t
+vtci_csc_find(const vtc_csc *a, int64_t r, int64_t c)
 {
     if (c < 0 || c >= a->ncols)
         return -1;

@@ -18,13 +18,15 @@
 #include "vtci_rail.h"
 #include "vtci_sim.h"
 
-double vtci_wheel_x(const vtc_sim *s, int j, double t)
+double
+vtci_wheel_x(const vtc_sim *s, int j, double t)
 {
     return s->m->p.x_start_m + s->m->woff[j] + s->speed * t;
 }
 
 /* a = M^-1 (F(t, x) - C v - K x); records P, z_r, z0 under the wheels */
-int vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
+int
+vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
 {
     const vtc_model *m = s->m;
     vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
@@ -52,7 +54,8 @@ int vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, doubl
 
 /* Shift the element rail's section by one bay: drop the rear bay, append a
  * bay at rest in front (the mesh is uniform, so M, C, K are unchanged). */
-void vtci_shift_array(const vtc_model *m, double *y)
+void
+vtci_shift_array(const vtc_model *m, double *y)
 {
     size_t J = m->nj, e = (size_t)m->e;
     /* rail nodes: new node j <- old node j + e */
@@ -80,7 +83,8 @@ void vtci_shift_array(const vtc_model *m, double *y)
     y[m->ib + ns - 1] = 0.0;
 }
 
-int vtci_sim_check(vtc_sim *s)
+int
+vtci_sim_check(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     size_t n = m->n;
@@ -99,36 +103,41 @@ int vtci_sim_check(vtc_sim *s)
         return VTC_EDIVERGED;
     }
     double lim = m->p.runaway_m;
-    static const char *const nm[VTCI_NV] = {"z_c", "beta_c", "z_t1", "beta_t1", "z_t2",
-                                      "beta_t2", "z_w1", "z_w2", "z_w3", "z_w4"};
+    static const char *const nm[VTCI_NV] = {"z_c",     "beta_c", "z_t1", "beta_t1", "z_t2",
+                                            "beta_t2", "z_w1",   "z_w2", "z_w3",    "z_w4"};
     for (size_t k = 0; k < VTCI_NV; k++)
         if (fabs(s->x[m->iv + k]) > lim) {
-            vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: |%s| = %.4g exceeds runaway_m = %g m", s->t,
-                    xw1, nm[k], fabs(s->x[m->iv + k]), lim);
+            vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: |%s| = %.4g exceeds runaway_m = %g m",
+                         s->t, xw1, nm[k], fabs(s->x[m->iv + k]), lim);
             return VTC_EDIVERGED;
         }
     for (int j = 0; j < 4; j++)
         if (fabs(s->zr[j]) > lim) {
-            vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: rail under wheel %d moved %.4g m (runaway_m = %g m)",
-                    s->t, xw1, j + 1, fabs(s->zr[j]), lim);
+            vtci_sim_msg(
+                s,
+                "diverged at t=%.6g s, x=%.6g m: rail under wheel %d moved %.4g m (runaway_m = %g m)",
+                s->t, xw1, j + 1, fabs(s->zr[j]), lim);
             return VTC_EDIVERGED;
         }
     return VTC_OK;
 }
 
-double vtci_next_shift_time(const vtc_sim *s)
+double
+vtci_next_shift_time(const vtc_sim *s)
 {
     const vtc_model *m = s->m;
     if (m->rail != VTC_RAIL_ELEMENT)
         return HUGE_VAL;
     /* x_w4(t) - origin = margin + l_s */
-    return (s->origin + m->margin + m->p.sleeper_spacing_m - m->p.x_start_m - m->woff[3]) / s->speed;
+    return (s->origin + m->margin + m->p.sleeper_spacing_m - m->p.x_start_m - m->woff[3]) /
+           s->speed;
 }
 
 /* ---- the contact Jacobian ---- */
 /* rail DOFs a wheel can load between two section shifts (element rail), or
  * all modes (modal rail) */
-static size_t wheel_dofs(const vtc_sim *s, int j, int64_t *out, size_t cap)
+static size_t
+wheel_dofs(const vtc_sim *s, int j, int64_t *out, size_t cap)
 {
     const vtc_model *m = s->m;
     size_t k = 0;
@@ -154,13 +163,15 @@ static size_t wheel_dofs(const vtc_sim *s, int j, int64_t *out, size_t cap)
     return k;
 }
 
-static int cmp_i64(const void *a, const void *b)
+static int
+cmp_i64(const void *a, const void *b)
 {
     int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
     return (x > y) - (x < y);
 }
 
-int vtci_sim_contact_pattern(const vtc_sim *s, vtc_csc *P)
+int
+vtci_sim_contact_pattern(const vtc_sim *s, vtc_csc *P)
 {
     /* the union over the wheels of the dense blocks S_j x S_j, S_j = the
      * wheel's rail DOFs and its own */
@@ -228,8 +239,8 @@ int vtci_sim_contact_pattern(const vtc_sim *s, vtc_csc *P)
     return VTC_OK;
 }
 
-int vtci_sim_contact_jacobian(vtc_sim *s, double t, const double *x, const double *scale,
-                              vtc_csc *J)
+int
+vtci_sim_contact_jacobian(vtc_sim *s, double t, const double *x, const double *scale, vtc_csc *J)
 {
     const vtc_model *m = s->m;
     for (int j = 0; j < 4; j++) {

@@ -4,7 +4,8 @@
 
 #include "vtci_params.h"
 
-const char *vtc_strerror(int status)
+const char *
+vtc_strerror(int status)
 {
     switch (status) {
 #define VTC_STATUS(name, value, text) \
@@ -17,7 +18,8 @@ const char *vtc_strerror(int status)
     }
 }
 
-void vtci_msg(char *buf, const char *fmt, ...)
+void
+vtci_msg(char *buf, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);

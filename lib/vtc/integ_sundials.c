@@ -49,11 +49,11 @@ struct vtci_sun {
     SUNLinearSolver LS;
     void *mem;
     int32_t method;
-    size_t n;           /* mechanical DOFs; y has 2n */
+    size_t n; /* mechanical DOFs; y has 2n */
     /* Jacobian pattern (CSC, 2n x 2n) */
     sunindextype nnz;
     sunindextype *colptr, *rowind;
-    vtc_csc jc;         /* the contact part (n x n, dynamics.c) ... */
+    vtc_csc jc;          /* the contact part (n x n, dynamics.c) ... */
     sunindextype *jcpos; /* ... and where its entries sit in J */
     int64_t restarts;
     int64_t acc[6];     /* counters of the segments before the last re-initialisation */
@@ -62,7 +62,8 @@ struct vtci_sun {
 };
 
 #if VTC_SUN_HAVE_ERRHANDLERFN
-static void err_handler(int code, const char *module, const char *function, char *msg, void *user)
+static void
+err_handler(int code, const char *module, const char *function, char *msg, void *user)
 {
     vtc_sim *s = user;
     (void)code;
@@ -71,7 +72,8 @@ static void err_handler(int code, const char *module, const char *function, char
 }
 #endif
 
-static int rhs(sunrealtype t, N_Vector y, N_Vector yd, void *user)
+static int
+rhs(sunrealtype t, N_Vector y, N_Vector yd, void *user)
 {
     vtc_sim *s = user;
     size_t n = s->sun->n;
@@ -82,7 +84,8 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector yd, void *user)
 }
 
 /* g_j = Hertz compression of wheel j */
-static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
+static int
+roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {
     vtc_sim *s = user;
     const vtc_model *m = s->m;
@@ -104,7 +107,8 @@ typedef struct entry {
     sunindextype r, c;
 } entry;
 
-static int cmp_entry(const void *a, const void *b)
+static int
+cmp_entry(const void *a, const void *b)
 {
     const entry *x = a, *y = b;
     if (x->c != y->c)
@@ -112,7 +116,8 @@ static int cmp_entry(const void *a, const void *b)
     return (x->r > y->r) - (x->r < y->r);
 }
 
-static int build_pattern(vtc_sim *s)
+static int
+build_pattern(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     struct vtci_sun *u = s->sun;
@@ -174,7 +179,8 @@ static int build_pattern(vtc_sim *s)
     return VTC_OK;
 }
 
-static sunrealtype *slot(SUNMatrix J, sunindextype r, sunindextype c)
+static sunrealtype *
+slot(SUNMatrix J, sunindextype r, sunindextype c)
 {
     sunindextype *cp = SUNSparseMatrix_IndexPointers(J), *ri = SUNSparseMatrix_IndexValues(J);
     sunindextype lo = cp[c], hi = cp[c + 1] - 1;
@@ -192,7 +198,8 @@ static sunrealtype *slot(SUNMatrix J, sunindextype r, sunindextype c)
 
 /* J = [[0, I], [M^-1 (-K + dFc/dx), -M^-1 C]] (M diagonal) */
 int vtci_sun_jacobian(vtc_sim *s, double t, const double *x, SUNMatrix J);
-int vtci_sun_jacobian(vtc_sim *s, double t, const double *x, SUNMatrix J)
+int
+vtci_sun_jacobian(vtc_sim *s, double t, const double *x, SUNMatrix J)
 {
     const vtc_model *m = s->m;
     struct vtci_sun *u = s->sun;
@@ -225,7 +232,8 @@ int vtci_sun_jacobian(vtc_sim *s, double t, const double *x, SUNMatrix J)
 
 /* Dense copy of the analytic Jacobian at (t, x) (tests: against finite
  * differences); J[2n x 2n] row-major.  The sim must use CVODE or ARKODE DIRK. */
-int vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J)
+int
+vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J)
 {
     struct vtci_sun *u = s->sun;
     if (!u || !u->A)
@@ -242,8 +250,9 @@ int vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J)
     return VTC_OK;
 }
 
-static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
-               N_Vector t2, N_Vector t3)
+static int
+jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1, N_Vector t2,
+    N_Vector t3)
 {
     (void)fy;
     (void)t1;
@@ -252,7 +261,8 @@ static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, 
     return vtci_sun_jacobian(user, t, N_VGetArrayPointer(y), J) ? -1 : 0;
 }
 
-static const char *flag_text(int32_t method, int flag)
+static const char *
+flag_text(int32_t method, int flag)
 {
     if (method == VTC_METHOD_CVODE_BDF) {
         switch (flag) {
@@ -296,15 +306,18 @@ static const char *flag_text(int32_t method, int flag)
     }
 }
 
-static const char *method_name(int32_t method)
+static const char *
+method_name(int32_t method)
 {
-    return method == VTC_METHOD_CVODE_BDF ? "CVODE" : method == VTC_METHOD_ARKODE_ERK ? "ARKODE ERK"
-                                                                                     : "ARKODE DIRK";
+    return method == VTC_METHOD_CVODE_BDF    ? "CVODE"
+           : method == VTC_METHOD_ARKODE_ERK ? "ARKODE ERK"
+                                             : "ARKODE DIRK";
 }
 
 /* steps, rhs, jac, setups, Newton iterations, error-test failures since the
  * last (re-)initialisation: SUNDIALS resets them on ReInit */
-static void counters(const struct vtci_sun *u, int64_t out[6])
+static void
+counters(const struct vtci_sun *u, int64_t out[6])
 {
     long a = 0, b = 0, c = 0, d = 0, e = 0, f = 0;
     if (u->method == VTC_METHOD_CVODE_BDF) {
@@ -335,7 +348,8 @@ static void counters(const struct vtci_sun *u, int64_t out[6])
     out[5] = f;
 }
 
-static int reinit(vtc_sim *s, double t)
+static int
+reinit(vtc_sim *s, double t)
 {
     struct vtci_sun *u = s->sun;
     int64_t c[6];
@@ -353,18 +367,21 @@ static int reinit(vtc_sim *s, double t)
     return f;
 }
 
-int vtci_sun_available(int32_t method)
+int
+vtci_sun_available(int32_t method)
 {
     return method == VTC_METHOD_CVODE_BDF || method == VTC_METHOD_ARKODE_ERK ||
            method == VTC_METHOD_ARKODE_DIRK;
 }
 
-const char *vtci_sun_version(void)
+const char *
+vtci_sun_version(void)
 {
     return SUNDIALS_VERSION;
 }
 
-int vtci_sun_create(vtc_sim *s)
+int
+vtci_sun_create(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     const vtc_params *p = &m->p;
@@ -456,7 +473,8 @@ int vtci_sun_create(vtc_sim *s)
         int rc = build_pattern(s);
         if (rc)
             return rc;
-        u->A = SUNSparseMatrix((sunindextype)(2 * n), (sunindextype)(2 * n), u->nnz, CSC_MAT, u->ctx);
+        u->A =
+            SUNSparseMatrix((sunindextype)(2 * n), (sunindextype)(2 * n), u->nnz, CSC_MAT, u->ctx);
         if (!u->A)
             return VTC_ENOMEM;
         u->LS = SUNLinSol_KLU(u->y, u->A, u->ctx);
@@ -481,7 +499,8 @@ int vtci_sun_create(vtc_sim *s)
  * not a stop.  The one stop is the next section shift (tstop, finite for
  * the element rail only), which is never stepped over; the step limit
  * (*SetMaxNumSteps) applies to each call. */
-static int evolve(vtc_sim *s, double tout, double tstop, double *tret)
+static int
+evolve(vtc_sim *s, double tout, double tstop, double *tret)
 {
     struct vtci_sun *u = s->sun;
     int stop = isfinite(tstop);
@@ -500,7 +519,8 @@ static int evolve(vtc_sim *s, double tout, double tstop, double *tret)
     return ARKStepEvolve(u->mem, tout, u->y, tret, ARK_NORMAL);
 }
 
-int vtci_sun_advance(vtc_sim *s, double t_out)
+int
+vtci_sun_advance(vtc_sim *s, double t_out)
 {
     struct vtci_sun *u = s->sun;
     const vtc_model *m = s->m;
@@ -509,8 +529,9 @@ int vtci_sun_advance(vtc_sim *s, double t_out)
     if (m->rail == VTC_RAIL_MODAL) {
         double end = s->origin + m->L - m->p.sleeper_spacing_m, xw1 = vtci_wheel_x(s, 0, t_out);
         if (xw1 > end) {
-            vtci_sim_msg(s, "at t=%.6g s wheelset 1 (x=%.6g m) would pass the end of the modal rail "
-                            "(%.6g m long, ending at x=%.6g m): raise rail_length_m or run_length_m",
+            vtci_sim_msg(s,
+                         "at t=%.6g s wheelset 1 (x=%.6g m) would pass the end of the modal rail "
+                         "(%.6g m long, ending at x=%.6g m): raise rail_length_m or run_length_m",
                          t_out, xw1, m->L, s->origin + m->L);
             return VTC_ETRACK;
         }
@@ -550,7 +571,8 @@ int vtci_sun_advance(vtc_sim *s, double t_out)
     return vtci_sim_check(s);
 }
 
-void vtci_sun_stats(const vtc_sim *s, vtc_sim_stats *st)
+void
+vtci_sun_stats(const vtc_sim *s, vtc_sim_stats *st)
 {
     struct vtci_sun *u = s->sun;
     if (!u || !u->mem)
@@ -566,7 +588,8 @@ void vtci_sun_stats(const vtc_sim *s, vtc_sim_stats *st)
     st->restarts = u->restarts;
 }
 
-void vtci_sun_free(vtc_sim *s)
+void
+vtci_sun_free(vtc_sim *s)
 {
     struct vtci_sun *u = s->sun;
     if (!u)
@@ -599,7 +622,8 @@ void vtci_sun_free(vtc_sim *s)
 
 #else /* built without SUNDIALS */
 
-int vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J)
+int
+vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J)
 {
     (void)s;
     (void)t;
@@ -608,36 +632,42 @@ int vtci_sun_jacobian_dense(vtc_sim *s, double t, const double *x, double *J)
     return VTC_EUNSUP;
 }
 
-int vtci_sun_available(int32_t method)
+int
+vtci_sun_available(int32_t method)
 {
     (void)method;
     return 0;
 }
 
-const char *vtci_sun_version(void)
+const char *
+vtci_sun_version(void)
 {
     return "none";
 }
 
-int vtci_sun_create(vtc_sim *s)
+int
+vtci_sun_create(vtc_sim *s)
 {
     vtci_sim_msg(s, "libvtc was built without SUNDIALS");
     return VTC_EUNSUP;
 }
 
-int vtci_sun_advance(vtc_sim *s, double t_out)
+int
+vtci_sun_advance(vtc_sim *s, double t_out)
 {
     (void)t_out;
     vtci_sim_msg(s, "libvtc was built without SUNDIALS");
     return VTC_EUNSUP;
 }
 
-void vtci_sun_free(vtc_sim *s)
+void
+vtci_sun_free(vtc_sim *s)
 {
     (void)s;
 }
 
-void vtci_sun_stats(const vtc_sim *s, vtc_sim_stats *st)
+void
+vtci_sun_stats(const vtc_sim *s, vtc_sim_stats *st)
 {
     (void)s;
     (void)st;

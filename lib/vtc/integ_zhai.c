@@ -10,7 +10,8 @@
 #include "vtci_sim.h"
 #include "vtci_zhai_coef.h"
 
-static int step(vtc_sim *s)
+static int
+step(vtc_sim *s)
 {
     const vtc_model *m = s->m;
     size_t n = m->n;
@@ -29,15 +30,17 @@ static int step(vtc_sim *s)
         double end = s->origin + m->L - m->p.sleeper_spacing_m;
         double xw1 = vtci_wheel_x(s, 0, s->t);
         if (xw1 > end) {
-            vtci_sim_msg(s, "at t=%.6g s wheelset 1 (x=%.6g m) reached the end of the modal rail "
-                       "(%.6g m long, ending at x=%.6g m): raise rail_length_m or run_length_m",
-                    s->t, xw1, m->L, s->origin + m->L);
+            vtci_sim_msg(s,
+                         "at t=%.6g s wheelset 1 (x=%.6g m) reached the end of the modal rail "
+                         "(%.6g m long, ending at x=%.6g m): raise rail_length_m or run_length_m",
+                         s->t, xw1, m->L, s->origin + m->L);
             return VTC_ETRACK;
         }
     }
     int rc = vtci_sim_accel(s, s->t, x, v, s->a);
     if (rc) {
-        vtci_sim_msg(s, "at t=%.6g s, x=%.6g m: the irregularity callback failed", s->t, vtci_wheel_x(s, 0, s->t));
+        vtci_sim_msg(s, "at t=%.6g s, x=%.6g m: the irregularity callback failed", s->t,
+                     vtci_wheel_x(s, 0, s->t));
         return rc;
     }
     rc = vtci_sim_check(s);
@@ -56,7 +59,8 @@ static int step(vtc_sim *s)
     return VTC_OK;
 }
 
-int vtci_zhai_advance(vtc_sim *s, double t_out)
+int
+vtci_zhai_advance(vtc_sim *s, double t_out)
 {
     double k = (t_out - s->t) / s->dt;
     if (k < -0.5)

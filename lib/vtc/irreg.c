@@ -13,11 +13,12 @@ static const double two_pi = 6.283185307179586476925286766559;
 typedef struct vtci_irreg {
     int32_t kind; /* 0 harmonic, 1 cosine, 2 profile */
     double wavelength, depth, from, to, phase;
-    size_t n;        /* profile */
+    size_t n; /* profile */
     double *x, *z, *z2;
 } vtci_irreg;
 
-static int profile_spline(vtci_irreg *r)
+static int
+profile_spline(vtci_irreg *r)
 {
     size_t n = r->n;
     double *c = malloc(n * sizeof *c);
@@ -42,7 +43,8 @@ static int profile_spline(vtci_irreg *r)
     return VTC_OK;
 }
 
-static double profile_eval(const vtci_irreg *r, double x, size_t *hint)
+static double
+profile_eval(const vtci_irreg *r, double x, size_t *hint)
 {
     size_t n = r->n;
     const double *xs = r->x;
@@ -74,7 +76,8 @@ static double profile_eval(const vtci_irreg *r, double x, size_t *hint)
            ((a * a * a - a) * r->z2[k] + (b * b * b - b) * r->z2[k + 1]) * h * h / 6.0;
 }
 
-static double irreg_eval(const vtci_irreg *r, double x, size_t *hint)
+static double
+irreg_eval(const vtci_irreg *r, double x, size_t *hint)
 {
     switch (r->kind) {
     case 0:
@@ -93,7 +96,8 @@ static double irreg_eval(const vtci_irreg *r, double x, size_t *hint)
     }
 }
 
-static int push(vtci_irregs *set, const vtci_irreg *r)
+static int
+push(vtci_irregs *set, const vtci_irreg *r)
 {
     if (set->n == set->cap) {
         size_t cap = set->cap ? 2 * set->cap : 4;
@@ -107,8 +111,8 @@ static int push(vtci_irregs *set, const vtci_irreg *r)
     return VTC_OK;
 }
 
-int vtci_irregs_add_harmonic(vtci_irregs *set, double L, double A, double from, double to,
-                             double phase)
+int
+vtci_irregs_add_harmonic(vtci_irregs *set, double L, double A, double from, double to, double phase)
 {
     if (!isfinite(L) || !isfinite(A) || !isfinite(phase) || isnan(from) || isnan(to))
         return VTC_ENONFINITE;
@@ -125,7 +129,8 @@ int vtci_irregs_add_harmonic(vtci_irregs *set, double L, double A, double from, 
     return push(set, &r);
 }
 
-int vtci_irregs_add_cosine(vtci_irregs *set, double L, double A, double at)
+int
+vtci_irregs_add_cosine(vtci_irregs *set, double L, double A, double at)
 {
     if (!isfinite(L) || !isfinite(A) || !isfinite(at))
         return VTC_ENONFINITE;
@@ -140,7 +145,8 @@ int vtci_irregs_add_cosine(vtci_irregs *set, double L, double A, double at)
     return push(set, &r);
 }
 
-int vtci_irregs_add_profile(vtci_irregs *set, const double *x, const double *z, size_t n)
+int
+vtci_irregs_add_profile(vtci_irregs *set, const double *x, const double *z, size_t n)
 {
     if (n < 2)
         return VTC_ERANGE;
@@ -173,7 +179,8 @@ int vtci_irregs_add_profile(vtci_irregs *set, const double *x, const double *z, 
     return rc;
 }
 
-void vtci_irregs_free(vtci_irregs *r)
+void
+vtci_irregs_free(vtci_irregs *r)
 {
     for (size_t i = 0; i < r->n; i++) {
         free(r->item[i].x);
@@ -185,7 +192,8 @@ void vtci_irregs_free(vtci_irregs *r)
     r->n = r->cap = 0;
 }
 
-int vtci_irregs_eval(const vtci_irregs *r, double x, size_t *hints, double *z)
+int
+vtci_irregs_eval(const vtci_irregs *r, double x, size_t *hints, double *z)
 {
     double s = 0.0;
     for (size_t i = 0; i < r->n; i++)

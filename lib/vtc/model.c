@@ -18,7 +18,8 @@
 
 static const double pi = 3.14159265358979323846264338327950288;
 
-int vtc_ballast_pyramid(const vtc_params *pin, double *mass, double *Kb, double *Kf)
+int
+vtc_ballast_pyramid(const vtc_params *pin, double *mass, double *Kb, double *Kf)
 {
     vtc_params p;
     if (vtci_params_copy(pin, &p))
@@ -45,8 +46,8 @@ int vtc_ballast_pyramid(const vtc_params *pin, double *mass, double *Kb, double 
         mb = rho * (V0 + ls * (le * (hb - h0) + t * (hb * hb - h0 * h0)));
         double k1 = 2.0 * (le - lb) * p.ballast_modulus_Pa * t /
                     log(le * (lb + 2.0 * h0 * t) / (lb * (le + 2.0 * h0 * t)));
-        double k2 = p.ballast_modulus_Pa * ls * 2.0 * t /
-                    log((le + 2.0 * hb * t) / (le + 2.0 * h0 * t));
+        double k2 =
+            p.ballast_modulus_Pa * ls * 2.0 * t / log((le + 2.0 * hb * t) / (le + 2.0 * h0 * t));
         if (le == lb)
             k1 = p.ballast_modulus_Pa * le * lb / h0;
         kb = 1.0 / (1.0 / k1 + 1.0 / k2);
@@ -62,14 +63,15 @@ int vtc_ballast_pyramid(const vtc_params *pin, double *mass, double *Kb, double 
 }
 
 /* ---- names ---- */
-static int make_names(vtc_model *m)
+static int
+make_names(vtc_model *m)
 {
     m->dof_names = calloc(m->n, sizeof *m->dof_names);
     if (!m->dof_names)
         return VTC_ENOMEM;
-    static const char *const veh[VTCI_NV] = {"z_c_m",  "beta_c_rad", "z_t1_m", "beta_t1_rad",
-                                       "z_t2_m", "beta_t2_rad", "z_w1_m", "z_w2_m",
-                                       "z_w3_m", "z_w4_m"};
+    static const char *const veh[VTCI_NV] = {"z_c_m",  "beta_c_rad",  "z_t1_m", "beta_t1_rad",
+                                             "z_t2_m", "beta_t2_rad", "z_w1_m", "z_w2_m",
+                                             "z_w3_m", "z_w4_m"};
     char buf[48];
     for (size_t i = 0; i < m->n; i++) {
         if (i < m->nr) {
@@ -108,12 +110,14 @@ static int make_names(vtc_model *m)
 }
 
 /* ---- creation ---- */
-static double grid_floor(double x, double x0, double ls)
+static double
+grid_floor(double x, double x0, double ls)
 {
     return x0 + floor((x - x0) / ls + 1e-9) * ls;
 }
 
-int vtc_model_create(vtc_model **out, const vtc_params *pin)
+int
+vtc_model_create(vtc_model **out, const vtc_params *pin)
 {
     if (!out)
         return VTC_EINVAL;
@@ -151,7 +155,8 @@ int vtc_model_create(vtc_model **out, const vtc_params *pin)
     m->Kb = p.ballast_stiffness_N_m > 0.0 ? p.ballast_stiffness_N_m : kbf;
     m->Kf = p.subgrade_stiffness_N_m > 0.0 ? p.subgrade_stiffness_N_m : kff;
     m->G = p.hertz_G_m_N23 > 0.0 ? p.hertz_G_m_N23 : vtc_hertz_constant(p.wheel_radius_m, p.tread);
-    m->P0 = p.gravity_m_s2 * (p.car_mass_kg / 8.0 + p.bogie_mass_kg / 4.0 + p.wheelset_mass_kg / 2.0);
+    m->P0 =
+        p.gravity_m_s2 * (p.car_mass_kg / 8.0 + p.bogie_mass_kg / 4.0 + p.wheelset_mass_kg / 2.0);
     m->delta0 = m->G * pow(m->P0, 2.0 / 3.0);
     m->kH = 1.5 * cbrt(m->P0) / m->G;
 
@@ -202,7 +207,8 @@ int vtc_model_create(vtc_model **out, const vtc_params *pin)
     return VTC_OK;
 }
 
-void vtc_model_free(vtc_model *m)
+void
+vtc_model_free(vtc_model *m)
 {
     if (!m)
         return;
@@ -226,12 +232,14 @@ void vtc_model_free(vtc_model *m)
     free(m);
 }
 
-const char *vtc_model_errmsg(const vtc_model *m)
+const char *
+vtc_model_errmsg(const vtc_model *m)
 {
     return m ? m->msg : "no model";
 }
 
-int vtc_model_params(const vtc_model *m, vtc_params *out)
+int
+vtc_model_params(const vtc_model *m, vtc_params *out)
 {
     if (!m || !out || out->size < sizeof(uint32_t) || out->size > sizeof(vtc_params))
         return VTC_EINVAL;
@@ -241,7 +249,8 @@ int vtc_model_params(const vtc_model *m, vtc_params *out)
     return VTC_OK;
 }
 
-int vtc_model_derived(const vtc_model *m, vtc_derived *out)
+int
+vtc_model_derived(const vtc_model *m, vtc_derived *out)
 {
     if (!m || !out || out->size < sizeof(uint32_t) || out->size > sizeof(vtc_derived))
         return VTC_EINVAL;
@@ -264,9 +273,10 @@ int vtc_model_derived(const vtc_model *m, vtc_derived *out)
     d.subgrade_stiffness_formula_N_m = m->Kf_f;
     d.cone_overlap_depth_m = m->h0;
     const vtc_params *p = &m->p;
-    d.primary_static_deflection_m =
-        (p->car_mass_kg / 4.0 + p->bogie_mass_kg / 2.0) * p->gravity_m_s2 / (2.0 * p->primary_stiffness_N_m);
-    d.secondary_static_deflection_m = (p->car_mass_kg / 2.0) * p->gravity_m_s2 / (2.0 * p->secondary_stiffness_N_m);
+    d.primary_static_deflection_m = (p->car_mass_kg / 4.0 + p->bogie_mass_kg / 2.0) *
+                                    p->gravity_m_s2 / (2.0 * p->primary_stiffness_N_m);
+    d.secondary_static_deflection_m =
+        (p->car_mass_kg / 2.0) * p->gravity_m_s2 / (2.0 * p->secondary_stiffness_N_m);
     d.rail_length_m = m->L;
     d.element_length_m = m->rail == VTC_RAIL_ELEMENT ? m->h : 0.0;
     d.omega_max_rad_s = m->omega_max;
@@ -277,7 +287,8 @@ int vtc_model_derived(const vtc_model *m, vtc_derived *out)
     return VTC_OK;
 }
 
-int vtc_model_set_dt(vtc_model *m, double dt)
+int
+vtc_model_set_dt(vtc_model *m, double dt)
 {
     if (!m)
         return VTC_EINVAL;
@@ -292,24 +303,29 @@ int vtc_model_set_dt(vtc_model *m, double dt)
     return VTC_OK;
 }
 
-size_t vtc_model_ndof(const vtc_model *m)
+size_t
+vtc_model_ndof(const vtc_model *m)
 {
     return m ? m->n : 0;
 }
 
-const char *vtc_model_dof_name(const vtc_model *m, size_t i)
+const char *
+vtc_model_dof_name(const vtc_model *m, size_t i)
 {
     if (!m || i >= m->n)
         return NULL;
     return m->dof_names[i];
 }
 
-int vtc_model_matrix(const vtc_model *m, int32_t which, vtc_csc *io)
+int
+vtc_model_matrix(const vtc_model *m, int32_t which, vtc_csc *io)
 {
     if (!m || !io)
         return VTC_EINVAL;
-    const vtc_csc *a = which == VTC_MAT_M ? &m->Mcsc : which == VTC_MAT_C ? &m->C
-                     : which == VTC_MAT_K ? &m->K : NULL;
+    const vtc_csc *a = which == VTC_MAT_M   ? &m->Mcsc
+                       : which == VTC_MAT_C ? &m->C
+                       : which == VTC_MAT_K ? &m->K
+                                            : NULL;
     if (!a)
         return VTC_EINVAL;
     if (!io->colptr) {
@@ -329,7 +345,8 @@ int vtc_model_matrix(const vtc_model *m, int32_t which, vtc_csc *io)
     return VTC_OK;
 }
 /* ---- irregularities (irreg.c) ---- */
-int vtc_model_add_harmonic(vtc_model *m, double L, double A, double from, double to, double phase)
+int
+vtc_model_add_harmonic(vtc_model *m, double L, double A, double from, double to, double phase)
 {
     if (!m)
         return VTC_EINVAL;
@@ -338,7 +355,8 @@ int vtc_model_add_harmonic(vtc_model *m, double L, double A, double from, double
     return vtci_irregs_add_harmonic(&m->irr, L, A, from, to, phase);
 }
 
-int vtc_model_add_cosine(vtc_model *m, double L, double A, double at)
+int
+vtc_model_add_cosine(vtc_model *m, double L, double A, double at)
 {
     if (!m)
         return VTC_EINVAL;
@@ -347,7 +365,8 @@ int vtc_model_add_cosine(vtc_model *m, double L, double A, double at)
     return vtci_irregs_add_cosine(&m->irr, L, A, at);
 }
 
-int vtc_model_add_profile(vtc_model *m, const double *x, const double *z, size_t n)
+int
+vtc_model_add_profile(vtc_model *m, const double *x, const double *z, size_t n)
 {
     if (!m || !x || !z)
         return VTC_EINVAL;
@@ -356,7 +375,8 @@ int vtc_model_add_profile(vtc_model *m, const double *x, const double *z, size_t
     return vtci_irregs_add_profile(&m->irr, x, z, n);
 }
 
-int vtc_model_set_irreg_fn(vtc_model *m, vtc_irreg_fn fn, void *user)
+int
+vtc_model_set_irreg_fn(vtc_model *m, vtc_irreg_fn fn, void *user)
 {
     if (!m)
         return VTC_EINVAL;
@@ -367,14 +387,16 @@ int vtc_model_set_irreg_fn(vtc_model *m, vtc_irreg_fn fn, void *user)
     return VTC_OK;
 }
 
-int vtc_model_irreg(const vtc_model *m, double x, double *z)
+int
+vtc_model_irreg(const vtc_model *m, double x, double *z)
 {
     if (!m || !z || !isfinite(x))
         return VTC_EINVAL;
     return vtci_irregs_eval(&m->irr, x, NULL, z);
 }
 
-int vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
+int
+vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
 {
     if (!m || !x || !f || !isfinite(t))
         return VTC_EINVAL;

@@ -27,7 +27,8 @@ enum { NPARAM = sizeof table / sizeof table[0] };
 typedef char vtci_params_table_covers_struct
     [(sizeof(vtc_params) == offsetof(vtc_params, reserved1) + sizeof(int32_t)) ? 1 : -1];
 
-static double get_field(const vtc_params *p, const pdesc *d)
+static double
+get_field(const vtc_params *p, const pdesc *d)
 {
     const char *base = (const char *)p;
     if (d->flags & PF_INT) {
@@ -40,7 +41,8 @@ static double get_field(const vtc_params *p, const pdesc *d)
     return v;
 }
 
-static void put_field(vtc_params *p, const pdesc *d, double x)
+static void
+put_field(vtc_params *p, const pdesc *d, double x)
 {
     char *base = (char *)p;
     if (d->flags & PF_INT) {
@@ -51,7 +53,8 @@ static void put_field(vtc_params *p, const pdesc *d, double x)
     }
 }
 
-void vtc_params_init(vtc_params *p)
+void
+vtc_params_init(vtc_params *p)
 {
     if (!p)
         return;
@@ -61,12 +64,14 @@ void vtc_params_init(vtc_params *p)
     p->size = (uint32_t)sizeof *p;
 }
 
-size_t vtc_param_count(void)
+size_t
+vtc_param_count(void)
 {
     return NPARAM;
 }
 
-int vtc_param_describe(size_t i, vtc_param_desc *out)
+int
+vtc_param_describe(size_t i, vtc_param_desc *out)
 {
     if (!out || i >= NPARAM)
         return VTC_EINVAL;
@@ -86,12 +91,14 @@ int vtc_param_describe(size_t i, vtc_param_desc *out)
     return VTC_OK;
 }
 
-int vtc_param_index(const char *key, size_t *index)
+int
+vtc_param_index(const char *key, size_t *index)
 {
     if (!key)
         return VTC_EINVAL;
     for (size_t i = 0; i < NPARAM; i++) {
-        if (strcmp(key, table[i].key) == 0 || (table[i].symbol[0] && strcmp(key, table[i].symbol) == 0)) {
+        if (strcmp(key, table[i].key) == 0 ||
+            (table[i].symbol[0] && strcmp(key, table[i].symbol) == 0)) {
             if (index)
                 *index = i;
             return VTC_OK;
@@ -101,13 +108,15 @@ int vtc_param_index(const char *key, size_t *index)
 }
 
 /* Does the caller's struct (size p->size) hold field d? */
-static int has_field(const vtc_params *p, const pdesc *d)
+static int
+has_field(const vtc_params *p, const pdesc *d)
 {
     size_t w = (d->flags & PF_INT) ? sizeof(int32_t) : sizeof(double);
     return p->size >= d->off + w;
 }
 
-static int value_ok(const pdesc *d, double x)
+static int
+value_ok(const pdesc *d, double x)
 {
     if (!isfinite(x))
         return VTC_ENONFINITE;
@@ -120,7 +129,8 @@ static int value_ok(const pdesc *d, double x)
     return VTC_OK;
 }
 
-int vtc_params_set(vtc_params *p, const char *key, double value)
+int
+vtc_params_set(vtc_params *p, const char *key, double value)
 {
     size_t i;
     if (!p || p->size < sizeof(uint32_t))
@@ -137,7 +147,8 @@ int vtc_params_set(vtc_params *p, const char *key, double value)
     return VTC_OK;
 }
 
-int vtc_params_get(const vtc_params *p, const char *key, double *value)
+int
+vtc_params_get(const vtc_params *p, const char *key, double *value)
 {
     size_t i;
     if (!p || !value)
@@ -150,7 +161,8 @@ int vtc_params_get(const vtc_params *p, const char *key, double *value)
 }
 
 /* Copy a caller's struct of any (older) size into a full one. */
-int vtci_params_copy(const vtc_params *in, vtc_params *out)
+int
+vtci_params_copy(const vtc_params *in, vtc_params *out)
 {
     if (!in || in->size < sizeof(uint32_t) || in->size > sizeof(vtc_params))
         return VTC_EINVAL;
@@ -160,7 +172,8 @@ int vtci_params_copy(const vtc_params *in, vtc_params *out)
     return VTC_OK;
 }
 
-static size_t index_of(size_t off)
+static size_t
+index_of(size_t off)
 {
     for (size_t i = 0; i < NPARAM; i++)
         if (table[i].off == off)
@@ -168,16 +181,17 @@ static size_t index_of(size_t off)
     return 0;
 }
 
-#define FAIL_AT(field, ...)                                        \
-    do {                                                           \
-        if (bad)                                                   \
-            *bad = index_of(offsetof(vtc_params, field));          \
-        if (buf && n)                                              \
-            snprintf(buf, n, __VA_ARGS__);                         \
-        return VTC_ERANGE;                                         \
+#define FAIL_AT(field, ...)                               \
+    do {                                                  \
+        if (bad)                                          \
+            *bad = index_of(offsetof(vtc_params, field)); \
+        if (buf && n)                                     \
+            snprintf(buf, n, __VA_ARGS__);                \
+        return VTC_ERANGE;                                \
     } while (0)
 
-int vtc_params_explain(const vtc_params *pin, size_t *bad, char *buf, size_t n)
+int
+vtc_params_explain(const vtc_params *pin, size_t *bad, char *buf, size_t n)
 {
     vtc_params q, *p = &q;
     if (buf && n)
@@ -201,26 +215,30 @@ int vtc_params_explain(const vtc_params *pin, size_t *bad, char *buf, size_t n)
     }
     double vehicle = 2.0 * (p->half_bogie_spacing_m + p->half_wheelbase_m);
     if (p->half_wheelbase_m >= p->half_bogie_spacing_m)
-        FAIL_AT(half_wheelbase_m, "half_wheelbase_m = %g m must be below half_bogie_spacing_m = %g m",
+        FAIL_AT(half_wheelbase_m,
+                "half_wheelbase_m = %g m must be below half_bogie_spacing_m = %g m",
                 p->half_wheelbase_m, p->half_bogie_spacing_m);
     if (p->sleeper_width_m > p->sleeper_spacing_m)
         FAIL_AT(sleeper_width_m, "sleeper_width_m = %g m is wider than the sleeper spacing %g m",
                 p->sleeper_width_m, p->sleeper_spacing_m);
     if (p->rail_length_m > 0.0) {
-        double need = vehicle + 2.0 * 5.0 + (p->rail_model == VTC_RAIL_ELEMENT ? p->sleeper_spacing_m : 0.0);
+        double need =
+            vehicle + 2.0 * 5.0 + (p->rail_model == VTC_RAIL_ELEMENT ? p->sleeper_spacing_m : 0.0);
         if (p->rail_model == VTC_RAIL_MODAL)
             need += p->run_length_m;
         if (p->rail_length_m < need)
             FAIL_AT(rail_length_m,
                     "rail_length_m = %g m is too short: the %s needs at least %g m "
                     "(vehicle %g m, 5 m margins%s)",
-                    p->rail_length_m, p->rail_model == VTC_RAIL_MODAL ? "modal rail" : "section", need,
-                    vehicle, p->rail_model == VTC_RAIL_MODAL ? ", run_length_m" : ", one bay");
+                    p->rail_length_m, p->rail_model == VTC_RAIL_MODAL ? "modal rail" : "section",
+                    need, vehicle,
+                    p->rail_model == VTC_RAIL_MODAL ? ", run_length_m" : ", one bay");
     }
     return VTC_OK;
 }
 
-int vtc_params_check(const vtc_params *p, size_t *bad)
+int
+vtc_params_check(const vtc_params *p, size_t *bad)
 {
     return vtc_params_explain(p, bad, NULL, 0);
 }

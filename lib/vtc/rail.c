@@ -10,17 +10,20 @@
 
 static const double pi = 3.14159265358979323846264338327950288;
 
-int64_t vtci_rail_w(const vtc_model *m, size_t j)
+int64_t
+vtci_rail_w(const vtc_model *m, size_t j)
 {
     return (j == 0 || j >= m->nj) ? -1 : (int64_t)(2 * j - 1);
 }
 
-int64_t vtci_rail_theta(const vtc_model *m, size_t j)
+int64_t
+vtci_rail_theta(const vtc_model *m, size_t j)
 {
     return j == 0 ? 0 : (j >= m->nj ? (int64_t)(2 * m->nj - 1) : (int64_t)(2 * j));
 }
 
-size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, double *work)
+size_t
+vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, double *work)
 {
     (void)work;
     if (m->rail == VTC_RAIL_MODAL) {
@@ -59,7 +62,8 @@ size_t vtci_rail_shape(const vtc_model *m, double xi, int64_t *idx, double *w, d
     return c;
 }
 
-double vtci_rail_point(const vtc_model *m, double xi, const double *x, double P, double *f)
+double
+vtci_rail_point(const vtc_model *m, double xi, const double *x, double P, double *f)
 {
     double zr = 0.0;
     if (m->rail == VTC_RAIL_MODAL) {

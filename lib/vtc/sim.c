@@ -16,14 +16,15 @@
 #include "vtci_statics.h"
 
 static const char *const probe_names[] = {
-    "t_s",     "x_m",       "z_c_m",     "beta_c_rad", "a_c_m_s2",  "z_t1_m",    "beta_t1_rad",
-    "a_t1_m_s2", "z_t2_m",  "beta_t2_rad", "a_t2_m_s2", "z_w1_m",   "z_w2_m",    "z_w3_m",
-    "z_w4_m",  "a_w1_m_s2", "a_w2_m_s2", "a_w3_m_s2",  "a_w4_m_s2", "F_wr1_N",   "F_wr2_N",
-    "F_wr3_N", "F_wr4_N",   "z_r1_m",    "z_r2_m",     "z_r3_m",    "z_r4_m",    "z0_w1_m",
-    "z0_w2_m", "z0_w3_m",   "z0_w4_m"};
+    "t_s",       "x_m",       "z_c_m",       "beta_c_rad", "a_c_m_s2",  "z_t1_m",  "beta_t1_rad",
+    "a_t1_m_s2", "z_t2_m",    "beta_t2_rad", "a_t2_m_s2",  "z_w1_m",    "z_w2_m",  "z_w3_m",
+    "z_w4_m",    "a_w1_m_s2", "a_w2_m_s2",   "a_w3_m_s2",  "a_w4_m_s2", "F_wr1_N", "F_wr2_N",
+    "F_wr3_N",   "F_wr4_N",   "z_r1_m",      "z_r2_m",     "z_r3_m",    "z_r4_m",  "z0_w1_m",
+    "z0_w2_m",   "z0_w3_m",   "z0_w4_m"};
 enum { NPROBE = sizeof probe_names / sizeof probe_names[0] };
 
-int vtc_sim_create(vtc_sim **out, vtc_model *m)
+int
+vtc_sim_create(vtc_sim **out, vtc_model *m)
 {
     if (!out)
         return VTC_EINVAL;
@@ -60,7 +61,7 @@ int vtc_sim_create(vtc_sim **out, vtc_model *m)
     s->w = malloc(cap * sizeof *s->w);
     s->hints = calloc(4 * (m->irr.n ? m->irr.n : 1), sizeof *s->hints);
     rc = (s->x && s->v && s->a && s->ao && s->work && s->ix && s->w && s->hints) ? VTC_OK
-                                                                               : VTC_ENOMEM;
+                                                                                 : VTC_ENOMEM;
     if (!rc) {
         rc = vtci_model_static(m, s->x);
         if (rc == VTC_ESOLVER)
@@ -85,7 +86,8 @@ int vtc_sim_create(vtc_sim **out, vtc_model *m)
     return VTC_OK;
 }
 
-void vtc_sim_free(vtc_sim *s)
+void
+vtc_sim_free(vtc_sim *s)
 {
     if (!s)
         return;
@@ -103,7 +105,8 @@ void vtc_sim_free(vtc_sim *s)
     free(s);
 }
 
-int vtc_sim_advance(vtc_sim *s, double t_out)
+int
+vtc_sim_advance(vtc_sim *s, double t_out)
 {
     if (!s || !isfinite(t_out))
         return VTC_EINVAL;
@@ -120,34 +123,40 @@ int vtc_sim_advance(vtc_sim *s, double t_out)
     return vtci_zhai_advance(s, t_out);
 }
 
-double vtc_sim_time(const vtc_sim *s)
+double
+vtc_sim_time(const vtc_sim *s)
 {
     return s ? s->t : 0.0;
 }
 
-double vtc_sim_dt(const vtc_sim *s)
+double
+vtc_sim_dt(const vtc_sim *s)
 {
     return s ? s->dt : 0.0;
 }
 
-const char *vtc_sim_errmsg(const vtc_sim *s)
+const char *
+vtc_sim_errmsg(const vtc_sim *s)
 {
     return s ? s->msg : "no simulation";
 }
 
-size_t vtc_sim_probe_count(const vtc_sim *s)
+size_t
+vtc_sim_probe_count(const vtc_sim *s)
 {
     (void)s;
     return NPROBE;
 }
 
-const char *vtc_sim_probe_name(const vtc_sim *s, size_t i)
+const char *
+vtc_sim_probe_name(const vtc_sim *s, size_t i)
 {
     (void)s;
     return i < NPROBE ? probe_names[i] : NULL;
 }
 
-int vtc_sim_probes(const vtc_sim *s, double *row, size_t n)
+int
+vtc_sim_probes(const vtc_sim *s, double *row, size_t n)
 {
     if (!s || !row)
         return VTC_EINVAL;
@@ -179,7 +188,8 @@ int vtc_sim_probes(const vtc_sim *s, double *row, size_t n)
     return VTC_OK;
 }
 
-int vtc_sim_state(const vtc_sim *s, double *x, double *v, double *a, size_t n)
+int
+vtc_sim_state(const vtc_sim *s, double *x, double *v, double *a, size_t n)
 {
     if (!s)
         return VTC_EINVAL;
@@ -195,7 +205,8 @@ int vtc_sim_state(const vtc_sim *s, double *x, double *v, double *a, size_t n)
     return VTC_OK;
 }
 
-int vtc_sim_stats_get(const vtc_sim *s, vtc_sim_stats *out)
+int
+vtc_sim_stats_get(const vtc_sim *s, vtc_sim_stats *out)
 {
     if (!s || !out || out->size < 8 || out->size > sizeof(vtc_sim_stats))
         return VTC_EINVAL;
@@ -212,27 +223,32 @@ int vtc_sim_stats_get(const vtc_sim *s, vtc_sim_stats *out)
     return VTC_OK;
 }
 
-double vtc_sim_track_origin(const vtc_sim *s)
+double
+vtc_sim_track_origin(const vtc_sim *s)
 {
     return s ? s->origin : 0.0;
 }
 
-const char *vtc_version_string(void)
+const char *
+vtc_version_string(void)
 {
     return VTC_VERSION_STRING;
 }
 
-uint32_t vtc_version_number(void)
+uint32_t
+vtc_version_number(void)
 {
     return (uint32_t)VTC_VERSION_NUMBER;
 }
 
-const char *vtc_sundials_version_string(void)
+const char *
+vtc_sundials_version_string(void)
 {
     return vtci_sun_version();
 }
 
-int vtc_method_available(int32_t method)
+int
+vtc_method_available(int32_t method)
 {
     return method == VTC_METHOD_ZHAI ? 1 : vtci_sun_available(method);
 }

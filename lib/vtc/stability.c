@@ -14,7 +14,8 @@
 #include "vtci_zhai_coef.h"
 
 /* ---- linearised contact and the stability limit ---- */
-static void kc_apply(const vtc_model *m, const double *x, double *y, int64_t *ix, double *w)
+static void
+kc_apply(const vtc_model *m, const double *x, double *y, int64_t *ix, double *w)
 {
     for (int j = 0; j < 4; j++) {
         double xi = m->p.x_start_m + m->woff[j] - m->origin0;
@@ -30,7 +31,8 @@ static void kc_apply(const vtc_model *m, const double *x, double *y, int64_t *ix
     }
 }
 
-static double dot(const double *a, const double *b, size_t n)
+static double
+dot(const double *a, const double *b, size_t n)
 {
     double s = 0.0;
     for (size_t i = 0; i < n; i++)
@@ -38,7 +40,8 @@ static double dot(const double *a, const double *b, size_t n)
     return s;
 }
 
-int vtci_stability(vtc_model *m)
+int
+vtci_stability(vtc_model *m)
 {
     size_t n = m->n, cap = m->nr > 4 ? m->nr : 4;
     double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y), *mx = malloc(n * sizeof *mx);
@@ -102,7 +105,8 @@ int vtci_stability(vtc_model *m)
     return VTC_OK;
 }
 
-static double nice_floor(double x)
+static double
+nice_floor(double x)
 {
     double e = pow(10.0, floor(log10(x)));
     static const double steps[] = {5.0, 2.5, 2.0, 1.0};
@@ -112,16 +116,19 @@ static double nice_floor(double x)
     return e / 2.0;
 }
 
-static double auto_dt(const vtc_model *m)
+static double
+auto_dt(const vtc_model *m)
 {
     return nice_floor(fmin(m->dt_limit, 1e-4));
 }
-double vtci_model_dt(const vtc_model *m)
+double
+vtci_model_dt(const vtc_model *m)
 {
     return m->dt > 0.0 ? m->dt : auto_dt(m);
 }
 
-int vtci_model_check_dt(const vtc_model *m, double dt)
+int
+vtci_model_check_dt(const vtc_model *m, double dt)
 {
     if (dt <= m->dt_limit)
         return VTC_OK;

@@ -11,7 +11,8 @@
 #include "vtci_rail.h"
 #include "vtci_statics.h"
 
-static int solve_dense(double *a, double *b, int n)
+static int
+solve_dense(double *a, double *b, int n)
 {
     for (int c = 0; c < n; c++) {
         int piv = c;
@@ -46,7 +47,8 @@ static int solve_dense(double *a, double *b, int n)
     return VTC_OK;
 }
 
-int vtci_model_static(const vtc_model *m, double *x)
+int
+vtci_model_static(const vtc_model *m, double *x)
 {
     size_t n = m->n, nt = m->iv, cap = m->nr > 4 ? m->nr : 4;
     memset(x, 0, n * sizeof *x);
@@ -80,7 +82,8 @@ int vtci_model_static(const vtc_model *m, double *x)
         klu_l_common common;
         klu_l_defaults(&common);
         klu_l_symbolic *sym = klu_l_analyze((int64_t)nt, (int64_t *)cp, (int64_t *)ri, &common);
-        klu_l_numeric *num = sym ? klu_l_factor((int64_t *)cp, (int64_t *)ri, va, sym, &common) : NULL;
+        klu_l_numeric *num =
+            sym ? klu_l_factor((int64_t *)cp, (int64_t *)ri, va, sym, &common) : NULL;
         if (!num || !klu_l_solve(sym, num, (int64_t)nt, 1, x, &common))
             rc = common.status == KLU_OUT_OF_MEMORY ? VTC_ENOMEM : VTC_ESOLVER;
         if (num)

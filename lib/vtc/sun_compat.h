@@ -9,7 +9,8 @@
 #if SUNDIALS_VERSION_MAJOR >= 7
 /* 7.x: an MPI-style communicator argument; error handlers are pushed on the
  * context (the *SetErrHandlerFn calls are gone) */
-static inline int vtci_sun_context_create(SUNContext *ctx)
+static inline int
+vtci_sun_context_create(SUNContext *ctx)
 {
     int f = SUNContext_Create(SUN_COMM_NULL, ctx);
     if (f == 0)
@@ -18,7 +19,8 @@ static inline int vtci_sun_context_create(SUNContext *ctx)
 }
 #define VTC_SUN_HAVE_ERRHANDLERFN 0
 #else
-static inline int vtci_sun_context_create(SUNContext *ctx)
+static inline int
+vtci_sun_context_create(SUNContext *ctx)
 {
     return SUNContext_Create(NULL, ctx);
 }

@@ -12,13 +12,15 @@
 #include "vtc/vtc.h"
 
 /* P = (delta / G)^(3/2) for delta > 0, 0 when the contact is lost */
-static inline double vtci_hertz_force(double delta, double G)
+static inline double
+vtci_hertz_force(double delta, double G)
 {
     return delta > 0.0 ? (delta / G) * sqrt(delta / G) : 0.0;
 }
 
 /* dP / d delta for delta > 0 */
-static inline double vtci_hertz_slope(double delta, double G)
+static inline double
+vtci_hertz_slope(double delta, double G)
 {
     return 1.5 * sqrt(delta) / (G * sqrt(G));
 }
@@ -30,7 +32,7 @@ static inline double vtci_hertz_slope(double delta, double G)
  *   dF_idx[a]/dx_zw = k w[a],  dF_idx[a]/dx_idx[b] = -k w[a] w[b],
  *   dF_zw/dx_idx[a] = 2 k w[a],  dF_zw/dx_zw = -2 k.
  * VTC_ESPACE when an entry is not in J's pattern (J then partly updated). */
-int vtci_contact_block_add(vtc_csc *J, const int64_t *idx, const double *w, size_t c,
-                           int64_t zw, double k, const double *scale);
+int vtci_contact_block_add(vtc_csc *J, const int64_t *idx, const double *w, size_t c, int64_t zw,
+                           double k, const double *scale);
 
 #endif

@@ -17,8 +17,7 @@ typedef struct vtci_trip {
 int vtci_trip_add(vtci_trip *t, int64_t i, int64_t j, double v);
 void vtci_trip_free(vtci_trip *t);
 /* Sum duplicates, drop |v| <= drop; CSC with sorted rows.  0 or VTC_ENOMEM. */
-int vtci_csc_from_trip(const vtci_trip *t, int64_t nrows, int64_t ncols, double drop,
-                       vtc_csc *out);
+int vtci_csc_from_trip(const vtci_trip *t, int64_t nrows, int64_t ncols, double drop, vtc_csc *out);
 void vtci_csc_free(vtc_csc *a);
 /* y += alpha A x */
 void vtci_csc_gaxpy(const vtc_csc *a, double alpha, const double *x, double *y);

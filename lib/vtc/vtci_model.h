@@ -16,33 +16,33 @@ enum { VTCI_NV = 10 }; /* zc, bc, zt1, bt1, zt2, bt2, zw1..zw4 */
 
 struct vtc_model {
     vtc_params p;
-    int32_t rail;         /* VTC_RAIL_* */
-    int32_t nm;           /* modal: modes */
-    int32_t e;            /* element: elements per bay */
-    size_t nb;            /* element: bays; modal: supports */
-    size_t ns;            /* supports (sleepers) */
-    size_t nj;            /* element: nodes - 1 (J) */
-    size_t nr;            /* rail unknowns */
-    size_t n;             /* all unknowns */
-    size_t is, ib, iv;    /* first sleeper, ballast, vehicle index */
-    double L;             /* rail / section length */
-    double h;             /* element length */
-    double origin0;       /* track position of the rail start at t = 0 */
-    double margin;        /* effective margin (element: shift rule) */
+    int32_t rail;      /* VTC_RAIL_* */
+    int32_t nm;        /* modal: modes */
+    int32_t e;         /* element: elements per bay */
+    size_t nb;         /* element: bays; modal: supports */
+    size_t ns;         /* supports (sleepers) */
+    size_t nj;         /* element: nodes - 1 (J) */
+    size_t nr;         /* rail unknowns */
+    size_t n;          /* all unknowns */
+    size_t is, ib, iv; /* first sleeper, ballast, vehicle index */
+    double L;          /* rail / section length */
+    double h;          /* element length */
+    double origin0;    /* track position of the rail start at t = 0 */
+    double margin;     /* effective margin (element: shift rule) */
     double G, P0, delta0, kH, Mb, Kb, Kf;
     double Mb_f, Kb_f, Kf_f, h0;
-    double woff[4];       /* wheel positions relative to wheelset 1 */
-    double *M;            /* diagonal mass (all DOFs; rail block of the element rail unused) */
-    vtci_band mband;      /* element rail: consistent mass, factored */
+    double woff[4];  /* wheel positions relative to wheelset 1 */
+    double *M;       /* diagonal mass (all DOFs; rail block of the element rail unused) */
+    vtci_band mband; /* element rail: consistent mass, factored */
     vtc_csc K, C, Mcsc;
-    double *fg;           /* gravity */
-    double *minv;         /* 1 / diagonal mass (0 for the banded rail block) */
-    size_t *kc_ptr;       /* CSR of K and C on their union pattern: row i is */
-    int32_t *kc_col;      /* kc_ptr[i] .. kc_ptr[i+1]-1 */
+    double *fg;      /* gravity */
+    double *minv;    /* 1 / diagonal mass (0 for the banded rail block) */
+    size_t *kc_ptr;  /* CSR of K and C on their union pattern: row i is */
+    int32_t *kc_col; /* kc_ptr[i] .. kc_ptr[i+1]-1 */
     double *kc_k, *kc_c;
-    size_t *gen_rows;     /* rows evaluated through the CSR (all of them for */
-    size_t ngen;          /* the modal rail; the rail's end nodes and the vehicle otherwise) */
-    int structured;       /* element rail: interior rail rows, sleepers, ballast by stencil */
+    size_t *gen_rows; /* rows evaluated through the CSR (all of them for */
+    size_t ngen;      /* the modal rail; the rail's end nodes and the vehicle otherwise) */
+    int structured;   /* element rail: interior rail rows, sleepers, ballast by stencil */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
     int32_t nsims;

@@ -24,9 +24,9 @@ struct vtc_sim {
     size_t *hints; /* 4 wheels x irregularities */
     double P[4], zr[4], z0[4];
     int failed;
-    int counted; /* holds the model read-only */
-    int32_t method; /* enum vtc_method */
-    struct vtci_sun *sun; /* NULL for Zhai */
+    int counted;            /* holds the model read-only */
+    int32_t method;         /* enum vtc_method */
+    struct vtci_sun *sun;   /* NULL for Zhai */
     int64_t n_steps, n_rhs; /* Zhai's counters */
     char msg[VTCI_MSG];
 };

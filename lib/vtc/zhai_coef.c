@@ -7,7 +7,8 @@
 
 #include "vtci_zhai_coef.h"
 
-static void mat3_mul(const double *a, const double *b, double *c)
+static void
+mat3_mul(const double *a, const double *b, double *c)
 {
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
@@ -18,13 +19,20 @@ static void mat3_mul(const double *a, const double *b, double *c)
         }
 }
 
-double vtci_zhai_radius(double Om, double zeta, double psi, double phi)
+double
+vtci_zhai_radius(double Om, double zeta, double psi, double phi)
 {
     /* scaled state (X, V = v dt, A_prev = a dt^2); A_n = -Om^2 X - 2 zeta Om V */
     double k1 = -Om * Om, k2 = -2.0 * zeta * Om;
-    double T[9] = {1.0 + (0.5 + psi) * k1, 1.0 + (0.5 + psi) * k2, -psi,
-                   (1.0 + phi) * k1,       1.0 + (1.0 + phi) * k2, -phi,
-                   k1,                     k2,                     0.0};
+    double T[9] = {1.0 + (0.5 + psi) * k1,
+                   1.0 + (0.5 + psi) * k2,
+                   -psi,
+                   (1.0 + phi) * k1,
+                   1.0 + (1.0 + phi) * k2,
+                   -phi,
+                   k1,
+                   k2,
+                   0.0};
     /* spectral radius by repeated squaring: rho = lim ||T^(2^i)||^(2^-i) */
     double Mx[9], S[9], logn = 0.0;
     memcpy(Mx, T, sizeof Mx);
@@ -47,7 +55,8 @@ double vtci_zhai_radius(double Om, double zeta, double psi, double phi)
     return 0.0;
 }
 
-double vtci_zhai_omega_crit(double zeta, double psi, double phi)
+double
+vtci_zhai_omega_crit(double zeta, double psi, double phi)
 {
     double lo = 0.0, hi = 4.0;
     if (vtci_zhai_radius(hi, zeta, psi, phi) <= 1.0 + 1e-9)
@@ -62,8 +71,9 @@ double vtci_zhai_omega_crit(double zeta, double psi, double phi)
     return lo;
 }
 
-void vtci_zhai_predict(double *x, double *v, const double *a, const double *ao, size_t n, double dt,
-                       double psi, double phi)
+void
+vtci_zhai_predict(double *x, double *v, const double *a, const double *ao, size_t n, double dt,
+                  double psi, double phi)
 {
     /* X+ = X + V dt + (1/2 + psi) A dt^2 - psi A- dt^2
      * V+ = V + (1 + phi) A dt - phi A- dt */

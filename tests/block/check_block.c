@@ -294,9 +294,9 @@ END_TEST
 START_TEST(test_errors)
 {
     emd_opts o = ts_preset(EMD_PRESET_EMD);
-    ck_assert_uint_eq(emd_block_size_f64(1024, 513, 6, &o), 0);  /* overlap > N/2 */
-    ck_assert_uint_eq(emd_block_size_f64(1024, 512, 1, &o), 0);  /* rows < 2 */
-    ck_assert_uint_eq(emd_block_size_f64(3, 0, 6, &o), 0);       /* too short */
+    ck_assert_uint_eq(emd_block_size_f64(1024, 513, 6, &o), 0); /* overlap > N/2 */
+    ck_assert_uint_eq(emd_block_size_f64(1024, 512, 1, &o), 0); /* rows < 2 */
+    ck_assert_uint_eq(emd_block_size_f64(3, 0, 6, &o), 0);      /* too short */
     ck_assert_uint_eq(emd_block_size_f64(1024, 0, 6, NULL), 0);
     emd_opts bad = o;
     bad.mirror_n = 99;
@@ -369,8 +369,8 @@ START_TEST(test_f32_agrees_with_f64)
         size_t used = 0, nout = 0;
         last = pos >= n;
         rc = last ? emd_block_flush_f32(st, out, N, &nout)
-                  : emd_block_push_f32(st, xf + pos, 500 < n - pos ? 500 : n - pos, &used, out,
-                                       N, &nout);
+                  : emd_block_push_f32(st, xf + pos, 500 < n - pos ? 500 : n - pos, &used, out, N,
+                                       &nout);
         ck_assert(rc == EMD_OK || rc == EMD_TRUNCATED); /* row capacity */
         for (size_t k = 0; k < rows; k++)
             memcpy(bf + k * n + done, out + k * N, nout * sizeof(float));
@@ -403,18 +403,20 @@ START_TEST(test_static_sizes)
             for (size_t rows = 2; rows <= 12; rows += 5) {
                 for (int p = 0; p < 3; p++) {
                     emd_opts o = ts_preset(presets[p]);
-                    ck_assert_uint_eq(emd_block_size_f32(N, M, rows, &o),
-                                      EMD_BLOCK_BYTES(N, M, rows, 4u,
-                                                      emd_workspace_size_f32(N, &o)));
-                    ck_assert_uint_eq(emd_block_size_f64(N, M, rows, &o),
-                                      EMD_BLOCK_BYTES(N, M, rows, 8u,
-                                                      emd_workspace_size_f64(N, &o)));
+                    ck_assert_uint_eq(
+                        emd_block_size_f32(N, M, rows, &o),
+                        EMD_BLOCK_BYTES(N, M, rows, 4u, emd_workspace_size_f32(N, &o)));
+                    ck_assert_uint_eq(
+                        emd_block_size_f64(N, M, rows, &o),
+                        EMD_BLOCK_BYTES(N, M, rows, 8u, emd_workspace_size_f64(N, &o)));
                     cases += 2;
                 }
                 emd_opts l = ts_preset(EMD_PRESET_EMD);
                 l.flags |= EMD_F_LEAN;
-                ck_assert_uint_eq(emd_block_size_f32(N, M, rows, &l), EMD_BLOCK_F32_LEAN(N, M, rows));
-                ck_assert_uint_eq(emd_block_size_f64(N, M, rows, &l), EMD_BLOCK_F64_LEAN(N, M, rows));
+                ck_assert_uint_eq(emd_block_size_f32(N, M, rows, &l),
+                                  EMD_BLOCK_F32_LEAN(N, M, rows));
+                ck_assert_uint_eq(emd_block_size_f64(N, M, rows, &l),
+                                  EMD_BLOCK_F64_LEAN(N, M, rows));
                 cases += 2;
             }
     /* a static state of exactly that size works */
@@ -425,9 +427,9 @@ START_TEST(test_static_sizes)
     emd_block_f32 *st;
     ck_assert_int_eq(emd_block_init_f32(&st, mem, EMD_BLOCK_F32_LEAN(SN, SM, SR), SN, SM, SR, &l),
                      EMD_OK);
-    ck_assert_int_eq(emd_block_init_f32(&st, mem, EMD_BLOCK_F32_LEAN(SN, SM, SR) - 1, SN, SM, SR,
-                                        &l),
-                     EMD_ESPACE);
+    ck_assert_int_eq(
+        emd_block_init_f32(&st, mem, EMD_BLOCK_F32_LEAN(SN, SM, SR) - 1, SN, SM, SR, &l),
+        EMD_ESPACE);
     if (getenv("VTC_TEST_VERBOSE"))
         printf("block sizes: %zu cases; lean f32 state for 1024/256/6: %zu B\n", cases,
                (size_t)EMD_BLOCK_F32_LEAN(SN, SM, SR));

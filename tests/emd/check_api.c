@@ -46,8 +46,7 @@ START_TEST(test_reconstruction_all_presets)
     /* IMFs + residue reproduce the input to <= 1e-12 relative (f64) */
     const int32_t presets[] = {EMD_PRESET_IEMD_EFM, EMD_PRESET_IEMD_ENV, EMD_PRESET_EMD,
                                EMD_PRESET_PYEMD};
-    const int32_t ends[] = {EMD_ENDS_MIRROR, EMD_ENDS_WU_HUANG, EMD_ENDS_ENDPOINTS,
-                            EMD_ENDS_NONE};
+    const int32_t ends[] = {EMD_ENDS_MIRROR, EMD_ENDS_WU_HUANG, EMD_ENDS_ENDPOINTS, EMD_ENDS_NONE};
     double *xs[3] = {sines(N0), noise(N0, 7), noise(333, 9)};
     size_t ns[3] = {N0, N0, 333};
     for (int s = 0; s < 3; s++)
@@ -333,7 +332,8 @@ START_TEST(test_f32_agrees_with_f64)
         int32_t preset;
         int32_t stop;
         size_t n;
-    } c[] = {{EMD_PRESET_PYEMD, EMD_STOP_FIXED, 2000}, {EMD_PRESET_EMD, EMD_STOP_RILLING, 2000},
+    } c[] = {{EMD_PRESET_PYEMD, EMD_STOP_FIXED, 2000},
+             {EMD_PRESET_EMD, EMD_STOP_RILLING, 2000},
              {EMD_PRESET_IEMD_ENV, EMD_STOP_RILLING, 2000},
              {EMD_PRESET_IEMD_EFM, EMD_STOP_FIXED, 512},
              {EMD_PRESET_IEMD_EFM, EMD_STOP_RILLING, 512}};
@@ -637,8 +637,8 @@ END_TEST
 
 START_TEST(test_strerror_and_version)
 {
-    const int codes[] = {EMD_OK, EMD_DONE, EMD_TRUNCATED, EMD_EINVAL, EMD_ESPACE,
-                         EMD_EALIGN, EMD_ENONFINITE, EMD_EMAXSIFT, EMD_ESTATE, EMD_ESHORT};
+    const int codes[] = {EMD_OK,     EMD_DONE,       EMD_TRUNCATED, EMD_EINVAL, EMD_ESPACE,
+                         EMD_EALIGN, EMD_ENONFINITE, EMD_EMAXSIFT,  EMD_ESTATE, EMD_ESHORT};
     for (size_t i = 0; i < sizeof(codes) / sizeof(codes[0]); i++) {
         const char *s = emd_strerror(codes[i]);
         ck_assert_ptr_nonnull(s);
@@ -650,8 +650,7 @@ START_TEST(test_strerror_and_version)
     ck_assert_uint_eq(emd_version_number(), EMD_VERSION_NUMBER);
     ck_assert_str_eq(emd_version_string(), EMD_VERSION_STRING);
     char buf[32];
-    snprintf(buf, sizeof buf, "%d.%d.%d", EMD_VERSION_MAJOR, EMD_VERSION_MINOR,
-             EMD_VERSION_PATCH);
+    snprintf(buf, sizeof buf, "%d.%d.%d", EMD_VERSION_MAJOR, EMD_VERSION_MINOR, EMD_VERSION_PATCH);
     ck_assert_str_eq(buf, emd_version_string());
 }
 END_TEST
@@ -663,14 +662,16 @@ START_TEST(test_workspace_per_sample)
     const struct {
         int32_t p;
         double max;
-    } c[] = {{EMD_PRESET_PYEMD, 6.1}, {EMD_PRESET_EMD, 8.1}, {EMD_PRESET_IEMD_ENV, 8.3},
+    } c[] = {{EMD_PRESET_PYEMD, 6.1},
+             {EMD_PRESET_EMD, 8.1},
+             {EMD_PRESET_IEMD_ENV, 8.3},
              {EMD_PRESET_IEMD_EFM, 9.3}};
     for (size_t i = 0; i < 4; i++) {
         emd_opts o = ts_preset(c[i].p);
         double r64 = (double)emd_workspace_size_f64(n, &o) / (double)(n * sizeof(double));
         double r32 = (double)emd_workspace_size_f32(n, &o) / (double)(n * sizeof(float));
-        ck_assert_msg(r64 <= c[i].max && r32 <= c[i].max + 0.3, "preset %d: %.2f/%.2f", c[i].p,
-                      r64, r32);
+        ck_assert_msg(r64 <= c[i].max && r32 <= c[i].max + 0.3, "preset %d: %.2f/%.2f", c[i].p, r64,
+                      r32);
         ck_assert_double_ge(r64, 6.0); /* at least r, h and four knot arrays */
     }
 }

@@ -8,12 +8,12 @@
 
 #include "emd_internal.h"
 
-#define R double
-#define FN(x) x##_blk
-#define ST emd_f64
-#define MAGIC EMDI_MAGIC_F64
-#define R_MIN DBL_MIN
-#define R_MAX DBL_MAX
+#define R            double
+#define FN(x)        x##_blk
+#define ST           emd_f64
+#define MAGIC        EMDI_MAGIC_F64
+#define R_MIN        DBL_MIN
+#define R_MAX        DBL_MAX
 #define EMD_R_IS_F32 0
 #include "emd_tmpl.h"
 
@@ -581,8 +581,8 @@ check_d2f(double d)
         return 0;
     }
     if (bits_f(got) != bits_f(want)) {
-        fprintf(stderr, "d2f %016llx (%a): got %08x want %08x\n", (unsigned long long)bits_d(d),
-                d, (unsigned)bits_f(got), (unsigned)bits_f(want));
+        fprintf(stderr, "d2f %016llx (%a): got %08x want %08x\n", (unsigned long long)bits_d(d), d,
+                (unsigned)bits_f(got), (unsigned)bits_f(want));
         return 1;
     }
     return 0;
@@ -591,22 +591,54 @@ check_d2f(double d)
 START_TEST(test_ieee_d2f)
 {
     const uint64_t special[] = {
-        0, (uint64_t)1 << 63, 0x7FF0000000000000u, 0xFFF0000000000000u, /* zeros, infinities */
-        0x7FF8000000000000u, 0xFFF8000000000000u, 0x7FF0000000000001u, /* NaNs */
-        0x7FF4000000000000u, 0xFFF7FFFFFFFFFFFFu, 0x7FFFFFFFFFFFFFFFu, 0x7FF0000020000000u,
-        1, 0x000FFFFFFFFFFFFFu, 0x0010000000000000u, 0x800FFFFFFFFFFFFFu, /* double subnormals */
-        0x7FEFFFFFFFFFFFFFu, 0xFFEFFFFFFFFFFFFFu,                          /* +-DBL_MAX */
+        0,
+        (uint64_t)1 << 63,
+        0x7FF0000000000000u,
+        0xFFF0000000000000u, /* zeros, infinities */
+        0x7FF8000000000000u,
+        0xFFF8000000000000u,
+        0x7FF0000000000001u, /* NaNs */
+        0x7FF4000000000000u,
+        0xFFF7FFFFFFFFFFFFu,
+        0x7FFFFFFFFFFFFFFFu,
+        0x7FF0000020000000u,
+        1,
+        0x000FFFFFFFFFFFFFu,
+        0x0010000000000000u,
+        0x800FFFFFFFFFFFFFu, /* double subnormals */
+        0x7FEFFFFFFFFFFFFFu,
+        0xFFEFFFFFFFFFFFFFu, /* +-DBL_MAX */
     };
     size_t bad = 0, cnt = 0;
     for (size_t i = 0; i < sizeof special / sizeof special[0]; i++, cnt++)
         bad += check_d2f(d_of(special[i]));
     /* around the float boundaries: FLT_MAX and the overflow tie, FLT_MIN,
      * the least subnormal and the tie at half of it (2^-150) */
-    const double edge[] = {FLT_MAX, 0x1.fffffefffffffp127, 0x1.ffffffp127, 0x1.ffffff0000001p127,
-                           0x1p128, FLT_MIN, 0x1.fffffep-127, 0x1.fffffe8p-127, 0x1.fffffcp-127,
-                           0x1p-149, 0x1p-150, 0x1.0000000000001p-150, 0x1.fffffffffffffp-151,
-                           0x1.8p-149, 0x1.4p-148, 0x1.8p-148, 0x1p-1000, 1.0, 0.05, 1e6, 1e-10,
-                           0.2, 2.5, 1.5, DBL_MAX};
+    const double edge[] = {FLT_MAX,
+                           0x1.fffffefffffffp127,
+                           0x1.ffffffp127,
+                           0x1.ffffff0000001p127,
+                           0x1p128,
+                           FLT_MIN,
+                           0x1.fffffep-127,
+                           0x1.fffffe8p-127,
+                           0x1.fffffcp-127,
+                           0x1p-149,
+                           0x1p-150,
+                           0x1.0000000000001p-150,
+                           0x1.fffffffffffffp-151,
+                           0x1.8p-149,
+                           0x1.4p-148,
+                           0x1.8p-148,
+                           0x1p-1000,
+                           1.0,
+                           0.05,
+                           1e6,
+                           1e-10,
+                           0.2,
+                           2.5,
+                           1.5,
+                           DBL_MAX};
     for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++, cnt += 2) {
         bad += check_d2f(edge[i]);
         bad += check_d2f(-edge[i]);
@@ -655,8 +687,7 @@ check_f2d(float f)
         int e = (int)(bits_f(f) % 1601u) - 800;
         double ws = (double)f * ldexp(1.0, e), gs = emdi_f2d_scaled(f, e);
         if (bits_d(gs) != bits_d(ws)) {
-            fprintf(stderr, "f2d_scaled %08x %d: got %a want %a\n", (unsigned)bits_f(f), e, gs,
-                    ws);
+            fprintf(stderr, "f2d_scaled %08x %d: got %a want %a\n", (unsigned)bits_f(f), e, gs, ws);
             return 1;
         }
     }
@@ -666,9 +697,9 @@ check_f2d(float f)
 START_TEST(test_ieee_f2d)
 {
     size_t bad = 0, cnt = 0;
-    const uint32_t special[] = {0, 0x80000000u, 0x7F800000u, 0xFF800000u, 0x7FC00000u,
+    const uint32_t special[] = {0,           0x80000000u, 0x7F800000u, 0xFF800000u, 0x7FC00000u,
                                 0xFFC00000u, 0x7F800001u, 0x7FA00000u, 0xFFBFFFFFu, 0x7FFFFFFFu,
-                                1, 0x007FFFFFu, 0x00800000u, 0x80000001u, 0x00400000u,
+                                1,           0x007FFFFFu, 0x00800000u, 0x80000001u, 0x00400000u,
                                 0x7F7FFFFFu, 0xFF7FFFFFu, 0x3F800000u};
     for (size_t i = 0; i < sizeof special / sizeof special[0]; i++, cnt++)
         bad += check_f2d(f_of(special[i]));
@@ -711,7 +742,8 @@ START_TEST(test_ieee_compare)
             break;
         case 1: /* random bits, and neighbours */
             a = d_of(ts_next(&r));
-            b = (ts_next(&r) & 1) ? d_of(ts_next(&r)) : nextafter(a, (i & 4) ? INFINITY : -INFINITY);
+            b = (ts_next(&r) & 1) ? d_of(ts_next(&r))
+                                  : nextafter(a, (i & 4) ? INFINITY : -INFINITY);
             break;
         default: /* same exponent range, opposite or equal signs */
             a = d_of(ts_next(&r) & 0xBFFFFFFFFFFFFFFFu);

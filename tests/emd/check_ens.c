@@ -401,8 +401,8 @@ START_TEST(test_workspace_independent_of_members)
     size_t n = 100000;
     double r = (double)emd_ens_workspace_size_f64(n, &o, &e) / (double)(n * sizeof(double));
     ck_assert_msg(r <= 8.1, "%.3f reals per sample", r);
-    ck_assert_uint_ge(emd_ens_workspace_size_f64(n, &o, &e), emd_workspace_size_f64(n, &o) +
-                                                                 2 * n * sizeof(double));
+    ck_assert_uint_ge(emd_ens_workspace_size_f64(n, &o, &e),
+                      emd_workspace_size_f64(n, &o) + 2 * n * sizeof(double));
 }
 END_TEST
 
@@ -571,7 +571,8 @@ START_TEST(test_eemd_residual_noise)
     }
     double rms = sqrt(ss / (double)n), expect = a / sqrt((double)K);
     REPORT("EEMD 50 members: RMS(rows - x) / (noise std(x) / sqrt(50)) = %.3f, "
-           "|rows - x - a mean(w)| = %.1e", rms / expect, err);
+           "|rows - x - a mean(w)| = %.1e",
+           rms / expect, err);
     ck_assert_msg(err < 1e-12, "rows - x - a mean(w) = %g", err);
     ck_assert_msg(rms > 0.5 * expect && rms < 2 * expect, "RMS %g, expected %g", rms, expect);
     free(w);
@@ -629,8 +630,7 @@ START_TEST(test_eemd_two_tones)
     double rho, share;
     size_t k = top_row(rows, M, n, d, &rho, &share);
     REPORT("EEMD two tones: IMF %zu rho %.4f energy %.3f", k + 1, rho, share);
-    ck_assert_msg(rho > 0.99 && share > 0.75, "IMF %zu: rho %.4f, energy %.3f", k + 1, rho,
-                  share);
+    ck_assert_msg(rho > 0.99 && share > 0.75, "IMF %zu: rho %.4f, energy %.3f", k + 1, rho, share);
     double best = 0;
     size_t kb = 0;
     for (size_t j = k + 1; j + 1 < M; j++) {
@@ -825,8 +825,7 @@ START_TEST(test_ceemdan_two_tones)
     double rho, share;
     size_t k = top_row(rows, M, n, d, &rho, &share);
     REPORT("CEEMDAN two tones: IMF %zu rho %.4f energy %.3f", k + 1, rho, share);
-    ck_assert_msg(rho > 0.99 && share > 0.6, "IMF %zu: rho %.4f, energy %.3f", k + 1, rho,
-                  share);
+    ck_assert_msg(rho > 0.99 && share > 0.6, "IMF %zu: rho %.4f, energy %.3f", k + 1, rho, share);
     free(rows);
     free(x);
     free(d);

@@ -150,8 +150,8 @@ signal_ends(int sig, size_t *lo, size_t *hi)
 }
 
 typedef struct acc {
-    errs f, a;        /* worst over the phases */
-    errs f1;          /* IF: the first and the last period alone */
+    errs f, a;         /* worst over the phases */
+    errs f1;           /* IF: the first and the last period alone */
     double d32f, d32a; /* f32 vs f64, interior */
 } acc;
 
@@ -201,8 +201,8 @@ report(const char *name, const acc *r)
     REPORT("%s (%zu phases, worst): IF interior %.2e, first / last period %.2e / %.2e, first / "
            "last 2 periods %.2e / %.2e; amplitude interior %.2e, first / last 2 periods %.2e / "
            "%.2e; f32 vs f64 IF %.2e, amplitude %.2e",
-           name, NPH, r->f.in, r->f1.first, r->f1.last, r->f.first, r->f.last, r->a.in,
-           r->a.first, r->a.last, r->d32f, r->d32a);
+           name, NPH, r->f.in, r->f1.first, r->f1.last, r->f.first, r->f.last, r->a.in, r->a.first,
+           r->a.last, r->d32f, r->d32a);
 }
 
 /* ---------------------------------------------------------------- HHT */
@@ -368,9 +368,9 @@ START_TEST(test_null_outputs_and_alias)
     double *y = malloc(n * sizeof(double));
     ts_rng r = ts_seed(42);
     for (size_t i = 0; i < n; i++) /* AM-FM with a little noise */
-        x[i] = (1 + 0.3 * sin(0.004 * (double)i)) *
-                   cos(0.2 * (double)i + 3 * sin(0.003 * (double)i)) +
-               1e-3 * ts_gauss(&r);
+        x[i] =
+            (1 + 0.3 * sin(0.004 * (double)i)) * cos(0.2 * (double)i + 3 * sin(0.003 * (double)i)) +
+            1e-3 * ts_gauss(&r);
     ck_assert_int_eq(hht64(x, n, 1.0, a, f, p), EMD_OK);
     ck_assert_int_eq(hht64(x, n, 1.0, NULL, NULL, NULL), EMD_OK);
     memcpy(y, x, n * sizeof(double));
@@ -779,7 +779,8 @@ ref_extrema(const double *x, size_t n, double *v)
             int up1 = x[i + 1] > x[i];
             if (up1 != up) {
                 double n1 = 0.5 * (x[i - 1] - x[i + 1]), d1 = x[i - 1] - 2 * x[i] + x[i + 1];
-                v[k++] = (d1 != 0 && fabs(n1) < 0.5 * fabs(d1)) ? x[i] - 0.5 * n1 * (n1 / d1) : x[i];
+                v[k++] =
+                    (d1 != 0 && fabs(n1) < 0.5 * fabs(d1)) ? x[i] - 0.5 * n1 * (n1 / d1) : x[i];
             }
             up = up1;
             i++;

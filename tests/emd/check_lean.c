@@ -144,9 +144,9 @@ START_TEST(test_lean_equals_full_presets_and_signals)
                 char why[96];
                 size_t cap = emd_max_rows(ns[a], &o);
                 for (int f32 = 0; f32 < 2; f32++) {
-                    ck_assert_msg(same(f32 ? (void *)xf : (void *)x, ns[a], o, cap, f32, why,
-                                       sizeof why),
-                                  "preset %d signal %d n %zu f32 %d: %s", p, s, ns[a], f32, why);
+                    ck_assert_msg(
+                        same(f32 ? (void *)xf : (void *)x, ns[a], o, cap, f32, why, sizeof why),
+                        "preset %d signal %d n %zu f32 %d: %s", p, s, ns[a], f32, why);
                     cases++;
                 }
                 free(x);

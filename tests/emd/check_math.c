@@ -28,10 +28,10 @@
 #include <string.h>
 
 /* the two instantiations, as in emd_f32.c and emd_f64.c */
-#define R float
-#define FN(x) x##_f32
-#define R_MIN FLT_MIN
-#define R_MAX FLT_MAX
+#define R            float
+#define FN(x)        x##_f32
+#define R_MIN        FLT_MIN
+#define R_MAX        FLT_MAX
 #define EMD_R_IS_F32 1
 #include "emd_math_tmpl.h"
 #undef R
@@ -40,10 +40,10 @@
 #undef R_MAX
 #undef EMD_R_IS_F32
 
-#define R double
-#define FN(x) x##_f64
-#define R_MIN DBL_MIN
-#define R_MAX DBL_MAX
+#define R            double
+#define FN(x)        x##_f64
+#define R_MIN        DBL_MIN
+#define R_MAX        DBL_MAX
 #define EMD_R_IS_F32 0
 #include "emd_math_tmpl.h"
 #undef R
@@ -54,30 +54,30 @@
 
 #include "../support/trun.h"
 
-#define PI 3.14159265358979323846
-#define PI_2 1.57079632679489661923
-#define PI_4 0.78539816339744830962
+#define PI     3.14159265358979323846
+#define PI_2   1.57079632679489661923
+#define PI_4   0.78539816339744830962
 #define F_TINY 0x1p-149f /* the smallest subnormals (C11 FLT_TRUE_MIN, DBL_TRUE_MIN) */
 #define D_TINY 0x1p-1074
 
 /* ------------------------------------------------------------ the bounds */
 /* max error in ulp, as stated in lib/emd/emd_math_tmpl.h */
-#define ULP_SQRT 1.0
-#define ULP_LOG_F32 3.0
-#define ULP_LOG_F64 5.0
+#define ULP_SQRT       1.0
+#define ULP_LOG_F32    3.0
+#define ULP_LOG_F64    5.0
 #define ULP_SINCOS_F32 3.0 /* |x| <= pi/4 (no reduction) */
 #define ULP_SINCOS_F64 4.0
-#define ULP_ATAN2_F32 5.0
-#define ULP_ATAN2_F64 6.0
+#define ULP_ATAN2_F32  5.0
+#define ULP_ATAN2_F64  6.0
 /* sincos, absolute error in machine epsilons: SINCOS_EPS up to SINCOS_RANGE,
  * SINCOS_EPS_FAR up to SINCOS_FAR (f32: k pi/2 is not exact in float beyond
  * 2^17, the two-part pi/2 fails there; the library calls it on [0, pi]) */
-#define SINCOS_RANGE_F32 8192.0
-#define SINCOS_RANGE_F64 1e6
-#define SINCOS_FAR_F32 131072.0
-#define SINCOS_FAR_F64 1e6
-#define SINCOS_EPS_F32 2.0
-#define SINCOS_EPS_F64 2.0
+#define SINCOS_RANGE_F32   8192.0
+#define SINCOS_RANGE_F64   1e6
+#define SINCOS_FAR_F32     131072.0
+#define SINCOS_FAR_F64     1e6
+#define SINCOS_EPS_F32     2.0
+#define SINCOS_EPS_F64     2.0
 #define SINCOS_EPS_FAR_F32 20.0
 #define SINCOS_EPS_FAR_F64 2.0
 
@@ -271,12 +271,12 @@ positive_points(int f32)
     return p;
 }
 
-#define MAXERR(name, f32, err, x)                                                              \
-    do {                                                                                       \
-        if (!((err) <= worst)) {                                                               \
-            worst = (err);                                                                     \
-            at = (x);                                                                          \
-        }                                                                                      \
+#define MAXERR(name, f32, err, x) \
+    do {                          \
+        if (!((err) <= worst)) {  \
+            worst = (err);        \
+            at = (x);             \
+        }                         \
     } while (0)
 
 static void
@@ -286,8 +286,8 @@ report(const char *what, int f32, double worst, double at, double bound)
         printf("%s %s: max %.3f at %.17g (bound %.1f, %zu-bit reference)\n", what,
                f32 ? "f32" : "f64", worst, at, bound,
                f32 || !ref_ld ? (size_t)DBL_MANT_DIG : (size_t)LDBL_MANT_DIG);
-    ck_assert_msg(worst <= bound, "%s %s: %.3f at %.17g > %.1f", what, f32 ? "f32" : "f64",
-                  worst, at, bound);
+    ck_assert_msg(worst <= bound, "%s %s: %.3f at %.17g > %.1f", what, f32 ? "f32" : "f64", worst,
+                  at, bound);
 }
 
 /* ------------------------------------------------------------------ sqrt */
@@ -437,7 +437,8 @@ sweep_sincos(int f32)
         }
     free(p.v);
     char what[64];
-    report("sincos |x| <= pi/4, ulp:", f32, w[0], at[0], (f32 ? ULP_SINCOS_F32 : ULP_SINCOS_F64) + ref_slack(f32));
+    report("sincos |x| <= pi/4, ulp:", f32, w[0], at[0],
+           (f32 ? ULP_SINCOS_F32 : ULP_SINCOS_F64) + ref_slack(f32));
     snprintf(what, sizeof what, "sincos |x| <= %g, eps absolute:", range);
     report(what, f32, w[1], at[1], abs_near + ref_slack(f32));
     snprintf(what, sizeof what, "sincos |x| < %g, eps absolute:", far);
@@ -493,8 +494,8 @@ sweep_atan2(int f32)
                     continue;
                 if (y == 0) /* atan2(+-0, x < 0) is +pi here (signed zeros are not told apart) */
                     y = 0;
-                ref_t got = f32 ? (ref_t)emdi_atan2_f32((float)y, (float)x)
-                                : (ref_t)emdi_atan2_f64(y, x);
+                ref_t got =
+                    f32 ? (ref_t)emdi_atan2_f32((float)y, (float)x) : (ref_t)emdi_atan2_f64(y, x);
                 double err = ulp_err(got, r_atan2(y, x, f32), f32);
                 if (!(err <= worst)) {
                     worst = err;

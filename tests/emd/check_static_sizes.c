@@ -288,10 +288,10 @@ START_TEST(test_max_is_attained_and_limits)
     ck_assert_int_eq(emd_opts_check(&o), EMD_OK);
     for (size_t i = 0; i < ngrid; i++) {
         size_t n = grid[i], m32 = EMD_WORKSPACE_MAX_F32(n), m64 = EMD_WORKSPACE_MAX_F64(n);
-        ck_assert_msg(m32 == emd_workspace_size_f32(n, &o), "MAX f32 n=%zu: %zu, run %zu", n,
-                      m32, emd_workspace_size_f32(n, &o));
-        ck_assert_msg(m64 == emd_workspace_size_f64(n, &o), "MAX f64 n=%zu: %zu, run %zu", n,
-                      m64, emd_workspace_size_f64(n, &o));
+        ck_assert_msg(m32 == emd_workspace_size_f32(n, &o), "MAX f32 n=%zu: %zu, run %zu", n, m32,
+                      emd_workspace_size_f32(n, &o));
+        ck_assert_msg(m64 == emd_workspace_size_f64(n, &o), "MAX f64 n=%zu: %zu, run %zu", n, m64,
+                      emd_workspace_size_f64(n, &o));
     }
     /* ... and nothing larger is valid: the limits the bound rests on */
     o.mirror_n = EMD_STATIC_MAX_MIRROR + 1u;
@@ -389,8 +389,7 @@ START_TEST(test_static_buffers)
     emd_ens_opts_init(&e);
     emd_ens_f32 *es;
     ck_assert_int_eq(emd_opts_preset(&o, EMD_PRESET_EEMD), EMD_OK);
-    ck_assert_int_eq(emd_ens_init_f32(&es, static_ens, sizeof static_ens, NSTATIC, &o, &e),
-                     EMD_OK);
+    ck_assert_int_eq(emd_ens_init_f32(&es, static_ens, sizeof static_ens, NSTATIC, &o, &e), EMD_OK);
 }
 END_TEST
 
@@ -473,9 +472,8 @@ START_TEST(test_ens_exact)
                 ck_assert_uint_ge(f64 ? EMD_ENS_WORKSPACE_MAX_F64(n) : EMD_ENS_WORKSPACE_MAX_F32(n),
                                   rt);
                 if (t == 0)
-                    ck_assert_uint_eq(f64 ? EMD_ENS_WORKSPACE_F64_EEMD(n)
-                                          : EMD_ENS_WORKSPACE_F32_EEMD(n),
-                                      rt);
+                    ck_assert_uint_eq(
+                        f64 ? EMD_ENS_WORKSPACE_F64_EEMD(n) : EMD_ENS_WORKSPACE_F32_EEMD(n), rt);
                 if (n >= EMD_MIN_SAMPLES)
                     ck_assert_uint_eq(EMD_ENS_ROWS(n, e.rows), emd_ens_rows(n, &e));
             }

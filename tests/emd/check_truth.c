@@ -8,16 +8,16 @@
 #include "../support/trun.h"
 #include "../support/tsupport.h"
 
-#define N 1024
+#define N      1024
 #define TRIALS 6
 
 /* EMD_TEST_VERBOSE=1 prints the measured medians (docs/libemd.md quotes them) */
-#define REPORT(...)                           \
-    do {                                      \
-        if (getenv("EMD_TEST_VERBOSE")) {     \
-            fprintf(stderr, __VA_ARGS__);     \
-            fputc('\n', stderr);              \
-        }                                     \
+#define REPORT(...)                       \
+    do {                                  \
+        if (getenv("EMD_TEST_VERBOSE")) { \
+            fprintf(stderr, __VA_ARGS__); \
+            fputc('\n', stderr);          \
+        }                                 \
     } while (0)
 
 static double tt[N];
@@ -50,7 +50,8 @@ end_errors(const double *c, const double *s, size_t P, double *eer, double *ier)
 {
     double se = 0, ss = 0;
     for (size_t i = 0; i < P; i++) {
-        se += (c[i] - s[i]) * (c[i] - s[i]) + (c[N - 1 - i] - s[N - 1 - i]) * (c[N - 1 - i] - s[N - 1 - i]);
+        se += (c[i] - s[i]) * (c[i] - s[i]) +
+              (c[N - 1 - i] - s[N - 1 - i]) * (c[N - 1 - i] - s[N - 1 - i]);
     }
     for (size_t i = 0; i < N; i++)
         ss += s[i] * s[i];
@@ -146,8 +147,7 @@ START_TEST(test_s1_concentration_and_end_effect)
     /* B1, C1, C3 (mirror) and C1 (Wu-Huang): IEMD-EFM keeps the distorted
      * harmonic in one IMF with small interior and end errors */
     ts_rng r = ts_seed(101);
-    double x[N], share[TRIALS], ier[TRIALS], eer[TRIALS], eerl[TRIALS], ier_emd[TRIALS],
-        pr[TRIALS];
+    double x[N], share[TRIALS], ier[TRIALS], eer[TRIALS], eerl[TRIALS], ier_emd[TRIALS], pr[TRIALS];
     size_t nsig1 = 0, nsig01 = 0;
     for (int k = 0; k < TRIALS; k++) {
         double T0;
@@ -185,8 +185,8 @@ START_TEST(test_s1_concentration_and_end_effect)
            "%.4f; EMD IER %.2e; N_sig==1 %zu/%zu of %d",
            msh, mier, meer, meerl, mpr, memd, nsig1, nsig01, TRIALS);
     ck_assert_msg(msh >= 0.999, "B1 best share %g", msh);
-    ck_assert_msg(nsig1 * 2 > TRIALS && nsig01 * 2 > TRIALS, "B1 N_sig==1 in %zu/%zu of %d",
-                  nsig1, nsig01, TRIALS);
+    ck_assert_msg(nsig1 * 2 > TRIALS && nsig01 * 2 > TRIALS, "B1 N_sig==1 in %zu/%zu of %d", nsig1,
+                  nsig01, TRIALS);
     ck_assert_msg(mier <= 0.005, "B1 IER %g", mier);
     ck_assert_msg(memd > 3 * mier, "EMD IER %g not worse than IEMD-EFM %g", memd, mier);
     ck_assert_msg(meer <= 0.01, "C1 EER mirror %g", meer);
@@ -397,10 +397,11 @@ START_TEST(test_intermittent_bursts)
     double meh = ts_median(e_hf, TRIALS), meg = ts_median(e_gl, TRIALS);
     double mvh = ts_median(v_hf, TRIALS), mvg = ts_median(v_gl, TRIALS);
     double mfh = ts_median(f_hf, TRIALS), mfg = ts_median(f_gl, TRIALS);
-    REPORT("S4 mirror: EMD rho_HF %.3f GL %.2e rho_LF %.3f | IEMD-ENV %.3f %.2e %.3f | IEMD-EFM %.3f "
-           "%.2e %.3f | intermittency test rho_HF %.3f",
-           meh, meg, ts_median(e_lf, TRIALS), mvh, mvg, ts_median(v_lf, TRIALS), mfh, mfg,
-           ts_median(f_lf, TRIALS), ts_median(i_hf, TRIALS));
+    REPORT(
+        "S4 mirror: EMD rho_HF %.3f GL %.2e rho_LF %.3f | IEMD-ENV %.3f %.2e %.3f | IEMD-EFM %.3f "
+        "%.2e %.3f | intermittency test rho_HF %.3f",
+        meh, meg, ts_median(e_lf, TRIALS), mvh, mvg, ts_median(v_lf, TRIALS), mfh, mfg,
+        ts_median(f_lf, TRIALS), ts_median(i_hf, TRIALS));
     ck_assert_msg(meh <= 0.8, "A0 EMD rho_HF %g (the signal must provoke mode mixing)", meh);
     ck_assert_msg(meg >= 0.03, "A0 EMD gap leakage %g", meg);
     ck_assert_msg(mvh >= 0.95 && mvg <= 2e-3, "A1 IEMD-ENV rho_HF %g GL %g", mvh, mvg);
@@ -544,8 +545,8 @@ START_TEST(test_white_noise_dyadic)
             ck_assert_uint_ge(d.nimf, 6);
             nimf[p][q] = d.nimf;
             for (int k = 0; k < 4; k++)
-                rat[p][k][q] = ts_mean_period(d.imf + (k + 1) * NN, NN) /
-                               ts_mean_period(d.imf + k * NN, NN);
+                rat[p][k][q] =
+                    ts_mean_period(d.imf + (k + 1) * NN, NN) / ts_mean_period(d.imf + k * NN, NN);
             if (p == 1) {
                 one_seg += d.info[0].n_segments == 1;
                 for (size_t k = 0; k < d.nimf; k++)
@@ -569,7 +570,8 @@ START_TEST(test_white_noise_dyadic)
         }
     for (int q = 0; q < R; q++) {
         ck_assert_uint_le(nimf[1][q], nimf[0][q] + 2);
-        ck_assert_uint_le(nimf[2][q] > nimf[0][q] ? nimf[2][q] - nimf[0][q] : nimf[0][q] - nimf[2][q], 3);
+        ck_assert_uint_le(
+            nimf[2][q] > nimf[0][q] ? nimf[2][q] - nimf[0][q] : nimf[0][q] - nimf[2][q], 3);
     }
     ck_assert_uint_ge(one_seg * 10, 9 * R); /* >= 90 % unsplit IMF 1 */
     ck_assert_uint_le(merges * 5, R);       /* merges in <= 20 % */

@@ -28,8 +28,8 @@ main()
         return 1;
     }
     double v = 0.0;
-    if (vtc_params_set(&p, "Mc", 40000.0) != VTC_OK || vtc_params_get(&p, "car_mass_kg", &v) != VTC_OK ||
-        v != 40000.0) {
+    if (vtc_params_set(&p, "Mc", 40000.0) != VTC_OK ||
+        vtc_params_get(&p, "car_mass_kg", &v) != VTC_OK || v != 40000.0) {
         std::fprintf(stderr, "vtc_params_set/get of Mc failed\n");
         return 1;
     }

@@ -29,7 +29,8 @@ static const double PI = 3.14159265358979323846;
 /* ---------------------------------------------------------------- helpers */
 
 /* A record with several scales and a trend: a "high entropy" input. */
-static double *signal_f64(size_t n)
+static double *
+signal_f64(size_t n)
 {
     double *x = malloc(n * sizeof *x);
     size_t i;
@@ -43,7 +44,8 @@ static double *signal_f64(size_t n)
     return x;
 }
 
-static emd_ens_opts ens_opts(int32_t method, uint32_t members)
+static emd_ens_opts
+ens_opts(int32_t method, uint32_t members)
 {
     emd_ens_opts e;
     emd_ens_opts_init(&e);
@@ -53,14 +55,16 @@ static emd_ens_opts ens_opts(int32_t method, uint32_t members)
     return e;
 }
 
-static emd_opts inner(void)
+static emd_opts
+inner(void)
 {
     emd_opts o;
     ck_assert_int_eq(emd_opts_preset(&o, EMD_PRESET_EEMD), EMD_OK);
     return o;
 }
 
-static void *aligned(size_t bytes)
+static void *
+aligned(size_t bytes)
 {
     void *p = NULL;
     ck_assert_int_eq(posix_memalign(&p, 16, bytes), 0);
@@ -68,8 +72,8 @@ static void *aligned(size_t bytes)
 }
 
 /* The library's single-thread reference: rows[M][n]; returns M. */
-static size_t lib_ens_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                          double *rows)
+static size_t
+lib_ens_f64(const double *x, size_t n, const emd_opts *o, const emd_ens_opts *e, double *rows)
 {
     size_t bytes = emd_ens_workspace_size_f64(n, o, e), m = emd_ens_rows(n, e), got = m;
     void *mem;
@@ -83,8 +87,8 @@ static size_t lib_ens_f64(const double *x, size_t n, const emd_opts *o, const em
     return m;
 }
 
-static size_t lib_ens_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e,
-                          float *rows)
+static size_t
+lib_ens_f32(const float *x, size_t n, const emd_opts *o, const emd_ens_opts *e, float *rows)
 {
     size_t bytes = emd_ens_workspace_size_f32(n, o, e), m = emd_ens_rows(n, e), got = m;
     void *mem;
@@ -100,7 +104,8 @@ static size_t lib_ens_f32(const float *x, size_t n, const emd_opts *o, const emd
 
 /* ---------------------------------------------------------------- ens */
 
-static void check_threads_f64(int32_t method, size_t n, uint32_t members)
+static void
+check_threads_f64(int32_t method, size_t n, uint32_t members)
 {
     static const unsigned threads[] = {1, 2, 4, 0};
     emd_opts o = inner();
@@ -115,8 +120,7 @@ static void check_threads_f64(int32_t method, size_t n, uint32_t members)
     for (k = 0; k < sizeof threads / sizeof threads[0]; k++) {
         size_t got = m + 2, r;
         memset(rows, 0xA5, m * ld * sizeof *rows);
-        ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, threads[k], rows, ld, &got),
-                         EMD_OK);
+        ck_assert_int_eq(app_ens_decompose_f64(x, n, &o, &e, threads[k], rows, ld, &got), EMD_OK);
         ck_assert_uint_eq(got, m);
         for (r = 0; r < m; r++)
             ck_assert_msg(memcmp(rows + r * ld, ref + r * n, n * sizeof *rows) == 0,
@@ -248,7 +252,8 @@ END_TEST
 /* ---------------------------------------------------------------- fft */
 
 /* max over [lo, hi) of |got/want - 1| */
-static double max_rel(const double *got, const double *want, size_t lo, size_t hi)
+static double
+max_rel(const double *got, const double *want, size_t lo, size_t hi)
 {
     double e = 0.0;
     size_t i;
@@ -262,7 +267,8 @@ struct hres {
     double *c, *a, *f, *p, *fa, *fw, *aw;
 };
 
-static struct hres halloc(size_t n)
+static struct hres
+halloc(size_t n)
 {
     struct hres h;
     h.c = malloc(n * sizeof(double));
@@ -276,7 +282,8 @@ static struct hres halloc(size_t n)
     return h;
 }
 
-static void hfree(struct hres *h)
+static void
+hfree(struct hres *h)
 {
     free(h->c);
     free(h->a);
@@ -480,9 +487,9 @@ START_TEST(test_marginal_binning)
     ck_assert_double_eq_tol(dropped, 4.0 + 20.0, 1e-15);
     /* dx scales the contributions and the frequency range */
     ck_assert_int_eq(app_marginal_f64(amp, freq, 1, 4, 4, 0.5, 4, h, NULL), EMD_OK);
-    ck_assert_double_eq_tol(h[0], 0.5 * 1.0, 1e-15);      /* fN = 1: bins of 0.25 */
-    ck_assert_double_eq_tol(h[1], 0.5 * 3.0, 1e-15);      /* 0.49999 */
-    ck_assert_double_eq_tol(h[2], 0.5 * 2.0, 1e-15);      /* 0.5 */
+    ck_assert_double_eq_tol(h[0], 0.5 * 1.0, 1e-15); /* fN = 1: bins of 0.25 */
+    ck_assert_double_eq_tol(h[1], 0.5 * 3.0, 1e-15); /* 0.49999 */
+    ck_assert_double_eq_tol(h[2], 0.5 * 2.0, 1e-15); /* 0.5 */
 }
 END_TEST
 
@@ -492,7 +499,8 @@ END_TEST
 
 /* Amplitude and phase of the tone cos(2 pi q i) in y over [a, b) by least
  * squares on cos and sin (an independent measurement of the response). */
-static void tone_fit(const double *y, size_t a, size_t b, double q, double *amp, double *ph)
+static void
+tone_fit(const double *y, size_t a, size_t b, double q, double *amp, double *ph)
 {
     double cc = 0, ss = 0, cs = 0, yc = 0, ys = 0;
     for (size_t i = a; i < b; i++) {
@@ -522,7 +530,8 @@ START_TEST(test_butter_gain)
         double amp, ph, g = app_butter_gain(qs[k], r);
         tone_fit(x, 1500, 4500, qs[k], &amp, &ph);
         if (getenv("VTC_TEST_VERBOSE"))
-            printf("butter: q/r = %.2f gain %.6f analytic %.6f phase %.2e\n", qs[k] / r, amp, g, ph);
+            printf("butter: q/r = %.2f gain %.6f analytic %.6f phase %.2e\n", qs[k] / r, amp, g,
+                   ph);
         ck_assert_double_eq_tol(amp, g, 2e-4);
         if (g > 1e-2)
             ck_assert_double_eq_tol(ph, 0.0, 1e-3);
@@ -627,7 +636,8 @@ START_TEST(test_fft_errors)
 }
 END_TEST
 
-static Suite *suite(void)
+static Suite *
+suite(void)
 {
     Suite *s = suite_create("host");
     TCase *ens = tcase_create("ens");
@@ -664,7 +674,8 @@ static Suite *suite(void)
     return s;
 }
 
-int main(void)
+int
+main(void)
 {
     return ts_run_suite(suite());
 }

@@ -20,12 +20,19 @@
 
 #include "emd/emd.h"
 
-enum { EX_OK = 0, EX_USAGE_ = 64, EX_DATAERR_ = 65, EX_NOINPUT_ = 66,
-       EX_SOFTWARE_ = 70, EX_OSERR_ = 71 };
+enum {
+    EX_OK = 0,
+    EX_USAGE_ = 64,
+    EX_DATAERR_ = 65,
+    EX_NOINPUT_ = 66,
+    EX_SOFTWARE_ = 70,
+    EX_OSERR_ = 71
+};
 
 static const char *prog = "pyemd_driver";
 
-static void usage(FILE *f)
+static void
+usage(FILE *f)
 {
     fprintf(f,
             "usage: %s [--preset pyemd|emd|iemd-efm|iemd-env] [--max-imfs K]\n"
@@ -43,7 +50,8 @@ typedef struct dvec {
     size_t n, cap;
 } dvec;
 
-static int dvec_push(dvec *d, double x)
+static int
+dvec_push(dvec *d, double x)
 {
     if (d->n == d->cap) {
         size_t cap = d->cap ? 2 * d->cap : 1024;
@@ -57,7 +65,8 @@ static int dvec_push(dvec *d, double x)
     return 0;
 }
 
-static int read_raw(FILE *f, dvec *d)
+static int
+read_raw(FILE *f, dvec *d)
 {
     double buf[512];
     size_t got;
@@ -75,7 +84,8 @@ static int read_raw(FILE *f, dvec *d)
 }
 
 /* Read one line into *buf (grown as needed); 0 at EOF, -1 on OOM, else 1. */
-static int read_line(FILE *f, char **buf, size_t *cap)
+static int
+read_line(FILE *f, char **buf, size_t *cap)
 {
     size_t len = 0;
     int c;
@@ -105,7 +115,8 @@ static int read_line(FILE *f, char **buf, size_t *cap)
     return 1;
 }
 
-static int read_csv(FILE *f, const char *column, dvec *d)
+static int
+read_csv(FILE *f, const char *column, dvec *d)
 {
     char *line = NULL;
     size_t cap = 0;
@@ -185,7 +196,8 @@ out:
     return rc;
 }
 
-static int parse_preset(const char *s, int32_t *p)
+static int
+parse_preset(const char *s, int32_t *p)
 {
     static const struct {
         const char *name;
@@ -203,7 +215,8 @@ static int parse_preset(const char *s, int32_t *p)
     return -1;
 }
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     const char *column = "x_1", *path = NULL;
     int raw = 0, meta = 0, i, rc, st;
@@ -317,8 +330,8 @@ int main(int argc, char **argv)
     }
 
     if (meta) {
-        printf("# libemd=%s\n# status=%d\n# n=%zu\n# imfs=%zu\n# sifts=", emd_version_string(),
-               st, n, nrows - 1);
+        printf("# libemd=%s\n# status=%d\n# n=%zu\n# imfs=%zu\n# sifts=", emd_version_string(), st,
+               n, nrows - 1);
         for (r = 0; r + 1 < nrows; r++)
             printf("%s%u", r ? "," : "", (unsigned)info[r].sifts);
         printf("\n# workspace_bytes=%zu\n", bytes);

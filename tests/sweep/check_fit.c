@@ -23,19 +23,21 @@
 #include "colname.h"
 #include "fit.h"
 
-#define C0 5.771e-5
-#define B0 2.048
-#define D0 0.07163
-#define NV 21 /* V = 150, 160, ..., 350 km/h */
+#define C0    5.771e-5
+#define B0    2.048
+#define D0    0.07163
+#define NV    21   /* V = 150, 160, ..., 350 km/h */
 #define SIGMA 0.05 /* m/s^2 */
 
-static int verbose(void)
+static int
+verbose(void)
 {
     const char *v = getenv("VTC_TEST_VERBOSE");
     return v != NULL && *v != '\0' && strcmp(v, "0") != 0;
 }
 
-static void speeds(double *v)
+static void
+speeds(double *v)
 {
     for (int i = 0; i < NV; i++)
         v[i] = 150.0 + 10.0 * i;
@@ -59,7 +61,8 @@ START_TEST(exact_data)
 }
 END_TEST
 
-static void noisy(gsl_rng *r, const double *v, double *y)
+static void
+noisy(gsl_rng *r, const double *v, double *y)
 {
     for (int i = 0; i < NV; i++)
         y[i] = C0 * pow(v[i], B0) + D0 + gsl_ran_gaussian(r, SIGMA);
@@ -183,11 +186,20 @@ START_TEST(unit_km_h)
     static const struct {
         const char *name, *unit;
         size_t base;
-    } cases[] = {{"V_km_h", "km_h", 1},        {"a_w1_m_s2", "m_s2", 4}, {"x_m", "m", 1},
-                 {"v_m_s", "m_s", 1},          {"F_wr1_N", "N", 5},      {"k_N_m", "N_m", 1},
-                 {"zc_freq_1_m", "1_m", 7},    {"energy_pct_1", "1", 10}, {"t_s", "s", 1},
-                 {"z0_w1_m", "m", 5},          {"km_h", "", 4},          {"speed_h", "", 7},
-                 {"a_w1_max_m_s2", "m_s2", 8}, {"b_1", "1", 1}};
+    } cases[] = {{"V_km_h", "km_h", 1},
+                 {"a_w1_m_s2", "m_s2", 4},
+                 {"x_m", "m", 1},
+                 {"v_m_s", "m_s", 1},
+                 {"F_wr1_N", "N", 5},
+                 {"k_N_m", "N_m", 1},
+                 {"zc_freq_1_m", "1_m", 7},
+                 {"energy_pct_1", "1", 10},
+                 {"t_s", "s", 1},
+                 {"z0_w1_m", "m", 5},
+                 {"km_h", "", 4},
+                 {"speed_h", "", 7},
+                 {"a_w1_max_m_s2", "m_s2", 8},
+                 {"b_1", "1", 1}};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         const char *u;
         size_t b = app_colname_split(cases[i].name, &u);
@@ -197,7 +209,8 @@ START_TEST(unit_km_h)
 }
 END_TEST
 
-static Suite *suite(void)
+static Suite *
+suite(void)
 {
     Suite *s = suite_create("sweep_fit");
     TCase *a = tcase_create("core");
@@ -214,7 +227,8 @@ static Suite *suite(void)
     return s;
 }
 
-int main(void)
+int
+main(void)
 {
     return ts_run_suite(suite());
 }

@@ -24,10 +24,11 @@
  * entry of its column (the bound of the SUNDIALS Jacobian's check), the
  * column's scale taken at least FLOOR times the largest entry of J (so
  * that the rounding noise of a column without contact is no failure). */
-#define TOL 1e-6
+#define TOL   1e-6
 #define FLOOR 1e-6
 
-static double absmax(const vtc_csc *a)
+static double
+absmax(const vtc_csc *a)
 {
     double g = 0.0;
     for (int64_t q = 0; q < a->nnz; q++)
@@ -41,7 +42,8 @@ typedef struct setup {
     size_t n;
 } setup;
 
-static void make(setup *u, int rail, int lumped)
+static void
+make(setup *u, int rail, int lumped)
 {
     vtc_params p;
     vtc_params_init(&p);
@@ -60,21 +62,24 @@ static void make(setup *u, int rail, int lumped)
     u->n = vtc_model_ndof(u->m);
 }
 
-static void unmake(setup *u)
+static void
+unmake(setup *u)
 {
     vtc_sim_free(u->s);
     vtc_model_free(u->m);
 }
 
 /* column c of a, dense, into col[0..n) (cheap under valgrind) */
-static void column(const vtc_csc *a, size_t c, size_t n, double *col)
+static void
+column(const vtc_csc *a, size_t c, size_t n, double *col)
 {
     memset(col, 0, n * sizeof *col);
     for (int64_t q = a->colptr[c]; q < a->colptr[c + 1]; q++)
         col[a->rowind[q]] = a->val[q];
 }
 
-static void check_structure(const vtc_csc *P, size_t n)
+static void
+check_structure(const vtc_csc *P, size_t n)
 {
     ck_assert(P->nrows == (int64_t)n && P->ncols == (int64_t)n);
     ck_assert(P->colptr[0] == 0 && P->colptr[n] == P->nnz && P->nnz > 0);
@@ -93,7 +98,8 @@ static void check_structure(const vtc_csc *P, size_t n)
 }
 
 /* the number of loaded wheels at the sim's state x (from the probes) */
-static int loaded(const vtc_sim *s)
+static int
+loaded(const vtc_sim *s)
 {
     double row[64];
     ck_assert_int_eq(vtc_sim_probes(s, row, 64), VTC_OK);
@@ -106,7 +112,8 @@ static int loaded(const vtc_sim *s)
 
 /* J (contact part, scale NULL) against central differences of
  * vtc_model_force at (t, x); fails on an entry off the pattern too */
-static double vs_force(setup *u, double t, const double *x)
+static double
+vs_force(setup *u, double t, const double *x)
 {
     size_t n = u->n;
     vtc_csc J;
@@ -303,7 +310,8 @@ START_TEST(pattern_too_small)
 }
 END_TEST
 
-static Suite *suite(void)
+static Suite *
+suite(void)
 {
     Suite *s = suite_create("contact");
     TCase *t = tcase_create("unit");
@@ -316,7 +324,8 @@ static Suite *suite(void)
     return s;
 }
 
-int main(void)
+int
+main(void)
 {
     SRunner *r = srunner_create(suite());
     srunner_run_all(r, CK_NORMAL);

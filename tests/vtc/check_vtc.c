@@ -15,9 +15,12 @@
 #include "vtci_zhai_coef.h"
 #include "vsupport.h"
 
-#define REL(a, b, tol) ck_assert_msg(fabs((a) - (b)) <= (tol) * fabs(b), "%s = %.10g, expected %.10g (rel %g)", #a, (double)(a), (double)(b), (double)(tol))
+#define REL(a, b, tol)                                                                         \
+    ck_assert_msg(fabs((a) - (b)) <= (tol)*fabs(b), "%s = %.10g, expected %.10g (rel %g)", #a, \
+                  (double)(a), (double)(b), (double)(tol))
 
-static vtc_params defaults(void)
+static vtc_params
+defaults(void)
 {
     vtc_params p;
     vtc_params_init(&p);
@@ -29,7 +32,8 @@ START_TEST(params_defaults_and_keys)
 {
     vtc_params p = defaults();
     ck_assert_uint_eq(p.size, sizeof p);
-    ck_assert(p.car_mass_kg == 52000.0 && p.wheelset_mass_kg == 1400.0 && p.sleeper_mass_kg == 170.0);
+    ck_assert(p.car_mass_kg == 52000.0 && p.wheelset_mass_kg == 1400.0 &&
+              p.sleeper_mass_kg == 170.0);
     ck_assert(p.rail_model == VTC_RAIL_ELEMENT && p.rail_elements_per_bay == 2);
     ck_assert(fabs(p.speed_m_s * 3.6 - 300.0) < 1e-12);
     ck_assert_int_eq(vtc_params_set(&p, "Mc", 40000.0), VTC_OK);
@@ -39,7 +43,7 @@ START_TEST(params_defaults_and_keys)
     ck_assert_int_eq(vtc_params_get(&p, "Mc", &v), VTC_OK);
     ck_assert(v == 41000.0);
     ck_assert_int_eq(vtc_params_set(&p, "no_such_key", 1.0), VTC_EKEY);
-    ck_assert_int_eq(vtc_params_set(&p, "sleeper_mass_kg", -1.0), VTC_ERANGE); /* negative mass */
+    ck_assert_int_eq(vtc_params_set(&p, "sleeper_mass_kg", -1.0), VTC_ERANGE);  /* negative mass */
     ck_assert_int_eq(vtc_params_set(&p, "pad_stiffness_N_m", 0.0), VTC_ERANGE); /* zero stiffness */
     ck_assert_int_eq(vtc_params_set(&p, "ballast_stiffness_N_m", 0.0), VTC_OK); /* 0 = formula */
     ck_assert_int_eq(vtc_params_set(&p, "rail_modes", 2.5), VTC_ERANGE);
@@ -112,7 +116,8 @@ START_TEST(params_check_and_old_size)
         ck_assert(old.car_mass_kg == 52000.0);
         unsigned char tail[sizeof old - offsetof(vtc_params, speed_m_s)];
         memset(tail, 0x5a, sizeof tail);
-        ck_assert(memcmp((unsigned char *)&old + offsetof(vtc_params, speed_m_s), tail, sizeof tail) == 0);
+        ck_assert(memcmp((unsigned char *)&old + offsetof(vtc_params, speed_m_s), tail,
+                         sizeof tail) == 0);
         vtc_model_free(m2);
     }
     p.size = 2;
@@ -122,9 +127,10 @@ END_TEST
 
 START_TEST(status_texts)
 {
-    static const int codes[] = {VTC_OK, VTC_STOP, VTC_EINVAL, VTC_ENOMEM, VTC_ESTATE, VTC_EUNSUP,
-                                VTC_ENONFINITE, VTC_EKEY, VTC_ERANGE, VTC_ESTEP, VTC_EDIVERGED,
-                                VTC_ESOLVER, VTC_ECALLBACK, VTC_ESPACE, VTC_ETRACK};
+    static const int codes[] = {VTC_OK,        VTC_STOP,   VTC_EINVAL,     VTC_ENOMEM,
+                                VTC_ESTATE,    VTC_EUNSUP, VTC_ENONFINITE, VTC_EKEY,
+                                VTC_ERANGE,    VTC_ESTEP,  VTC_EDIVERGED,  VTC_ESOLVER,
+                                VTC_ECALLBACK, VTC_ESPACE, VTC_ETRACK};
     for (size_t i = 0; i < sizeof codes / sizeof codes[0]; i++)
         ck_assert_str_ne(vtc_strerror(codes[i]), "unknown status");
     ck_assert_str_eq(vtc_strerror(12345), "unknown status");
@@ -159,7 +165,7 @@ START_TEST(derived_v1)
     REL(d.hertz_G_m_N23, 5.1347e-8, 1e-4);
     REL(d.static_compression_m, 9.412e-5, 1e-3);
     REL(d.contact_stiffness_N_m, 1.2507e9, 1e-4);
-    REL(d.ballast_mass_kg, 506.3, 2e-4);        /* formula: the default */
+    REL(d.ballast_mass_kg, 506.3, 2e-4);         /* formula: the default */
     ck_assert(d.ballast_stiffness_N_m == 2.4e8); /* Table 1 values used as given */
     ck_assert(d.subgrade_stiffness_N_m == 6.5e7);
     REL(d.cone_overlap_depth_m, 0.2306, 5e-4);
@@ -171,7 +177,8 @@ START_TEST(derived_v1)
 END_TEST
 
 /* ---- Zhai's method (V7) ---- */
-static double sdof_error(double dt, double T)
+static double
+sdof_error(double dt, double T)
 {
     /* x'' + 2 z w x' + w^2 x = 0, x(0) = 1, v(0) = 0: error at T */
     double w = 2.0 * M_PI, z = 0.05, x = 1.0, v = 0.0;
@@ -208,7 +215,8 @@ START_TEST(zhai_stability_limit)
 END_TEST
 
 /* ---- assembly ---- */
-static void check_matrices(const vtc_params *p)
+static void
+check_matrices(const vtc_params *p)
 {
     vtc_model *m;
     ck_assert_int_eq(vtc_model_create(&m, p), VTC_OK);
@@ -265,7 +273,9 @@ static void check_matrices(const vtc_params *p)
                 /* the two pinned end nodes carry no unknown: lumped, m_r (L - h);
                  * consistent, m_r (L - 2 h (156 + 2 * 54) / 420) */
                 double h = d.element_length_m;
-                REL(rail, 60.64 * (d.rail_length_m - (p->rail_lumped_mass ? h : 2.0 * h * 264.0 / 420.0)), 1e-9);
+                REL(rail,
+                    60.64 * (d.rail_length_m - (p->rail_lumped_mass ? h : 2.0 * h * 264.0 / 420.0)),
+                    1e-9);
             }
         }
         free(D);
@@ -324,7 +334,8 @@ START_TEST(stencil_equals_matrix)
             big = fmax(big, fabs(r1[i]));
             diff = fmax(diff, fabs(r1[i] - r2[i]));
         }
-        ck_assert_msg(diff <= 1e-12 * big, "variant %d: max difference %g of %g", variant, diff, big);
+        ck_assert_msg(diff <= 1e-12 * big, "variant %d: max difference %g of %g", variant, diff,
+                      big);
         free(x);
         free(v);
         free(r1);
@@ -335,7 +346,8 @@ START_TEST(stencil_equals_matrix)
 END_TEST
 
 /* ---- static equilibrium ---- */
-static void static_state(const vtc_params *p, double row[64], double *xs)
+static void
+static_state(const vtc_params *p, double row[64], double *xs)
 {
     vtc_model *m;
     vtc_sim *s;
@@ -377,7 +389,8 @@ END_TEST
 
 /* vtc_model_force() at the static state balances K x (M a = 0, v = 0), for
  * both rails: the exported matrices and forces describe the same system */
-static void force_balance(const vtc_params *p)
+static void
+force_balance(const vtc_params *p)
 {
     vtc_model *m;
     vtc_sim *s;
@@ -472,7 +485,8 @@ START_TEST(static_vs_prototype)
         /* every row must be a config name and 13 numbers */
         char cfg[32];
         const char *c = line;
-        ck_assert_msg(got > 0 && vs_field(&c, cfg, sizeof cfg) == 0 && vs_csv_numbers(c, v, 13) == 0,
+        ck_assert_msg(got > 0 && vs_field(&c, cfg, sizeof cfg) == 0 &&
+                          vs_csv_numbers(c, v, 13) == 0,
                       "malformed line in prototype_static.csv: %s", line);
         if (strcmp(cfg, "nm300") == 0) {
             memcpy(g, v, sizeof g);
@@ -535,7 +549,8 @@ START_TEST(irregularities)
 }
 END_TEST
 
-static int bad_callback(void *user, double x, double *z)
+static int
+bad_callback(void *user, double x, double *z)
 {
     (void)user;
     *z = 0.0;
@@ -701,7 +716,8 @@ START_TEST(jacobian_vs_fd)
     ck_assert_int_eq(vtc_sim_advance(s, 0.02), VTC_OK);
     size_t n = vtc_model_ndof(m), n2 = 2 * n;
     double *y = malloc(n2 * sizeof *y), *J = malloc(n2 * n2 * sizeof *J);
-    double *fp = malloc(n * sizeof *fp), *fm = malloc(n * sizeof *fm), *yp = malloc(n2 * sizeof *yp);
+    double *fp = malloc(n * sizeof *fp), *fm = malloc(n * sizeof *fm),
+           *yp = malloc(n2 * sizeof *yp);
     ck_assert_int_eq(vtc_sim_state(s, y, y + n, NULL, n), VTC_OK);
     double t = vtc_sim_time(s);
     ck_assert_int_eq(vtci_sun_jacobian_dense(s, t, y, J), VTC_OK);
@@ -736,7 +752,8 @@ START_TEST(jacobian_vs_fd)
 }
 END_TEST
 
-static Suite *suite(void)
+static Suite *
+suite(void)
 {
     Suite *s = suite_create("vtc");
     TCase *t = tcase_create("unit");
@@ -767,7 +784,8 @@ static Suite *suite(void)
 
 /* check_vtc: the case "unit"; check_vtc sundials: the case "sundials", exit
  * 77 (skipped) without the SUNDIALS integrators */
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     const char *tc = argc > 1 ? argv[1] : "unit";
     if (strcmp(tc, "sundials") == 0 && !vtc_method_available(VTC_METHOD_CVODE_BDF)) {

@@ -12,7 +12,8 @@
 #include "vtc/vtc.h"
 #include "vsupport.h"
 
-static int verbose(void)
+static int
+verbose(void)
 {
     const char *v = getenv("VTC_TEST_VERBOSE");
     return v && *v && *v != '0';
@@ -20,14 +21,16 @@ static int verbose(void)
 
 static const char *cname[3] = {"", "single", "bi"};
 
-static vtc_params defaults(void)
+static vtc_params
+defaults(void)
 {
     vtc_params p;
     vtc_params_init(&p);
     return p;
 }
 
-static vtc_params prototype_setup(int nm)
+static vtc_params
+prototype_setup(int nm)
 {
     /* the prototype's set-up: modal rail of 180 m, rear wheelset 15 m from
      * its start, sleepers at x = 0.2 m modulo 0.6 m, dt = 1e-4 s */
@@ -45,7 +48,8 @@ static vtc_params prototype_setup(int nm)
 
 /* data/params/seed-paper.params is the prototype's set-up with NM = 30:
  * every parameter the same */
-static vtc_params seed_paper_setup(void)
+static vtc_params
+seed_paper_setup(void)
 {
     vtc_params p = defaults(), q = prototype_setup(30);
     ck_assert_int_eq(vs_read_params(VTC_DATA_DIR "/params/seed-paper.params", &p), 0);
@@ -76,10 +80,12 @@ START_TEST(prototype_truncated_seed_paper)
             ck_assert_int_eq(r.rc, VTC_OK);
             double seed = vs_seed[c - 1][i];
             if (verbose()) {
-                printf("nm30 %-6s %3.0f km/h raw_ss %.5f (%.5f) raw_all %.5f (%.5f) lp_ss %.5f (%.5f)\n",
-                       cname[c], vs_speeds[i], r.raw_ss, g[0], r.raw_all, g[1], r.lp_ss, g[2]);
-                printf("seed-paper %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f  %+.2f %%\n", cname[c],
-                       vs_speeds[i], r.lp_ss, r.raw_ss, seed, 100.0 * (r.lp_ss / seed - 1.0));
+                printf(
+                    "nm30 %-6s %3.0f km/h raw_ss %.5f (%.5f) raw_all %.5f (%.5f) lp_ss %.5f (%.5f)\n",
+                    cname[c], vs_speeds[i], r.raw_ss, g[0], r.raw_all, g[1], r.lp_ss, g[2]);
+                printf("seed-paper %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f  %+.2f %%\n",
+                       cname[c], vs_speeds[i], r.lp_ss, r.raw_ss, seed,
+                       100.0 * (r.lp_ss / seed - 1.0));
             }
             ck_assert(fabs(r.raw_ss / g[0] - 1.0) < 0.01);
             ck_assert(fabs(r.raw_all / g[1] - 1.0) < 0.01);
@@ -93,7 +99,8 @@ START_TEST(prototype_truncated_seed_paper)
 END_TEST
 
 /* RMS of a_w1 differences against a golden history, over the irregularity */
-static double history_rms_ratio(const vs_result *r, const char *file)
+static double
+history_rms_ratio(const vs_result *r, const char *file)
 {
     FILE *f = fopen(file, "r");
     ck_assert_ptr_nonnull(f);
@@ -104,8 +111,8 @@ static double history_rms_ratio(const vs_result *r, const char *file)
     ck_assert(strncmp(line, "t_s,x_m,a_w1_m_s2,", 18) == 0);
     while ((got = vs_line(line, sizeof line, f)) != 0) {
         double v[6]; /* t_s,x_m,a_w1_m_s2,F_wr1_N,z_w1_m,z_r1_m; a bad line fails */
-        ck_assert_msg(got > 0 && vs_csv_numbers(line, v, 6) == 0, "malformed line in %s: %s",
-                      file, line);
+        ck_assert_msg(got > 0 && vs_csv_numbers(line, v, 6) == 0, "malformed line in %s: %s", file,
+                      line);
         double t = v[0], x = v[1], a = v[2];
         if (x < 25.0 || x > 125.0)
             continue;
@@ -128,11 +135,13 @@ START_TEST(prototype_converged)
         vs_result r = vs_run_seed(&p, 350.0, c);
         ck_assert_int_eq(r.rc, VTC_OK);
         char file[512];
-        snprintf(file, sizeof file, VTC_DATA_DIR "/golden/vtc/prototype_history_%s_nm300_350.csv", cname[c]);
+        snprintf(file, sizeof file, VTC_DATA_DIR "/golden/vtc/prototype_history_%s_nm300_350.csv",
+                 cname[c]);
         double h = history_rms_ratio(&r, file);
         if (verbose())
-            printf("nm300 %-6s 350 km/h raw_ss %.5f (%.5f) raw_all %.5f (%.5f) lp_ss %.5f (%.5f) history rms %.2e\n",
-                   cname[c], r.raw_ss, g[0], r.raw_all, g[1], r.lp_ss, g[2], h);
+            printf(
+                "nm300 %-6s 350 km/h raw_ss %.5f (%.5f) raw_all %.5f (%.5f) lp_ss %.5f (%.5f) history rms %.2e\n",
+                cname[c], r.raw_ss, g[0], r.raw_all, g[1], r.lp_ss, g[2], h);
         ck_assert(fabs(r.raw_ss / g[0] - 1.0) < 0.01);
         ck_assert(fabs(r.raw_all / g[1] - 1.0) < 0.01);
         ck_assert(fabs(r.lp_ss / g[2] - 1.0) < 0.01);
@@ -170,10 +179,12 @@ START_TEST(converged_defaults)
             vs_result_free(&rq);
         }
         if (verbose())
-            printf("default %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f %+.2f %%  modal-300 %.4f %+.3f %%  "
-                   "dt/2 %+.4f %% e=3 %+.4f %% L*1.5 %+.4f %%\n",
-                   cname[c], vs_speeds[i], r.lp_ss, r.raw_ss, seed, 100.0 * (r.lp_ss / seed - 1.0), g[2],
-                   100.0 * (r.lp_ss / g[2] - 1.0), 100.0 * var[0], 100.0 * var[1], 100.0 * var[2]);
+            printf(
+                "default %-6s %3.0f km/h peak %.4f (raw %.4f) seed %.4f %+.2f %%  modal-300 %.4f %+.3f %%  "
+                "dt/2 %+.4f %% e=3 %+.4f %% L*1.5 %+.4f %%\n",
+                cname[c], vs_speeds[i], r.lp_ss, r.raw_ss, seed, 100.0 * (r.lp_ss / seed - 1.0),
+                g[2], 100.0 * (r.lp_ss / g[2] - 1.0), 100.0 * var[0], 100.0 * var[1],
+                100.0 * var[2]);
         ck_assert(r.lp_ss >= seed && r.lp_ss <= 1.15 * seed);
         ck_assert(fabs(r.lp_ss / g[2] - 1.0) < 0.005);
         for (int k = 0; k < 3; k++)
@@ -193,7 +204,8 @@ START_TEST(lumped_vs_consistent)
         ck_assert_int_eq(a.rc, VTC_OK);
         ck_assert_int_eq(b.rc, VTC_OK);
         if (verbose())
-            printf("350 %-6s lumped %.5f consistent %.5f (dt %g / %g)\n", cname[c], a.lp_ss, b.lp_ss, a.dt, b.dt);
+            printf("350 %-6s lumped %.5f consistent %.5f (dt %g / %g)\n", cname[c], a.lp_ss,
+                   b.lp_ss, a.dt, b.dt);
         ck_assert(fabs(a.lp_ss / b.lp_ss - 1.0) < 0.002);
         vs_result_free(&a);
         vs_result_free(&b);
@@ -228,8 +240,9 @@ START_TEST(quasi_static)
             dev = fmax(dev, fabs(row[iz] - zw0 - row[i0]));
     }
     if (verbose())
-        printf("quasi-static 40 m / 8 mm at 100 km/h: max |z_w1 - z_w1(0) - z0| = %.4g mm, min F_wr1 %.1f kN\n",
-               1e3 * dev, 1e-3 * Pmin);
+        printf(
+            "quasi-static 40 m / 8 mm at 100 km/h: max |z_w1 - z_w1(0) - z0| = %.4g mm, min F_wr1 %.1f kN\n",
+            1e3 * dev, 1e-3 * Pmin);
     ck_assert(dev < 0.01 * 0.008);
     ck_assert(Pmin > 0.5 * 78480.0);
     vtc_sim_free(s);
@@ -255,8 +268,9 @@ START_TEST(section_vs_long_rail)
         }
     double rr = sqrt(se / sd);
     if (verbose())
-        printf("travelling section vs 300 m rail: F_wr1 rms difference %.3g of the dynamic rms; peaks %.5f %.5f\n",
-               rr, a.lp_ss, b.lp_ss);
+        printf(
+            "travelling section vs 300 m rail: F_wr1 rms difference %.3g of the dynamic rms; peaks %.5f %.5f\n",
+            rr, a.lp_ss, b.lp_ss);
     ck_assert(rr < 0.005);
     ck_assert(fabs(a.lp_ss / b.lp_ss - 1.0) < 0.001);
     vs_result_free(&a);
@@ -264,7 +278,8 @@ START_TEST(section_vs_long_rail)
 }
 END_TEST
 
-static Suite *suite(void)
+static Suite *
+suite(void)
 {
     Suite *s = suite_create("vtc-physics");
     TCase *t = tcase_create("physics");
@@ -279,7 +294,8 @@ static Suite *suite(void)
     return s;
 }
 
-int main(void)
+int
+main(void)
 {
     SRunner *r = srunner_create(suite());
     srunner_run_all(r, CK_NORMAL);

@@ -16,21 +16,22 @@
 #include "vtc/vtc.h"
 #include "vsupport.h"
 
-static int verbose(void)
+static int
+verbose(void)
 {
     const char *v = getenv("VTC_TEST_VERBOSE");
     return v && *v && *v != '0';
 }
 
-static double cpu_now(void)
+static double
+cpu_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static const int methods[3] = {VTC_METHOD_CVODE_BDF, VTC_METHOD_ARKODE_ERK,
-                               VTC_METHOD_ARKODE_DIRK};
+static const int methods[3] = {VTC_METHOD_CVODE_BDF, VTC_METHOD_ARKODE_ERK, VTC_METHOD_ARKODE_DIRK};
 static const char *const mname[4] = {"zhai", "cvode-bdf", "arkode-erk", "arkode-dirk"};
 static const char *const cname[3] = {"", "single", "bi"};
 
@@ -39,12 +40,13 @@ static const char *const cname[3] = {"", "single", "bi"};
  * SUNDIALS runs are read (interpolated) at the reference's sample times. */
 #define REF_DT 1e-5
 /* converged SUNDIALS settings */
-#define SUN_RTOL 1e-8
-#define SUN_ATOL_M 1e-12
+#define SUN_RTOL     1e-8
+#define SUN_ATOL_M   1e-12
 #define SUN_ATOL_M_S 1e-9
-#define AGREE 1e-3 /* 0.1 % */
+#define AGREE        1e-3 /* 0.1 % */
 
-static vtc_params zhai_ref(void)
+static vtc_params
+zhai_ref(void)
 {
     vtc_params p;
     vtc_params_init(&p);
@@ -52,7 +54,8 @@ static vtc_params zhai_ref(void)
     return p;
 }
 
-static vtc_params sun_conv(int method)
+static vtc_params
+sun_conv(int method)
 {
     vtc_params p = zhai_ref();
     p.integrator = method;
@@ -62,35 +65,37 @@ static vtc_params sun_conv(int method)
     return p;
 }
 
-static double rel(double a, double b)
+static double
+rel(double a, double b)
 {
     return fabs(a / b - 1.0);
 }
 
-#define SKIP_UNAVAILABLE(method)                                                             \
-    do {                                                                                     \
-        if (!vtc_method_available(method)) {                                                 \
-            printf("sun_vtc: %s not built into this libvtc (SUNDIALS %s): skipped\n",        \
-                   mname[method], vtc_sundials_version_string());                            \
-            return;                                                                          \
-        }                                                                                    \
+#define SKIP_UNAVAILABLE(method)                                                      \
+    do {                                                                              \
+        if (!vtc_method_available(method)) {                                          \
+            printf("sun_vtc: %s not built into this libvtc (SUNDIALS %s): skipped\n", \
+                   mname[method], vtc_sundials_version_string());                     \
+            return;                                                                   \
+        }                                                                             \
     } while (0)
 
 /* A deep short dip at 350 km/h (cosine 0.6 m / 3 mm at x = 5 m): the wheel
  * leaves the rail (F_wr1 = 0 exactly) and lands again. */
 typedef struct dip_result {
     int rc;
-    size_t n, nzero;         /* samples, samples with F_wr1 == 0 */
+    size_t n, nzero;          /* samples, samples with F_wr1 == 0 */
     double t_first0, t_last0; /* first and last sample time without contact */
     double amax, Pmax, Pmin;  /* over 5 m <= x <= 15 m */
     double *aw, *P;
     vtc_sim_stats st;
 } dip_result;
 
-#define DIP_AT 5.0
+#define DIP_AT  5.0
 #define DIP_END 15.0
 
-static dip_result run_dip(const vtc_params *p0)
+static dip_result
+run_dip(const vtc_params *p0)
 {
     dip_result r;
     memset(&r, 0, sizeof r);
@@ -142,7 +147,8 @@ static dip_result run_dip(const vtc_params *p0)
     return r;
 }
 
-static void dip_free(dip_result *r)
+static void
+dip_free(dip_result *r)
 {
     free(r->aw);
     free(r->P);
@@ -160,7 +166,8 @@ static double ref_dip_cpu;
 /* which references the part of the suite that runs needs ([0] the dip) */
 static int ref_needed[3];
 
-static int any_sundials(void)
+static int
+any_sundials(void)
 {
     for (int i = 0; i < 3; i++)
         if (vtc_method_available(methods[i]))
@@ -168,7 +175,8 @@ static int any_sundials(void)
     return 0;
 }
 
-static void refs_setup(void)
+static void
+refs_setup(void)
 {
     if (!any_sundials())
         return; /* nothing to compare with */
@@ -186,7 +194,8 @@ static void refs_setup(void)
     }
 }
 
-static void refs_teardown(void)
+static void
+refs_teardown(void)
 {
     for (int which = 1; which <= 2; which++)
         vs_result_free(&ref_seed[which]);
@@ -211,8 +220,8 @@ START_TEST(seed_cases_agree)
     ck_assert(s.n == z.n && s.dt == z.dt);
     /* the same sample times */
     ck_assert(fabs(s.t[s.n - 1] - z.t[z.n - 1]) <= 1e-12);
-    double e_raw = rel(s.raw_ss, z.raw_ss), e_lp = rel(s.lp_ss, z.lp_ss),
-           e_P = rel(s.Pmax, z.Pmax), e_Pmin = rel(s.Pmin, z.Pmin);
+    double e_raw = rel(s.raw_ss, z.raw_ss), e_lp = rel(s.lp_ss, z.lp_ss), e_P = rel(s.Pmax, z.Pmax),
+           e_Pmin = rel(s.Pmin, z.Pmin);
     /* the whole history, RMS over the irregularity relative to the RMS of the reference */
     double se = 0.0, sr = 0.0;
     for (size_t k = 0; k < z.n; k++)
@@ -225,20 +234,20 @@ START_TEST(seed_cases_agree)
         printf("%-11s %-6s raw_ss %.6f (zhai %.6f, %+.2e) lp_ss %.6f (%.6f, %+.2e) "
                "Pmax %.2f (%.2f, %+.2e) Pmin %.2f (%.2f, %+.2e) history RMS %.2e; CPU %.2f s (zhai "
                "%.2f s)\n",
-               mname[method], cname[which], s.raw_ss, z.raw_ss, s.raw_ss / z.raw_ss - 1.0,
-               s.lp_ss, z.lp_ss, s.lp_ss / z.lp_ss - 1.0, s.Pmax, z.Pmax, s.Pmax / z.Pmax - 1.0,
-               s.Pmin, z.Pmin, s.Pmin / z.Pmin - 1.0, e_rms, cpu, ref_seed_cpu[which]);
+               mname[method], cname[which], s.raw_ss, z.raw_ss, s.raw_ss / z.raw_ss - 1.0, s.lp_ss,
+               z.lp_ss, s.lp_ss / z.lp_ss - 1.0, s.Pmax, z.Pmax, s.Pmax / z.Pmax - 1.0, s.Pmin,
+               z.Pmin, s.Pmin / z.Pmin - 1.0, e_rms, cpu, ref_seed_cpu[which]);
     fflush(stdout);
     ck_assert_msg(e_raw < AGREE, "%s %s raw peak %.6f vs %.6f", mname[method], cname[which],
                   s.raw_ss, z.raw_ss);
-    ck_assert_msg(e_lp < AGREE, "%s %s low-passed peak %.6f vs %.6f", mname[method],
-                  cname[which], s.lp_ss, z.lp_ss);
-    ck_assert_msg(e_P < AGREE, "%s %s peak force %.2f vs %.2f", mname[method], cname[which],
-                  s.Pmax, z.Pmax);
-    ck_assert_msg(e_Pmin < AGREE, "%s %s least force %.2f vs %.2f", mname[method],
-                  cname[which], s.Pmin, z.Pmin);
-    ck_assert_msg(e_rms < AGREE, "%s %s history RMS difference %.3g", mname[method],
-                  cname[which], e_rms);
+    ck_assert_msg(e_lp < AGREE, "%s %s low-passed peak %.6f vs %.6f", mname[method], cname[which],
+                  s.lp_ss, z.lp_ss);
+    ck_assert_msg(e_P < AGREE, "%s %s peak force %.2f vs %.2f", mname[method], cname[which], s.Pmax,
+                  z.Pmax);
+    ck_assert_msg(e_Pmin < AGREE, "%s %s least force %.2f vs %.2f", mname[method], cname[which],
+                  s.Pmin, z.Pmin);
+    ck_assert_msg(e_rms < AGREE, "%s %s history RMS difference %.3g", mname[method], cname[which],
+                  e_rms);
     vs_result_free(&s);
 }
 END_TEST
@@ -264,24 +273,23 @@ START_TEST(contact_loss_agrees)
                mname[method], s.amax, z.amax, s.amax / z.amax - 1.0, s.Pmax, z.Pmax,
                s.Pmax / z.Pmax - 1.0, s.Pmin, z.Pmin, s.nzero, s.t_first0, s.t_last0, z.nzero,
                z.t_first0, z.t_last0, (long long)s.st.steps, (long long)s.st.rhs_evals,
-               (long long)s.st.jac_evals, (long long)s.st.lin_setups,
-               (long long)s.st.nonlin_iters, (long long)s.st.err_fails,
-               (long long)s.st.restarts, cpu, ref_dip_cpu);
+               (long long)s.st.jac_evals, (long long)s.st.lin_setups, (long long)s.st.nonlin_iters,
+               (long long)s.st.err_fails, (long long)s.st.restarts, cpu, ref_dip_cpu);
     if (verbose())
         fflush(stdout);
     /* the wheel leaves the rail in both runs: the force is exactly 0 */
     ck_assert_msg(z.Pmin == 0.0 && z.nzero > 10, "zhai: no loss of contact (Pmin %g)", z.Pmin);
-    ck_assert_msg(s.Pmin == 0.0 && s.nzero > 10, "%s: no loss of contact (Pmin %g)",
-                  mname[method], s.Pmin);
+    ck_assert_msg(s.Pmin == 0.0 && s.nzero > 10, "%s: no loss of contact (Pmin %g)", mname[method],
+                  s.Pmin);
     /* over the same time, to a few samples */
     ck_assert_msg(fabs(s.t_first0 - z.t_first0) <= 3.0 * REF_DT &&
                       fabs(s.t_last0 - z.t_last0) <= 3.0 * REF_DT,
                   "%s: contact lost %.6f..%.6f s, zhai %.6f..%.6f s", mname[method], s.t_first0,
                   s.t_last0, z.t_first0, z.t_last0);
-    ck_assert_msg(rel(s.amax, z.amax) < AGREE, "%s dip: peak |a_w1| %.5f vs %.5f",
-                  mname[method], s.amax, z.amax);
-    ck_assert_msg(rel(s.Pmax, z.Pmax) < AGREE, "%s dip: peak force %.2f vs %.2f",
-                  mname[method], s.Pmax, z.Pmax);
+    ck_assert_msg(rel(s.amax, z.amax) < AGREE, "%s dip: peak |a_w1| %.5f vs %.5f", mname[method],
+                  s.amax, z.amax);
+    ck_assert_msg(rel(s.Pmax, z.Pmax) < AGREE, "%s dip: peak force %.2f vs %.2f", mname[method],
+                  s.Pmax, z.Pmax);
     /* the steps did not collapse at the kinks of the force (contact lost and
      * regained): at rtol 1e-8 the mean step stays above 1e-6 s (Zhai: 1e-5 s)
      * and fewer than 5 % of the steps fail the error test */
@@ -326,8 +334,8 @@ START_TEST(stats_per_method)
             printf("%-11s 0.02 s: steps %lld rhs %lld jac %lld setups %lld newton %lld "
                    "errfails %lld restarts %lld\n",
                    mname[method], (long long)st.steps, (long long)st.rhs_evals,
-                   (long long)st.jac_evals, (long long)st.lin_setups,
-                   (long long)st.nonlin_iters, (long long)st.err_fails, (long long)st.restarts);
+                   (long long)st.jac_evals, (long long)st.lin_setups, (long long)st.nonlin_iters,
+                   (long long)st.err_fails, (long long)st.restarts);
         fflush(stdout);
         ck_assert(st.steps > 0 && st.rhs_evals >= st.steps);
         if (method == VTC_METHOD_ZHAI) {
@@ -432,7 +440,8 @@ END_TEST
 /* sun_vtc [general | METHOD [single|bi|dip]]: one part of the suite, so
  * that CTest can run the parts side by side (tests/vtc/CMakeLists.txt); no
  * argument, all of it.  METHOD is cvode-bdf, arkode-erk or arkode-dirk. */
-static int parse_part(int argc, char **argv, int *general, int *m, int *which)
+static int
+parse_part(int argc, char **argv, int *general, int *m, int *which)
 {
     *general = argc < 2;
     *m = -1;     /* every method */
@@ -460,7 +469,8 @@ static int parse_part(int argc, char **argv, int *general, int *m, int *which)
     return 0;
 }
 
-static Suite *suite(int general, int m, int which)
+static Suite *
+suite(int general, int m, int which)
 {
     Suite *s = suite_create("vtc-sundials");
     TCase *t = tcase_create("sundials");
@@ -488,7 +498,8 @@ static Suite *suite(int general, int m, int which)
     return s;
 }
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
     int general, m, which;
     if (parse_part(argc, argv, &general, &m, &which) != 0) {

@@ -23,7 +23,8 @@ static const double vs_seed[2][5] = {{1.7146, 3.0499, 4.7692, 6.8719, 9.4209},
 
 /* 4th-order Butterworth low-pass (bilinear transform, two biquads), run
  * forwards and backwards (zero phase) over an odd extension of the ends. */
-static inline void vs_biquads(double fc, double fs, double b[2][3], double a[2][3])
+static inline void
+vs_biquads(double fc, double fs, double b[2][3], double a[2][3])
 {
     double K = 2.0 * fs, Wc = 2.0 * fs * tan(M_PI * fc / fs);
     for (int s = 0; s < 2; s++) {
@@ -39,7 +40,8 @@ static inline void vs_biquads(double fc, double fs, double b[2][3], double a[2][
     }
 }
 
-static inline void vs_filt(double *y, size_t n, double b[2][3], double a[2][3])
+static inline void
+vs_filt(double *y, size_t n, double b[2][3], double a[2][3])
 {
     for (int s = 0; s < 2; s++) {
         double z1 = 0.0, z2 = 0.0;
@@ -52,7 +54,8 @@ static inline void vs_filt(double *y, size_t n, double b[2][3], double a[2][3])
     }
 }
 
-static inline void vs_reverse(double *y, size_t n)
+static inline void
+vs_reverse(double *y, size_t n)
 {
     for (size_t i = 0; i < n / 2; i++) {
         double t = y[i];
@@ -61,7 +64,8 @@ static inline void vs_reverse(double *y, size_t n)
     }
 }
 
-static inline void vs_filtfilt(double *x, size_t n, double fc, double fs)
+static inline void
+vs_filtfilt(double *x, size_t n, double fc, double fs)
 {
     size_t pad = n - 1 < 2000 ? n - 1 : 2000, m = n + 2 * pad;
     double *y = malloc(m * sizeof *y);
@@ -84,11 +88,12 @@ typedef struct vs_result {
     int rc;
     double raw_ss, raw_all, lp_ss, Pmin, Pmax;
     double dt;
-    size_t n;       /* samples kept (every step) */
+    size_t n; /* samples kept (every step) */
     double *t, *x, *aw, *P, *zw, *zr, *z0;
 } vs_result;
 
-static inline void vs_result_free(vs_result *r)
+static inline void
+vs_result_free(vs_result *r)
 {
     free(r->t);
     free(r->x);
@@ -100,7 +105,8 @@ static inline void vs_result_free(vs_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static inline int vs_probe(const vtc_sim *s, const char *name)
+static inline int
+vs_probe(const vtc_sim *s, const char *name)
 {
     for (size_t i = 0; i < vtc_sim_probe_count(s); i++)
         if (strcmp(vtc_sim_probe_name(s, i), name) == 0)
@@ -111,7 +117,8 @@ static inline int vs_probe(const vtc_sim *s, const char *name)
 /* The seed set-up: wheelset 1 starts at x = 0, the irregularity (one or two
  * harmonics in phase) runs from 25 m to 125 m, the run ends at 127 m.
  * which: 1 single (10 m / 5 mm), 2 bi-harmonic (+ 5 m / 1 mm). */
-static inline vs_result vs_run_seed(const vtc_params *p0, double V_kmh, int which)
+static inline vs_result
+vs_run_seed(const vtc_params *p0, double V_kmh, int which)
 {
     vs_result r;
     memset(&r, 0, sizeof r);
@@ -189,7 +196,8 @@ static inline vs_result vs_run_seed(const vtc_params *p0, double V_kmh, int whic
 /* Strict readers: a line that does not parse fails the read (-1); nothing
  * is skipped.  fgets into buf of size n: 1 = a whole line (or the last,
  * unterminated one), 0 = end of file, -1 = longer than the buffer. */
-static inline int vs_line(char *buf, int n, FILE *f)
+static inline int
+vs_line(char *buf, int n, FILE *f)
 {
     if (!fgets(buf, n, f))
         return 0;
@@ -200,13 +208,15 @@ static inline int vs_line(char *buf, int n, FILE *f)
 }
 
 /* the end of a line: nothing but an optional CR LF / LF */
-static inline int vs_eol(const char *s)
+static inline int
+vs_eol(const char *s)
 {
     return s[0] == '\0' || strcmp(s, "\n") == 0 || strcmp(s, "\r\n") == 0;
 }
 
 /* one number at *s (no leading blank, finite), *s moved past it; 0 or -1 */
-static inline int vs_number(const char **s, double *v)
+static inline int
+vs_number(const char **s, double *v)
 {
     char *end;
     if (!(**s == '-' || **s == '+' || **s == '.' || (**s >= '0' && **s <= '9')))
@@ -220,7 +230,8 @@ static inline int vs_number(const char **s, double *v)
 
 /* a text field up to the next comma (non-empty, fits in out[n]), *s moved
  * past the comma; 0 or -1 */
-static inline int vs_field(const char **s, char *out, size_t n)
+static inline int
+vs_field(const char **s, char *out, size_t n)
 {
     const char *c = strchr(*s, ',');
     if (!c || c == *s || (size_t)(c - *s) >= n)
@@ -232,7 +243,8 @@ static inline int vs_field(const char **s, char *out, size_t n)
 }
 
 /* exactly n comma-separated numbers and the end of the line; 0 or -1 */
-static inline int vs_csv_numbers(const char *s, double *v, int n)
+static inline int
+vs_csv_numbers(const char *s, double *v, int n)
 {
     for (int i = 0; i < n; i++) {
         if (vs_number(&s, &v[i]))
@@ -245,7 +257,8 @@ static inline int vs_csv_numbers(const char *s, double *v, int n)
 
 /* Read "key = value" lines (# comments, blank lines) into p: every other
  * line must be exactly that, with a key vtc_params_set() knows.  0 or -1. */
-static inline int vs_read_params(const char *path, vtc_params *p)
+static inline int
+vs_read_params(const char *path, vtc_params *p)
 {
     FILE *f = fopen(path, "r");
     if (!f)
@@ -296,8 +309,8 @@ static inline int vs_read_params(const char *path, vtc_params *p)
 /* Find the row of data/golden/vtc/prototype_peaks.csv for (config, case,
  * speed); fills the five numbers.  0, or -1 when not found, when the header
  * is not the expected one or when any line is malformed. */
-static inline int vs_golden_peaks(const char *path, const char *config, const char *cs, double V,
-                           double out[5])
+static inline int
+vs_golden_peaks(const char *path, const char *config, const char *cs, double V, double out[5])
 {
     static const char header[] =
         "config,case,speed_kmh,raw_ss_m_s2,raw_all_m_s2,lp_ss_m_s2,F_wr1_min_N,F_wr1_max_N";
