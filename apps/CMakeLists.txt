@@ -65,7 +65,7 @@ target_compile_definitions(vtsweep PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vtsweep PRIVATE appvtc appcore vtc GSL::gsl Threads::Threads)
 install(TARGETS vtsweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(vtplot vtplot/vtplot.c vtplot/draw.c)
+add_executable(vtplot vtplot/vtplot.c vtplot/draw.c vtplot/label.c)
 target_compile_options(vtplot PRIVATE ${VTC_WARNINGS})
 target_compile_definitions(vtplot PRIVATE VTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vtplot PRIVATE appcore)
