@@ -10,6 +10,12 @@
  *
  * Algorithm: docs/emd-algorithms.md; implementation record: docs/libemd.md.
  * No recursion, no VLAs, no allocation, no hosted headers.
+ *
+ * Over 800 lines: the whole sifting engine (scan, splines, ends, means,
+ * segmentation, stop rules, the public calls) in one template for now; it is
+ * split by concern (one template each, one include list) together with the
+ * rework of the default IEMD method (README, "Coming next"), which changes
+ * the same code.
  */
 
 struct ST {

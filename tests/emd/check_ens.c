@@ -3,7 +3,9 @@
  * purity, EEMD = EMD for one noiseless member, the member-order sums that
  * threaded drivers rely on, residual noise, exact CEEMDAN reconstruction,
  * a two-tone physics check, relocation, every error path, and EEMD against
- * PyEMD's EMD on the same noise (golden file). */
+ * PyEMD's EMD on the same noise (golden file).  Over 800 lines: one suite
+ * per library module (one CTest test, one valgrind run), its cases sharing
+ * the signal and reference helpers at the top. */
 #include <check.h>
 #include <float.h>
 #include <stddef.h>

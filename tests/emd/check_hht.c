@@ -2,7 +2,9 @@
  * transform + direct quadrature, emd_hht_*) and the IMF metrics
  * (emd_energy_*, emd_orthogonality_*, emd_end_effect_*), through the public
  * API.  EMD_TEST_VERBOSE=1 prints the measured accuracies (docs/libemd.md,
- * "Hilbert spectral analysis and metrics", quotes them). */
+ * "Hilbert spectral analysis and metrics", quotes them).  Over 800 lines:
+ * one suite per library module (one CTest test, one valgrind run), its cases
+ * sharing the signal and tolerance helpers at the top. */
 #include <check.h>
 #include <float.h>
 #include <stddef.h>
