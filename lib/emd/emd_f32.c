@@ -14,6 +14,7 @@
 #define EMD_R_IS_F32 1
 
 #include "emd_tmpl.h"
+#include "lean_tmpl.h"
 #include "emd_math_tmpl.h"
 #include "ens_tmpl.h"
 #include "hht_tmpl.h"

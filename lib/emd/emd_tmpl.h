@@ -1812,8 +1812,6 @@ FN(emd_residual)(const ST *st, R *res)
     return EMD_OK;
 }
 
-#include "lean_tmpl.h"
-
 /* The argument checks of emd_decompose and emd_decompose_lean: lean = the
  * workspace kind the function takes (want_lean; EMD_ESTATE for the other); *isz: the
  * info stride. */
@@ -1878,26 +1876,5 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
     return status;
 }
 
-EMD_API int
-FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
-{
-    size_t isz;
-    int rc = decompose_args(st, x, rows, ld, n_rows, info, 1, &isz);
-    if (rc != EMD_OK)
-        return rc;
-    size_t n = (size_t)st->h.n, cap = *n_rows;
-    /* the rows are the sifting memory: x must lie outside them */
-    uintptr_t xa = (uintptr_t)(const void *)x, ra = (uintptr_t)(const void *)rows;
-    uintptr_t xe = xa + n * sizeof(R), re = ra + ((cap - 1u) * ld + n) * sizeof(R);
-    if (xa < re && ra < xe)
-        return EMD_EINVAL;
-    rc = FN(emd_begin)(st, x);
-    if (rc != EMD_OK)
-        return rc;
-    return lean_decompose(st, x, rows, ld, n_rows, info, isz);
-}
-
-#undef ROPT
-#undef RRUN
-#undef PTR
-#undef CPTR
+/* The layout macros above (ROPT, RRUN, PTR, CPTR) stay defined for lean_tmpl.h,
+ * which the instantiating file includes next and which undefines them. */

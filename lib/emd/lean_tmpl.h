@@ -1,7 +1,8 @@
 /*
  * The lean workspace (EMD_F_LEAN; classic EMD with the envelope mean): about
- * 2 reals per sample instead of 6 to 9.  Included by emd_tmpl.h after the
- * building blocks it shares with the full engine.
+ * 2 reals per sample instead of 6 to 9.  Included by the instantiating file
+ * (emd_f32.c, emd_f64.c) right after emd_tmpl.h, whose building blocks it
+ * shares; the engine never calls into it.
  *
  * emd_decompose_*() sifts IMF k in the caller's row k and uses row k + 1
  * (which is free until it receives the residue) for the upper envelope.  The
@@ -484,3 +485,27 @@ lean_decompose(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_i
     *n_rows = k + 1;
     return status;
 }
+
+EMD_API int
+FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
+{
+    size_t isz;
+    int rc = decompose_args(st, x, rows, ld, n_rows, info, 1, &isz);
+    if (rc != EMD_OK)
+        return rc;
+    size_t n = (size_t)st->h.n, cap = *n_rows;
+    /* the rows are the sifting memory: x must lie outside them */
+    uintptr_t xa = (uintptr_t)(const void *)x, ra = (uintptr_t)(const void *)rows;
+    uintptr_t xe = xa + n * sizeof(R), re = ra + ((cap - 1u) * ld + n) * sizeof(R);
+    if (xa < re && ra < xe)
+        return EMD_EINVAL;
+    rc = FN(emd_begin)(st, x);
+    if (rc != EMD_OK)
+        return rc;
+    return lean_decompose(st, x, rows, ld, n_rows, info, isz);
+}
+
+#undef ROPT
+#undef RRUN
+#undef PTR
+#undef CPTR
