@@ -7,7 +7,7 @@
  * the overlap and one emd workspace; the caller's output rows hold the block
  * being decomposed.
  *
- * Instantiated per real type after emd_tmpl.h and emd_math_tmpl.h with
+ * Instantiated per real type (emd_inst.h) after the engine and emd_math_tmpl.h with
  *   R, FN(x), BST (the opaque block type), BMAGIC, EMD_R_IS_F32.
  *
  * Stitching: block j covers stream samples [jH, jH + N), H = N - M.  The

@@ -1,4 +1,4 @@
-/* libemd, single precision: instantiates emd_tmpl.h.  Compiled with
+/* libemd, single precision: instantiates the templates of emd_inst.h.  Compiled with
  * -Wdouble-promotion: no double arithmetic may appear in the inner loops. */
 #include "emd_internal.h"
 
@@ -13,9 +13,4 @@
 #define BMAGIC       0x454d4233u /* "EMB3" */
 #define EMD_R_IS_F32 1
 
-#include "emd_tmpl.h"
-#include "lean_tmpl.h"
-#include "emd_math_tmpl.h"
-#include "ens_tmpl.h"
-#include "hht_tmpl.h"
-#include "block_tmpl.h"
+#include "emd_inst.h"

@@ -1,4 +1,4 @@
-/* libemd, double precision: instantiates emd_tmpl.h. */
+/* libemd, double precision: instantiates the templates of emd_inst.h. */
 #include "emd_internal.h"
 
 #define R            double
@@ -12,9 +12,4 @@
 #define BMAGIC       0x454d4236u /* "EMB6" */
 #define EMD_R_IS_F32 0
 
-#include "emd_tmpl.h"
-#include "lean_tmpl.h"
-#include "emd_math_tmpl.h"
-#include "ens_tmpl.h"
-#include "hht_tmpl.h"
-#include "block_tmpl.h"
+#include "emd_inst.h"

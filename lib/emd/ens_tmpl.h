@@ -1,5 +1,5 @@
 /* libemd ensembles (EEMD, CEEMDAN) in the real type R: included by
- * emd_f32.c / emd_f64.c after emd_tmpl.h and emd_math_tmpl.h.
+ * emd_f32.c / emd_f64.c through emd_inst.h, after the engine and emd_math_tmpl.h.
  *
  * Memory O(n) whatever the number of members: one workspace holds a header,
  * one inner EMD workspace (emd_init_*() with the inner options, max_imfs =
@@ -39,7 +39,7 @@ struct EST {
     emd_ens_opts e;        /* validated ensemble options */
     R noise;               /* e.noise in R */
     R tol;                 /* residue tolerance of the inner EMD in R (f32: >= 1e-5,
-                          as emd_tmpl.h ctx_load) */
+                          as ctx_load, ctx_tmpl.h) */
 };
 
 #define EPTR(st, off) ((R *)(void *)((unsigned char *)(st) + (size_t)(off)))
@@ -113,7 +113,7 @@ ens_std(const R *x, size_t n)
 }
 
 /* 1 if x[n] has >= 3 extrema with at least one maximum and one minimum,
- * counted as emd_tmpl.h scan() does: an extremum lies between consecutive
+ * counted as scan() (extrema_tmpl.h) does: an extremum lies between consecutive
  * non-zero steps of opposite sign; a flat run between them is one extremum
  * (none with EMD_PLATEAU_DROP); flat runs touching an end are none */
 static int

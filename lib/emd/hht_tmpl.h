@@ -1,7 +1,7 @@
 /* libemd Hilbert spectral analysis (NHT + direct quadrature) and IMF
- * metrics in the real type R: included by emd_f32.c / emd_f64.c after
- * emd_tmpl.h (extrema: scan, merge_lists; spline: spline_solve, cur_*;
- * knots: dedupe) and emd_math_tmpl.h (emdi_sqrt, emdi_atan2).
+ * metrics in the real type R: included by emd_f32.c / emd_f64.c (emd_inst.h)
+ * after the engine (extrema_tmpl.h: scan, merge_lists, dedupe; spline_tmpl.h:
+ * spline_solve, cur_*) and emd_math_tmpl.h (emdi_sqrt, emdi_atan2).
  *
  * emd_hht_*: normalised Hilbert transform + direct quadrature (Huang et al.
  * 2009, "On instantaneous frequency"), float-only in the f32 instantiation
@@ -318,7 +318,7 @@ FN(emd_hht)(const emd_hht_opts *h, void *mem, size_t bytes, const R *c, size_t n
         .size = sizeof(emd_opts), .plateau = EMD_PLATEAU_CENTER, .refine = 1};
     w.so = &so;
 #if EMD_R_IS_F32
-    w.knot_tol = (R)1e-4 + (R)n * (R)4 * FLT_EPSILON; /* as the sifting (emd_tmpl.h) */
+    w.knot_tol = (R)1e-4 + (R)n * (R)4 * FLT_EPSILON; /* as the sifting (ctx_tmpl.h) */
 #else
     w.knot_tol = (R)1e-9 * (R)n;
 #endif

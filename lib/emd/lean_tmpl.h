@@ -1,8 +1,8 @@
 /*
  * The lean workspace (EMD_F_LEAN; classic EMD with the envelope mean): about
  * 2 reals per sample instead of 6 to 9.  Included by the instantiating file
- * (emd_f32.c, emd_f64.c) right after emd_tmpl.h, whose building blocks it
- * shares; the engine never calls into it.
+ * (emd_inst.h) right after the engine (api_tmpl.h), whose building blocks
+ * it shares; the engine never calls into it.
  *
  * emd_decompose_*() sifts IMF k in the caller's row k and uses row k + 1
  * (which is free until it receives the residue) for the upper envelope.  The
@@ -504,8 +504,3 @@ FN(emd_decompose_lean)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, e
         return rc;
     return lean_decompose(st, x, rows, ld, n_rows, info, isz);
 }
-
-#undef ROPT
-#undef RRUN
-#undef PTR
-#undef CPTR

@@ -18,9 +18,11 @@ emd_check(check_truth)
 target_link_libraries(check_truth PRIVATE emd)
 
 # building blocks (extrema, spline, end conditions, EFM, segmentation):
-# the template is instantiated inside the test so its static functions are
-# reachable; nothing extra is exported from the library for tests
-emd_check(check_blocks ${PROJECT_SOURCE_DIR}/lib/emd/emd_common.c)
+# the templates (lib/emd/emd_inst.h) are instantiated inside the test so their
+# static functions are reachable; nothing extra is exported from the library
+# for tests
+emd_check(check_blocks ${PROJECT_SOURCE_DIR}/lib/emd/emd_common.c
+  ${PROJECT_SOURCE_DIR}/lib/emd/ens_common.c ${PROJECT_SOURCE_DIR}/lib/emd/hht_common.c)
 target_include_directories(check_blocks PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
 

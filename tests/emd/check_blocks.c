@@ -1,8 +1,9 @@
 /* Suite emd_blocks: the building blocks of libemd (docs/emd-algorithms.md §5.2): extrema and
  * plateau rules, parabolic refinement, zero crossings, the spline against an
  * independent dense solve, the mirror end condition, the extremum-field mean
- * and the generalized-IMF segmentation.  The template is instantiated here
- * (double) so that its static functions can be called directly. */
+ * and the generalized-IMF segmentation.  The templates (lib/emd/emd_inst.h)
+ * are instantiated here (double) so that their static functions can be called
+ * directly. */
 #include <check.h>
 #include <stdio.h>
 
@@ -14,8 +15,11 @@
 #define MAGIC        EMDI_MAGIC_F64
 #define R_MIN        DBL_MIN
 #define R_MAX        DBL_MAX
+#define EST          emd_ens_f64
+#define BST          emd_block_f64
+#define BMAGIC       0x454d4236u /* "EMB6", as emd_f64.c */
 #define EMD_R_IS_F32 0
-#include "emd_tmpl.h"
+#include "emd_inst.h"
 
 #include "../support/trun.h"
 #include "../support/tsupport.h"

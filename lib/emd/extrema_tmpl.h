@@ -1,0 +1,199 @@
+/* libemd engine, extrema and zero crossings: plateau placement, the extrema
+ * scan with parabolic refinement, the merge of the max/min lists, the
+ * knot deduplication and scan_into (the scan into the context's knot regions).
+ * Uses util_tmpl.h and ctx_tmpl.h. */
+
+typedef struct scanres {
+    size_t nM, nm, nzc;
+} scanres;
+
+/* Where a flat extremum x[a] = ... = x[b] is placed (opts.plateau CENTER or
+ * ROUND; DROP is the caller's): scan() and the lean walk. */
+static R
+plateau_pos(size_t a, size_t b, int plat)
+{
+    if (plat == EMD_PLATEAU_ROUND) {
+        size_t q = a + b, f = q / 2; /* round q/2 half to even */
+        if ((q & 1u) && (f & 1u))
+            f++;
+        return (R)f;
+    }
+    return (R)0.5 * (R)(a + b);
+}
+
+/* Extrema of x[0..L-1]: maxima to (pM, vM), minima to (pm, vm).
+ * An extremum lies between consecutive non-zero steps of opposite sign; a
+ * flat top x[a..b] is placed by opts.plateau; plateaus touching an end are
+ * not extrema.  Strict extrema are refined by a parabola when opts.refine.
+ * Zero crossings: sign changes between non-zero samples (when want_zc).
+ * The strict-extremum loop is branch-free (stores are unconditional, the
+ * counts advance by the predicate); plateaus take a slow path. */
+static void
+scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1, R *s2,
+     scanres *res)
+{
+    size_t ne = 0, nzc = 0;
+    const int plat = o->plateau;
+    /* pass 1: one store per sample into s1, the positions of the extrema in
+     * order; their kinds alternate (a dropped plateau stores the marker -1 so
+     * that the parity still holds); first_up: the first extremum's kind */
+    size_t i = 1;
+    while (i < L && x[i] == x[i - 1])
+        i++;
+    /* up: the last non-zero step (ending at sample i) rises */
+    size_t up = i < L ? (size_t)(x[i] > x[i - 1]) : 0;
+    R xi = i < L ? x[i] : (R)0;
+    size_t first_up = up;
+    while (i + 1 < L) {
+        R xn = x[i + 1];
+        if (xn != xi) {
+            size_t up1 = (size_t)(xn > xi);
+            s1[ne] = (R)i;
+            ne += up ^ up1;
+            up = up1;
+            xi = xn;
+            i++;
+            continue;
+        }
+        size_t a = i, b = i + 1; /* x[a..b] flat */
+        while (b + 1 < L && x[b + 1] == x[b])
+            b++;
+        if (b + 1 >= L)
+            break; /* touches the end */
+        size_t up2 = (size_t)(x[b + 1] > x[b]);
+        if (up != up2 && plat == EMD_PLATEAU_DROP) {
+            s1[ne++] = (R)-1;
+        } else if (up != up2) {
+            s1[ne++] = plateau_pos(a, b, plat);
+        }
+        up = up2;
+        i = b + 1;
+        xi = x[i];
+    }
+    /* pass 2: split by kind, fill the values */
+    size_t nM = 0, nm = 0;
+    R *pa = first_up ? pM : pm, *va = first_up ? vM : vm;
+    R *pb = first_up ? pm : pM, *vb = first_up ? vm : vM;
+    size_t na = 0, nb = 0;
+    /* (size_t) of a half-integer plateau centre is a sample of the plateau;
+     * a marker reads x[0] and is not counted */
+    for (size_t j = 0; j + 1 < ne; j += 2) {
+        R p = s1[j], q = s1[j + 1];
+        pa[na] = p;
+        va[na] = x[(size_t)(p > (R)0 ? p : (R)0)];
+        na += p >= (R)0;
+        pb[nb] = q;
+        vb[nb] = x[(size_t)(q > (R)0 ? q : (R)0)];
+        nb += q >= (R)0;
+    }
+    if (ne & 1u) {
+        R p = s1[ne - 1];
+        pa[na] = p;
+        va[na] = x[(size_t)(p > (R)0 ? p : (R)0)];
+        na += p >= (R)0;
+    }
+    nM = first_up ? na : nb;
+    nm = first_up ? nb : na;
+    if (o->refine) {
+        /* strict extrema only (integer position, both neighbours differ):
+         * offset num/den of the parabola through the three samples.  The
+         * quotients are formed in a separate, vectorisable loop over the
+         * scratch arrays s1 (num) and s2 (den; 1 where not refined). */
+        for (int kind = 0; kind < 2; kind++) {
+            R *pp = kind ? pm : pM, *vv = kind ? vm : vM;
+            size_t cnt = kind ? nm : nM;
+            for (size_t j = 0; j < cnt; j++) {
+                size_t q = (size_t)pp[j];
+                R num = (R)0, den = (R)1;
+                if ((R)q == pp[j] && x[q - 1] != x[q] && x[q + 1] != x[q]) {
+                    R n1 = (R)0.5 * (x[q - 1] - x[q + 1]);
+                    R d1 = x[q - 1] - (R)2 * x[q] + x[q + 1];
+                    if (d1 != (R)0 && rabs(n1) < (R)0.5 * rabs(d1)) {
+                        num = n1;
+                        den = d1;
+                    }
+                }
+                s1[j] = num;
+                s2[j] = den;
+            }
+            for (size_t j = 0; j < cnt; j++)
+                s2[j] = s1[j] / s2[j];
+            for (size_t j = 0; j < cnt; j++) {
+                if (s1[j] != (R)0) {
+                    size_t q = (size_t)pp[j];
+                    pp[j] = (R)q + s2[j];
+                    vv[j] = x[q] - (R)0.5 * s1[j] * s2[j];
+                }
+            }
+        }
+    }
+    if (want_zc) {
+        int zs = 0;
+        for (size_t k = 0; k < L; k++) {
+            int sg = (x[k] > (R)0) - (x[k] < (R)0);
+            nzc += (size_t)((sg != 0) & (zs != 0) & (sg != zs));
+            zs = sg != 0 ? sg : zs;
+        }
+    }
+    res->nM = nM;
+    res->nm = nm;
+    res->nzc = nzc;
+}
+
+/* Merge the max and min lists into one position-ordered list (p, v, ismax). */
+static size_t
+merge_lists(const R *pM, const R *vM, size_t nM, const R *pm, const R *vm, size_t nm, R *p, R *v,
+            int *first_max)
+{
+    size_t i = 0, j = 0, k = 0;
+    *first_max = (nM > 0 && (nm == 0 || pM[0] < pm[0]));
+    while (i < nM || j < nm) {
+        if (j >= nm || (i < nM && pM[i] < pm[j])) {
+            p[k] = pM[i];
+            if (v)
+                v[k] = vM[i];
+            i++;
+        } else {
+            p[k] = pm[j];
+            if (v)
+                v[k] = vm[j];
+            j++;
+        }
+        k++;
+    }
+    return k;
+}
+
+/* Remove knots closer than tol to their neighbour (keep the inner one). */
+static size_t
+dedupe(R *t, R *z, R *w, size_t k, R tol, R mid)
+{
+    if (k < 2)
+        return k;
+    size_t o = 0;
+    for (size_t i = 0; i < k; i++) {
+        if (o > 0 && t[i] - t[o - 1] <= tol) {
+            if (t[i] < mid) { /* left half: the later one is inner */
+                t[o - 1] = t[i];
+                z[o - 1] = z[i];
+                if (w)
+                    w[o - 1] = w[i];
+            }
+            continue;
+        }
+        t[o] = t[i];
+        z[o] = z[i];
+        if (w)
+            w[o] = w[i];
+        o++;
+    }
+    return o;
+}
+
+static void
+scan_into(ctx *c, const R *x, size_t L, int want_zc, scanres *sr)
+{
+    size_t pad = (size_t)c->o->mirror_n + 2u;
+    scan(x, L, c->o, want_zc, c->k[0] + pad, c->k[1] + pad, c->k[0] + c->half + pad,
+         c->k[1] + c->half + pad, c->k[2], c->k[3], sr);
+}

@@ -1,0 +1,209 @@
+/* libemd engine, cubic splines: the second-derivative solve (not-a-knot or
+ * natural), the piecewise cursors cur_* and spline_sub_half, and the linear
+ * interpolation cursor lin_*.  Uses util_tmpl.h only. */
+
+/* w[j] = 1 / (t[j+1] - t[j]) for j < k-1: a loop the compiler vectorises,
+ * so the divisions run two (SSE2) or more at a time */
+static void
+recip_steps(const R *t, R *w, size_t k)
+{
+    for (size_t j = 0; j + 1 < k; j++)
+        w[j] = (R)1 / (t[j + 1] - t[j]);
+}
+
+/* Second derivatives M[0..k-1] of the interpolating cubic through (t, z).
+ * w[k] is scratch and holds the reciprocal interval lengths on return (used
+ * by the evaluation).  k = 1: constant; 2: line; 3: parabola (not-a-knot) or
+ * natural; k >= 4: not-a-knot or natural, tridiagonal (Thomas) solve. */
+static void
+spline_solve(const R *t, const R *z, R *M, R *w, size_t k, int natural, int small_natural)
+{
+    if (k <= 2) {
+        for (size_t i = 0; i < k; i++)
+            M[i] = (R)0;
+        recip_steps(t, w, k);
+        return;
+    }
+    if (k == 3) {
+        R h0 = t[1] - t[0], h1 = t[2] - t[1];
+        R dd = ((z[2] - z[1]) / h1 - (z[1] - z[0]) / h0);
+        if (natural || small_natural) {
+            M[0] = M[2] = (R)0;
+            M[1] = (R)3 * dd / (h0 + h1);
+        } else {
+            M[0] = M[1] = M[2] = (R)2 * dd / (h0 + h1);
+        }
+        recip_steps(t, w, k);
+        return;
+    }
+    size_t last = k - 2; /* unknowns M[1..last] */
+    recip_steps(t, w, k);
+    R hp = t[1] - t[0];
+    R sp = (z[1] - z[0]) * w[0];
+    R cprev = (R)0, dprev = (R)0;
+    for (size_t i = 1; i <= last; i++) {
+        R hi = t[i + 1] - t[i];
+#if EMD_R_IS_F32
+        R si = (z[i + 1] - z[i]) / hi; /* float: keep the correctly rounded slope */
+#else
+        R si = (z[i + 1] - z[i]) * w[i];
+#endif
+        R sub = hp, dia = (R)2 * (hp + hi), sup = hi, rhs = (R)6 * (si - sp);
+        if (!natural && (i == 1 || i == last)) {
+            if (i == 1) {
+                dia = (hp + hi) * (hp + (R)2 * hi) / hi;
+                sup = (hi * hi - hp * hp) / hi;
+            }
+            if (i == last) {
+                dia = (hp + hi) * ((R)2 * hp + hi) / hp;
+                sub = (hp * hp - hi * hi) / hp;
+            }
+        }
+        if (i == 1)
+            sub = (R)0;
+        if (i == last)
+            sup = (R)0;
+        R rd = (R)1 / (dia - sub * cprev);
+        cprev = sup * rd;
+        dprev = (rhs - sub * dprev) * rd;
+        w[i] = cprev; /* the reciprocal at i has been used */
+        M[i] = dprev;
+        hp = hi;
+        sp = si;
+    }
+    for (size_t i = last; i-- > 1;)
+        M[i] -= w[i] * M[i + 1];
+    if (natural) {
+        M[0] = M[k - 1] = (R)0;
+    } else {
+        R h0 = t[1] - t[0], h1 = t[2] - t[1];
+        M[0] = ((h0 + h1) * M[1] - h0 * M[2]) / h1;
+        R ha = t[k - 2] - t[k - 3], hb = t[k - 1] - t[k - 2];
+        M[k - 1] = ((ha + hb) * M[k - 2] - hb * M[k - 3]) / ha;
+    }
+    recip_steps(t, w, k);
+}
+
+/* Cursor over the intervals of one spline for increasing integer samples. */
+typedef struct cur {
+    const R *t, *z, *M, *ih; /* ih: reciprocal interval lengths (spline_solve's w) */
+    size_t k, j, next;
+    R t0, c0, c1, c2, c3;
+} cur;
+
+static void
+cur_set(cur *c, size_t j)
+{
+    c->j = j;
+    if (c->k == 1) {
+        c->t0 = c->t[0];
+        c->c0 = c->z[0];
+        c->c1 = c->c2 = c->c3 = (R)0;
+        c->next = SIZE_MAX;
+        return;
+    }
+    R h = c->t[j + 1] - c->t[j], ih = c->ih[j];
+    c->t0 = c->t[j];
+    c->c0 = c->z[j];
+    c->c1 = (c->z[j + 1] - c->z[j]) * ih - h * ((R)2 * c->M[j] + c->M[j + 1]) * (R)(1.0 / 6.0);
+    c->c2 = (R)0.5 * c->M[j];
+    c->c3 = (c->M[j + 1] - c->M[j]) * ih * (R)(1.0 / 6.0);
+    c->next = (j + 2 < c->k) ? ceil_idx(c->t[j + 1]) : SIZE_MAX;
+}
+
+static void
+cur_init(cur *c, const R *t, const R *z, const R *M, const R *ih, size_t k, size_t i0)
+{
+    c->t = t;
+    c->z = z;
+    c->M = M;
+    c->ih = ih;
+    c->k = k;
+    size_t j = 0;
+    while (j + 2 < k && t[j + 1] <= (R)i0)
+        j++;
+    cur_set(c, j);
+}
+
+/* x[i] -= S(i) / 2 for i in [0, L): one cursor, no per-sample tests */
+static void
+spline_sub_half(const R *t, const R *z, const R *M, const R *ih, size_t k, R *x, size_t L)
+{
+    cur c;
+    cur_init(&c, t, z, M, ih, k, 0);
+    size_t i = 0;
+    while (i < L) {
+        size_t e = c.next < L ? c.next : L;
+        /* halving is exact in binary floating point */
+        const R c0 = (R)0.5 * c.c0, c1 = (R)0.5 * c.c1, c2 = (R)0.5 * c.c2, c3 = (R)0.5 * c.c3;
+        const R d0 = (R)i - c.t0; /* exact; d0 + q below is exact too */
+        R *xi = x + i;
+        /* an integer counter lets the compiler vectorise this loop */
+        const int32_t m = (int32_t)(e - i);
+        for (int32_t q = 0; q < m; q++) {
+            R d = d0 + (R)q;
+            xi[q] -= c0 + d * (c1 + d * (c2 + d * c3));
+        }
+        i = e;
+        if (i < L)
+            cur_set(&c, c.j + 1);
+    }
+}
+
+static R
+cur_val(const cur *c, size_t i)
+{
+    R d = (R)i - c->t0;
+    return c->c0 + d * (c->c1 + d * (c->c2 + d * c->c3));
+}
+
+/* Linear interpolation cursor (constant beyond the outer knots). */
+typedef struct lin {
+    const R *t, *z;
+    size_t k, j, next;
+    R t0, z0, sl;
+} lin;
+
+/* interval j lies between t[j-1] and t[j]; j = 0 is before t[0] and j = k
+ * after t[k-1] (constant extrapolation) */
+static void
+lin_set(lin *c, size_t j)
+{
+    c->j = j;
+    if (j == 0 || j >= c->k) {
+        size_t q = (j == 0) ? 0 : c->k - 1;
+        c->t0 = c->t[q];
+        c->z0 = c->z[q];
+        c->sl = (R)0;
+        c->next = (j == 0) ? ceil_idx(c->t[0]) : SIZE_MAX;
+        return;
+    }
+    c->t0 = c->t[j - 1];
+    c->z0 = c->z[j - 1];
+    c->sl = (c->z[j] - c->z[j - 1]) / (c->t[j] - c->t[j - 1]);
+    c->next = ceil_idx(c->t[j]);
+}
+
+static void
+lin_init(lin *c, const R *t, const R *z, size_t k, size_t i0)
+{
+    c->t = t;
+    c->z = z;
+    c->k = k;
+    size_t j = 0;
+    while (j < k && t[j] <= (R)i0)
+        j++;
+    lin_set(c, j);
+}
+
+static R
+lin_val(const lin *c, size_t i)
+{
+    return c->z0 + c->sl * ((R)i - c->t0);
+}
+
+static void
+lin_adv(lin *c)
+{
+    lin_set(c, c->j + 1);
+}
