@@ -49,7 +49,8 @@ count_ok(size_t E, size_t Z, const emd_opts *o)
 }
 
 /* The stop rules that need only the counts (S-number, SD with the last
- * sift's ratio), tested before the mean of sift it: 1 = stop. */
+ * sift's ratio): 1 = stop.  The whole-signal sift (and lean_sift) tests them
+ * before the mean of sift it, the segmented sift after the segments' means. */
 typedef struct cstop {
     uint32_t s_cnt;
     size_t prevE, prevZ;
@@ -93,8 +94,8 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
     size_t n = c->n;
     R *h = c->h;
     memcpy(h, c->r, n * sizeof(R));
-    uint32_t it = 0, s_cnt = 0;
-    size_t prevE = SIZE_MAX, prevZ = SIZE_MAX;
+    uint32_t it = 0;
+    cstop cs = {0, SIZE_MAX, SIZE_MAX};
     R sd_last = (R)0;
     int segmented = !is_full_segment(c);
     int want_zc = o->stop != EMD_STOP_FIXED;
@@ -119,12 +120,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
             E = sr.nM + sr.nm;
             Z = sr.nzc;
             cnt_ok = count_ok(E, Z, o);
-            cstop q = {s_cnt, prevE, prevZ};
-            int stop_now = count_stop(c, &q, it, E, Z, cnt_ok, sd_last);
-            s_cnt = q.s_cnt;
-            prevE = q.prevE;
-            prevZ = q.prevZ;
-            if (stop_now)
+            if (count_stop(c, &cs, it, E, Z, cnt_ok, sd_last))
                 break;
             if (o->stop == EMD_STOP_RILLING) {
                 if (!local_mean(c, h, n, &sr, o->ends, o->ends, MODE_STORE, c->m, c->a, NULL)) {
@@ -174,17 +170,12 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
                 sm.mm += m[i] * m[i];
                 sm.hh += h[i] * h[i];
             }
-            int stop = 0;
-            if (o->stop == EMD_STOP_SNUMBER) {
-                if (it > 0 && E == prevE && Z == prevZ && count_ok(E, Z, o))
-                    stop = ++s_cnt >= o->s_number;
-                else
-                    s_cnt = 0;
-                prevE = E;
-                prevZ = Z;
-            } else if (o->stop == EMD_STOP_SD) {
-                stop = it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok;
-            } else if (o->stop == EMD_STOP_RILLING && it > 0 && cnt_ok) {
+            /* the count rules on the totals over the segments; the count
+             * condition of the S-number rule is on the totals, that of SD
+             * (and Rilling) on every segment (cnt_ok) */
+            int tot_ok = o->stop == EMD_STOP_SNUMBER ? count_ok(E, Z, o) : cnt_ok;
+            int stop = count_stop(c, &cs, it, E, Z, tot_ok, sd_last);
+            if (!stop && o->stop == EMD_STOP_RILLING && it > 0 && cnt_ok) {
                 /* evaluate where amp >= 0.1 median(amp) over the support */
                 R *scr = c->k[0];
                 size_t q = 0;
