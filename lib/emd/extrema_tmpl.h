@@ -1,5 +1,5 @@
 /* libemd engine, extrema and zero crossings: plateau placement, the extrema
- * scan with parabolic refinement, the merge of the max/min lists, the
+ * scan with parabolic refinement, count_zc, the merge of the max/min lists, the
  * knot deduplication and scan_into (the scan into the context's knot regions).
  * Uses util_tmpl.h and ctx_tmpl.h. */
 
@@ -19,6 +19,21 @@ plateau_pos(size_t a, size_t b, int plat)
         return (R)f;
     }
     return (R)0.5 * (R)(a + b);
+}
+
+/* Zero crossings of x[0..L-1]: sign changes between non-zero samples
+ * (scan() and the lean walk). */
+static size_t
+count_zc(const R *x, size_t L)
+{
+    size_t nzc = 0;
+    int zs = 0;
+    for (size_t k = 0; k < L; k++) {
+        int sg = (x[k] > (R)0) - (x[k] < (R)0);
+        nzc += (size_t)((sg != 0) & (zs != 0) & (sg != zs));
+        zs = sg != 0 ? sg : zs;
+    }
+    return nzc;
 }
 
 /* Extrema of x[0..L-1]: maxima to (pM, vM), minima to (pm, vm).
@@ -127,14 +142,8 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
             }
         }
     }
-    if (want_zc) {
-        int zs = 0;
-        for (size_t k = 0; k < L; k++) {
-            int sg = (x[k] > (R)0) - (x[k] < (R)0);
-            nzc += (size_t)((sg != 0) & (zs != 0) & (sg != zs));
-            zs = sg != 0 ? sg : zs;
-        }
-    }
+    if (want_zc)
+        nzc = count_zc(x, L);
     res->nM = nM;
     res->nm = nm;
     res->nzc = nzc;

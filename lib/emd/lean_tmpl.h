@@ -156,16 +156,8 @@ lean_walk(const R *x, size_t L, const emd_opts *o, int want_zc, int want_max, co
         lean_rev(q->lv, s->ring, q->K);
         lean_rev(q->lv, 0, q->K);
     }
-    if (want_zc) {
-        int zs = 0;
-        size_t nzc = 0;
-        for (size_t k = 0; k < L; k++) {
-            int sg = (x[k] > (R)0) - (x[k] < (R)0);
-            nzc += (size_t)((sg != 0) & (zs != 0) & (sg != zs));
-            zs = sg != 0 ? sg : zs;
-        }
-        s->nzc = nzc;
-    }
+    if (want_zc)
+        s->nzc = count_zc(x, L);
 }
 
 /* The spline of one envelope after lean_walk: virtual knots at both ends as
