@@ -142,8 +142,8 @@ target_compile_options(fw_static_check PRIVATE ${VTC_WARNINGS} ${EMD_EXTRA_WARNI
 # helpers are split out of line; docs/libemd.md "Firmware (Cortex-M4F)")
 set(STACK_BUDGET_F32 256 CACHE STRING "largest stack frame of the float API of libemd, bytes")
 set(STACK_BUDGET_ALL 256 CACHE STRING "largest stack frame of any libemd function, bytes")
-# deepest call chains (frames added along the longest call path): 1152 B for
-# the float API, 1376 B with f64 at the time of writing
+# deepest call chains (frames added along the longest call path): 1136 B for
+# the float API, 1360 B with f64 at the time of writing
 set(CHAIN_BUDGET_F32 1280 CACHE STRING "deepest call chain of the float API of libemd, bytes")
 set(CHAIN_BUDGET_ALL 1536 CACHE STRING "deepest call chain of libemd, bytes")
 # .text of libemd_f32.a kept by an image (f32 object + shared code + libgcc):
