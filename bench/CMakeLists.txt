@@ -103,3 +103,10 @@ add_custom_target(bench_wp_run
   VERBATIM
   COMMENT "work-precision of the integrators -> docs/benchmarks.md (section workprecision), docs/workprecision.svg")
 add_dependencies(bench bench_wp_run)
+
+# Realistic records (libvtc's a_w1 records, raw, noisy, with impacts) through
+# libemd's methods -> CSV; bench/records_table.py -> docs/records-benchmark.md.
+# The CTest gates (tests/records) build their own copy of the program.
+add_executable(bench_records bench_records.c)
+target_compile_options(bench_records PRIVATE ${VTC_WARNINGS})
+target_link_libraries(bench_records PRIVATE emd_static vtc_static m)
