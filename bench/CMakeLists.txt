@@ -110,3 +110,15 @@ add_dependencies(bench bench_wp_run)
 add_executable(bench_records bench_records.c)
 target_compile_options(bench_records PRIVATE ${VTC_WARNINGS})
 target_link_libraries(bench_records PRIVATE emd_static vtc_static m)
+add_custom_target(bench_records_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_records.sh
+          --bench $<TARGET_FILE:bench_records>
+          --python ${VTC_PYTHON}
+          --work ${CMAKE_CURRENT_BINARY_DIR}/records-work
+          --out ${PROJECT_SOURCE_DIR}/docs/records-benchmark.md
+          --flags "${_bench_flags}"
+  DEPENDS bench_records
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "realistic-record benchmark -> docs/records-benchmark.md (tables)")

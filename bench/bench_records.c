@@ -3,8 +3,8 @@
  * (docs/records-benchmark.md).
  *
  *   bench_records [--methods LIST] [--family R1|R2|R4]... [--speeds LIST]
- *                 [--axis time|distance] [--case single|bi] [--members N]
- *                 [--gate 'METHOD:FAMILY[/PART]:METRIC>=VALUE']... [--dump DIR]
+ *                 [--axis time|distance] [--case single|bi] [--snr 20|10]
+ *                 [--members N] [--gate 'METHOD:FAMILY[/PART]:METRIC>=VALUE']... [--dump DIR]
  *                 [-o FILE]
  *
  * Records: wheelset 1's acceleration a_w1_m_s2 of libvtc's default model,
@@ -32,7 +32,23 @@
  * --members, noise 0.2, seed 0; one thread, emd_ens_decompose_f64).  Double
  * precision.  EMD is always run too (for the CPU ratio).
  *
- * One CSV row per record x method x part; columns in the usage text below.
+ * One CSV row per record x method x part (stdout or -o FILE):
+ *   family (R1, R2-20dB, R2-10dB, R4), axis, case, speed_kmh, snr_db (nan
+ *   for R1, R4), method, part (h10, h5, impacts), n_samples, components
+ *   (rows with energy: IMFs + residue), best_k (1-based row of the largest
+ *   share; the residue is the last row), share_best_1 (share_k = <c_k, p> /
+ *   <p, p>, the part's energy carried by row k; they sum to ~1 over k:
+ *   share_sum_1), corr_best_1 (<c, p> / (|c| |p|) of that row),
+ *   energy_best_pct (that row's 100 E_k / sum_j E_j), part_pct (the part's
+ *   100 |p|^2 / sum_i |p_i|^2 over the record's parts), end_start_ratio_1
+ *   and end_end_ratio_1 (emd_end_effect_f64 of the best row divided by that
+ *   of the part, both on the part's support: the samples from the first to
+ *   the last where |p| > 1e-3 max |p|; nan where an end has fewer than two
+ *   extrema), support_from_m, support_to_m (that support in x_m),
+ *   superpos_resid_pct (100 |record - smooth - sum parts|^2 / |sum parts|^2
+ *   of the R1 record: 0 for single, the model's nonlinearity for bi), cpu_s
+ *   (clock() of init + decomposition), cpu_ratio_emd_1 (cpu_s / EMD's cpu_s
+ *   on the same record).
  * Gate mode: every --gate is checked on the rows that match (METHOD exact,
  * FAMILY a prefix of the family label: R2 matches R2-20dB and R2-10dB,
  * optional /PART exact); ">=" needs the smallest matching value to be >=
@@ -59,7 +75,7 @@
 
 static const char usage_text[] =
     "usage: " PROG " [--methods LIST] [--family R1|R2|R4]... [--speeds LIST]\n"
-    "       [--axis time|distance] [--case single|bi] [--members N]\n"
+    "       [--axis time|distance] [--case single|bi] [--snr 20|10] [--members N]\n"
     "       [--gate 'METHOD:FAMILY[/PART]:METRIC>=VALUE']... [--dump DIR] [-o FILE]\n"
     "methods: default,iemd,iemd-env,emd,pyemd,eemd,ceemdan (default: all but pyemd)\n"
     "speeds (km/h): 150,200,250,300,350 by default\n"
@@ -736,6 +752,7 @@ main(int argc, char **argv)
 {
     const char *method_list = "default,iemd,iemd-env,emd,eemd,ceemdan";
     const char *axis_sel = NULL, *case_sel = NULL, *dump = NULL, *outname = NULL;
+    double snr_sel = 0.0; /* R2: 0 = both */
     int fam_r1 = 0, fam_r2 = 0, fam_r4 = 0, fam_given = 0, failed = 0;
     double speeds[MAX_SPEEDS] = {150, 200, 250, 300, 350};
     size_t nspeeds = 5, is, ia, ic, ig;
@@ -796,6 +813,12 @@ main(int argc, char **argv)
                 return 64;
             }
             case_sel = v;
+        } else if (!strcmp(a, "--snr")) {
+            if (strcmp(v, "20") && strcmp(v, "10")) {
+                fprintf(stderr, PROG ": --snr: 20 or 10, not '%s'\n", v);
+                return 64;
+            }
+            snr_sel = atof(v);
         } else if (!strcmp(a, "--members")) {
             long mm = atol(v);
             if (mm < 1 || mm > 100000) {
@@ -934,7 +957,10 @@ main(int argc, char **argv)
                     size_t q;
                     for (q = 0; q < 2; q++) {
                         struct record r2 = r1;
-                        double *w = xmalloc(n * sizeof *w), power = 0.0, sigma;
+                        double *w, power = 0.0, sigma;
+                        if (snr_sel != 0.0 && snrs[q] != snr_sel)
+                            continue;
+                        w = xmalloc(n * sizeof *w);
                         snprintf(r2.family, sizeof r2.family, "R2-%.0fdB", snrs[q]);
                         r2.snr_db = snrs[q];
                         for (k = 0; k < np; k++)

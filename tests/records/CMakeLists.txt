@@ -1,0 +1,44 @@
+# records/gates: a small subset of the realistic-record benchmark
+# (bench/bench_records.c, docs/records-benchmark.md) with gates.  The
+# program is built here as well (the bench directory is not built by
+# default).  Subset: 300 km/h, time axis (10 kHz, raw), single and
+# bi-harmonic, R1 + R2 at 20 dB + R4; methods default and emd.  About 7 s
+# of CPU.  A gate is METHOD:FAMILY[/PART]:METRIC>=VALUE (or <=): the worst
+# value over the matching rows must hold (bench_records.c says how);
+# a failing gate prints one line and the test fails.  The CSV of every
+# measured value is the test's output.
+add_executable(records_gates ${PROJECT_SOURCE_DIR}/bench/bench_records.c)
+target_compile_options(records_gates PRIVATE ${VTC_WARNINGS})
+target_link_libraries(records_gates PRIVATE emd_static vtc_static m)
+
+# EMD (EMD_PRESET_EMD) as it is now, each gate below the value measured
+# (in brackets, Release build, gcc 12, x86-64) with a margin: they guard the
+# benchmark and the EMD preset against regressions, not a target.
+set(RECORDS_GATES_EMD
+    "emd:R1:share>=0.85"          # [0.890: single h10]
+    "emd:R1:corr>=0.90"           # [0.927: single h10]
+    "emd:R2-20dB:share>=0.85"     # [0.892: single h10]
+    "emd:R2-20dB:corr>=0.88"      # [0.911: single h10]
+    "emd:R4/h10:share>=0.78"      # [0.829: bi]
+    "emd:R4/h5:share>=0.74"       # [0.788: bi]
+    "emd:R4/h10:corr>=0.88"       # [0.930: bi]
+    "emd:R4/h5:corr>=0.78"        # [0.822: bi]
+    "emd:R4/impacts:share>=0.45"  # [0.525: bi]
+    "emd:R4/impacts:corr>=0.28"   # [0.323: bi]
+    "emd:R:components<=16")       # [13]
+# The default method (emd_opts_init): to be set by whoever changes the
+# default.  The targets it is meant to meet, to enable one by one:
+#   "default:R1:share>=0.99" "default:R1:corr>=0.995"
+#   "default:R2-20dB:share>=0.97" "default:R4/h10:share>=0.99"
+#   "default:R4/h5:share>=0.99" "default:R4/impacts:share>=0.80"
+#   "default:R1:cpu_ratio<=2"
+set(RECORDS_GATES_DEFAULT)
+
+set(_gate_args)
+foreach(_g IN LISTS RECORDS_GATES_EMD RECORDS_GATES_DEFAULT)
+  list(APPEND _gate_args --gate "${_g}")
+endforeach()
+add_test(NAME records/gates
+         COMMAND records_gates --methods default,emd --speeds 300 --axis time
+                 --family R1 --family R2 --snr 20 --family R4 ${_gate_args})
+set_tests_properties(records/gates PROPERTIES LABELS "physics;records" TIMEOUT 300)
