@@ -4,11 +4,14 @@
 # 300 km/h records, then bench/records_table.py; the tables replace the
 # text between the markers "<!-- records-table begin -->" and
 # "<!-- records-table end -->" of OUT.  Target bench_records_run.
-#   run_records.sh --bench BIN --python PY --work DIR --out FILE [--flags TEXT]
+#   run_records.sh --bench BIN --python PY --work DIR --out FILE [--flags TEXT] [--reuse]
+# --reuse: no runs; the tables from DIR/all.csv and DIR/ceemdan300.csv of an
+# earlier run (DIR/times: "t0 t1 t2 rev dirty" of that run, as written below).
 set -eu
-bench= python=python3 work= out= flags=
+bench= python=python3 work= out= flags= reuse=0
 while [ $# -gt 0 ]; do
     case $1 in
+    --reuse) reuse=1; shift; continue ;;
     --bench) bench=$2 ;;
     --python) python=$2 ;;
     --work) work=$2 ;;
@@ -24,15 +27,19 @@ done
 }
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work"
-start=$(date -u '+%Y-%m-%d %H:%M UTC')
-t0=$(date +%s)
-nice "$bench" --methods default,iemd,iemd-env,emd,eemd -o "$work/all.csv"
-t1=$(date +%s)
-nice "$bench" --methods emd,ceemdan --speeds 300 -o "$work/ceemdan300.csv"
-t2=$(date +%s)
+if [ $reuse = 0 ]; then
+    rev=$(git -C "$here" rev-parse --short HEAD 2> /dev/null || echo unknown)
+    dirty=$(git -C "$here/.." status --porcelain -- lib bench 2> /dev/null | wc -l)
+    t0=$(date +%s)
+    nice "$bench" --methods default,iemd,iemd-env,emd,eemd -o "$work/all.csv"
+    t1=$(date +%s)
+    nice "$bench" --methods emd,ceemdan --speeds 300 -o "$work/ceemdan300.csv"
+    t2=$(date +%s)
+    echo "$t0 $t1 $t2 $rev $dirty" > "$work/times"
+fi
+read -r t0 t1 t2 rev dirty < "$work/times"
+start=$(date -u -d "@$t0" '+%Y-%m-%d %H:%M UTC')
 "$python" "$here/records_table.py" "$work/all.csv" "$work/ceemdan300.csv" > "$work/tables.md"
-rev=$(git -C "$here" rev-parse --short HEAD 2> /dev/null || echo unknown)
-dirty=$(git -C "$here/.." status --porcelain -- lib bench 2> /dev/null | wc -l)
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2> /dev/null | head -n 1)
 {
     echo "<!-- records-table begin -->"
