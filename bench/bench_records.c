@@ -35,8 +35,10 @@
  * One CSV row per record x method x part (stdout or -o FILE):
  *   family (R1, R2-20dB, R2-10dB, R4), axis, case, speed_kmh, snr_db (nan
  *   for R1, R4), method, part (h10, h5, impacts), n_samples, components
- *   (rows with energy: IMFs + residue), best_k (1-based row of the largest
- *   share; the residue is the last row), share_best_1 (share_k = <c_k, p> /
+ *   (rows with energy: IMFs + residue), truncated (1: emd_next_f64 ended
+ *   with EMD_TRUNCATED, the residue still oscillating), best_k (1-based row
+ *   of the largest share), best_is_residue (1: that row is the residue, the
+ *   last row), share_best_1 (share_k = <c_k, p> /
  *   <p, p>, the part's energy carried by row k; they sum to ~1 over k:
  *   share_sum_1), corr_best_1 (<c, p> / (|c| |p|) of that row),
  *   energy_best_pct (that row's 100 E_k / sum_j E_j), part_pct (the part's
@@ -305,9 +307,12 @@ method_setup(struct method *m, const char *name, uint32_t members)
 }
 
 /* Decompose x[n]: *rows (malloc'd, row-major n) with *nrows rows (IMFs,
- * residue last); returns the CPU seconds (clock()) of init + decomposition. */
+ * residue last); returns the CPU seconds (clock()) of init + decomposition.
+ * *truncated: 1 when emd_next_f64 ended with EMD_TRUNCATED (emd_max_rows()
+ * IMFs and the residue still oscillates), else 0. */
 static double
-decompose(const struct method *m, const double *x, size_t n, double **rows, size_t *nrows)
+decompose(const struct method *m, const double *x, size_t n, double **rows, size_t *nrows,
+          int *truncated)
 {
     double c0, c1;
     void *mem;
@@ -336,6 +341,7 @@ decompose(const struct method *m, const double *x, size_t n, double **rows, size
             exit(70);
         }
         *nrows = got;
+        *truncated = 0;
         free(mem);
         return c1 - c0;
     }
@@ -370,6 +376,7 @@ decompose(const struct method *m, const double *x, size_t n, double **rows, size
             if (rc == EMD_OK)
                 k++;
         }
+        *truncated = rc == EMD_TRUNCATED;
         if (rc == EMD_DONE || rc == EMD_TRUNCATED)
             rc = emd_residual_f64(st, *rows + k * n);
         c1 = cpu_now();
@@ -605,19 +612,20 @@ process(const struct record *r)
 {
     double *emd_rows = NULL, cpu_emd;
     size_t emd_nrows, im, ip;
+    int trunc;
 
     /* EMD's CPU on the same record: the reference of the ratio (the listed
      * EMD, run first, when there is one) */
     cpu_emd = NAN;
     if (!emd_listed) {
-        cpu_emd = decompose(&emd_ref, r->x, r->n, &emd_rows, &emd_nrows);
+        cpu_emd = decompose(&emd_ref, r->x, r->n, &emd_rows, &emd_nrows, &trunc);
         free(emd_rows);
     }
     for (im = 0; im < nmethods; im++) {
         const struct method *m = &methods[im];
         double *rows, *pct, cpu;
         size_t nrows;
-        cpu = decompose(m, r->x, r->n, &rows, &nrows);
+        cpu = decompose(m, r->x, r->n, &rows, &nrows, &trunc);
         if (!m->ens && strcmp(m->name, "emd") == 0)
             cpu_emd = cpu; /* the listed run is the reference */
         pct = xmalloc(nrows * sizeof *pct);
@@ -631,8 +639,8 @@ process(const struct record *r)
             measure(r, ip, rows, nrows, pct, &mt);
             fprintf(out, "%s,%s,%s,%.0f", r->family, r->axis, r->kase, r->kmh);
             put_num(r->snr_db, 3);
-            fprintf(out, ",%s,%s,%zu,%zu,%zu", m->name, r->pname[ip], r->n, mt.components,
-                    mt.best + 1);
+            fprintf(out, ",%s,%s,%zu,%zu,%d,%zu,%d", m->name, r->pname[ip], r->n, mt.components,
+                    trunc, mt.best + 1, mt.best + 1 == nrows);
             put_num(mt.share, 6);
             put_num(mt.corr, 6);
             put_num(mt.energy_pct, 5);
@@ -888,10 +896,12 @@ main(int argc, char **argv)
         fprintf(stderr, PROG ": %s: %s\n", outname, strerror(errno));
         return 73;
     }
-    fprintf(out, "family,axis,case,speed_kmh,snr_db,method,part,n_samples,components,best_k,"
-                 "share_best_1,corr_best_1,energy_best_pct,part_pct,share_sum_1,end_start_ratio_1,"
-                 "end_end_ratio_1,support_from_m,support_to_m,superpos_resid_pct,cpu_s,"
-                 "cpu_ratio_emd_1\n");
+    fprintf(out,
+            "family,axis,case,speed_kmh,snr_db,method,part,n_samples,components,truncated,best_k,"
+            "best_is_residue,"
+            "share_best_1,corr_best_1,energy_best_pct,part_pct,share_sum_1,end_start_ratio_1,"
+            "end_end_ratio_1,support_from_m,support_to_m,superpos_resid_pct,cpu_s,"
+            "cpu_ratio_emd_1\n");
 
     for (is = 0; is < nspeeds; is++) {
         for (ia = 0; ia < 2; ia++) {

@@ -8,7 +8,9 @@ the first file only (a second run that adds a method repeats its EMD rows).
 Per family and axis: for each method, the median and the worst over the
 speeds (and, in the summary, over the harmonic parts: single h10, bi h10,
 bi h5) of the best row's share and correlation, the component count and the
-CPU ratio to EMD; the impacts of R4 are summarised separately.  Python's
+CPU ratio to EMD, and how many rows had the residue as the best component
+and how many decompositions were truncated (emd_max_rows() IMFs with the
+residue still oscillating); the impacts of R4 are summarised separately.  Python's
 standard library only.
 """
 import csv
@@ -75,9 +77,10 @@ def summary(rows, family, axis, out):
     out.append(f"### {family}, {axis}\n")
     out.append(
         "| method | rows | speeds (km/h) | share med | share worst | corr med | corr worst "
-        "| components med | components max | CPU / EMD med | CPU / EMD max |"
+        "| components med | components max | best = residue | truncated | CPU / EMD med "
+        "| CPU / EMD max |"
     )
-    out.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for what in ("harmonics", "impacts"):
         for m in METHODS:
             g = [
@@ -91,11 +94,13 @@ def summary(rows, family, axis, out):
             co = [num(r["corr_best_1"]) for r in g]
             nc = [num(r["components"]) for r in g]
             cr = [num(r["cpu_ratio_emd_1"]) for r in g]
+            res = sum(1 for r in g if r.get("best_is_residue") == "1")
+            tru = sum(1 for r in g if r.get("truncated") == "1")
             label = m if what == "harmonics" else f"{m} (impacts)"
             out.append(
                 f"| {label} | {len(g)} | {speeds_of(g)} | {f(med(sh))} | {f(lo(sh))} | {f(med(co))} "
-                f"| {f(lo(co))} | {f(med(nc), 0)} | {f(hi(nc), 0)} | {f(med(cr), 2)} "
-                f"| {f(hi(cr), 2)} |"
+                f"| {f(lo(co))} | {f(med(nc), 0)} | {f(hi(nc), 0)} | {res} | {tru} "
+                f"| {f(med(cr), 2)} | {f(hi(cr), 2)} |"
             )
     out.append("")
 
