@@ -103,3 +103,22 @@ add_custom_target(bench_wp_run
   VERBATIM
   COMMENT "work-precision of the integrators -> docs/benchmarks.md (section workprecision), docs/workprecision.svg")
 add_dependencies(bench bench_wp_run)
+
+# Realistic records (libvtc's a_w1 records, raw, noisy, with impacts) through
+# libemd's methods -> CSV; bench/records_table.py -> docs/records-benchmark.md.
+# The CTest gates (tests/records) build their own copy of the program.
+add_executable(bench_records bench_records.c)
+target_compile_options(bench_records PRIVATE ${VTC_WARNINGS})
+target_link_libraries(bench_records PRIVATE emd_static vtc_static m)
+add_custom_target(bench_records_run
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_records.sh
+          --bench $<TARGET_FILE:bench_records>
+          --python ${VTC_PYTHON}
+          --work ${CMAKE_CURRENT_BINARY_DIR}/records-work
+          --out ${PROJECT_SOURCE_DIR}/docs/records-benchmark.md
+          --flags "${_bench_flags}"
+  DEPENDS bench_records
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "realistic-record benchmark -> docs/records-benchmark.md (tables)")
