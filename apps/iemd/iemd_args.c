@@ -520,6 +520,8 @@ iemd_build_opts(const struct config *cfg, emd_opts *o)
         if (emd_opts_check(o) != EMD_OK)
             app_die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
     }
+    if (getenv("VTC_REGROUP"))
+        o->regroup = atof(getenv("VTC_REGROUP"));
     if (cfg->strict)
         o->flags |= (uint32_t)EMD_F_STRICT;
     if (cfg->classic)

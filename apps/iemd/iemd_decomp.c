@@ -83,6 +83,7 @@ struct prec {
     int (*begin)(void *st, const void *x);
     int (*next)(void *st, void *imf, emd_imf_info *info);
     int (*residual)(const void *st, void *res);
+    int (*regroup)(void *st, void *rows, size_t ld, size_t *n_rows, emd_imf_info *info);
     size_t (*block_size)(size_t N, size_t M, size_t rows, const emd_opts *o);
     int (*block_init)(void **st, void *mem, size_t bytes, size_t N, size_t M, size_t rows,
                       const emd_opts *o);
@@ -116,6 +117,10 @@ struct prec {
     static int residual_##S(const void *st, void *res)                                             \
     {                                                                                              \
         return emd_residual_##S(st, res);                                                          \
+    }                                                                                              \
+    static int regroup_##S(void *st, void *rows, size_t ld, size_t *n_rows, emd_imf_info *info)   \
+    {                                                                                              \
+        return emd_regroup_##S(st, rows, ld, n_rows, info);                                        \
     }                                                                                              \
     static int block_init_##S(void **st, void *mem, size_t bytes, size_t N, size_t M, size_t rows, \
                               const emd_opts *o)                                                   \
@@ -165,6 +170,7 @@ static const struct prec P64 = {"double",
                                 begin_f64,
                                 next_f64,
                                 residual_f64,
+                                regroup_f64,
                                 emd_block_size_f64,
                                 block_init_f64,
                                 block_push_f64,
@@ -180,6 +186,7 @@ static const struct prec P32 = {"single",
                                 begin_f32,
                                 next_f32,
                                 residual_f32,
+                                regroup_f32,
                                 emd_block_size_f32,
                                 block_init_f32,
                                 block_push_f32,
@@ -212,6 +219,31 @@ free_bufs(struct bufs *b)
 
 /* ---------------------------------------------------------------------- */
 /* the drivers */
+
+/* opts.regroup: the generalized IMFs of the rows (libemd emd_regroup) */
+static int
+regroup_whole(struct column *col, void *st, const struct prec *p, char *fn)
+{
+    size_t n = G.n, rows = col->n_imf + 1, k;
+    unsigned char *buf = malloc(rows * n * p->elem);
+    if (buf == NULL)
+        app_die_nomem();
+    for (k = 0; k < rows; k++)
+        p->to_native(col->comp[k], buf + k * n * p->elem, n);
+    fn_name(fn, "emd_regroup_", p);
+    int rc = p->regroup(st, buf, n, &rows, col->info);
+    if (rc == EMD_OK) {
+        for (k = 0; k < rows; k++)
+            p->from_native(buf + k * n * p->elem, col->comp[k], n);
+        for (k = rows; k < col->n_imf + 1; k++) {
+            free(col->comp[k]);
+            col->comp[k] = NULL;
+        }
+        col->n_imf = rows - 1;
+    }
+    free(buf);
+    return rc;
+}
 
 /* The whole record: emd_init, emd_begin, emd_next until EMD_DONE (or
  * EMD_TRUNCATED: -n reached, the residue holds the rest), emd_residual. */
@@ -270,6 +302,8 @@ decompose_whole(struct column *col, const emd_opts *o, const struct prec *p)
         if (rc == EMD_OK)
             p->from_native(b.out, col->comp[col->n_imf], n);
     }
+    if (rc == EMD_OK && o->regroup > 1.0)
+        rc = regroup_whole(col, st, p, fn);
     free_bufs(&b);
     if (rc != EMD_OK)
         die_lib(col, fn, rc);

@@ -157,6 +157,9 @@ typedef struct emd_opts {
                                    threshold in samples, first IMF only (0)      */
     double rho_merge;           /* IEMD merge factor (1.5)                       */
     double residue_tol;         /* stop when max|r| <= tol * max|x| (1e-10)      */
+    double regroup;             /* > 1: generalized IMFs from the half-waves of
+                                   one scale, scales within this factor merged
+                                   (emd_regroup_*); 0 = off (1.8)               */
 } emd_opts;
 
 /** Per-IMF diagnostics written by emd_next_*() (may be NULL there). */
@@ -234,6 +237,15 @@ EMD_API int emd_decompose_f32(emd_f32 *st, const float *x, float *rows, size_t l
                               emd_imf_info *info);
 EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t ld, size_t *n_rows,
                               emd_imf_info *info);
+/** Generalized IMFs from a finished decomposition (rows as emd_decompose
+ * writes them: IMFs, the residue last; info: one entry per IMF or NULL) when
+ * opts.regroup > 1, else nothing: every IMF is cut at its zero crossings and
+ * each half-wave goes to the component of its scale (docs/emd-algorithms.md
+ * §3.13).  In place; *n_rows may shrink; the residue and the sum of the rows
+ * are unchanged.  emd_decompose does it itself; callers of the step API call
+ * it after emd_residual.  EMD_OK or an error (EINVAL, ESTATE, EALIGN). */
+EMD_API int emd_regroup_f32(emd_f32 *st, float *rows, size_t ld, size_t *n_rows, emd_imf_info *info);
+EMD_API int emd_regroup_f64(emd_f64 *st, double *rows, size_t ld, size_t *n_rows, emd_imf_info *info);
 
 /** emd_decompose_*() for a workspace initialised with EMD_F_LEAN (the
  *  others: EMD_ESTATE): the same rows, statuses and infos, bit for bit, with

@@ -53,10 +53,10 @@
 /** sizeof(emdi_hdr) rounded to 8: the header at the start of every EMD
  *  workspace (same on x86-64, AArch64 and arm-none-eabi: AAPCS aligns
  *  uint64_t and double to 8). */
-#define EMD_STATIC_HDR_BYTES 368u
+#define EMD_STATIC_HDR_BYTES 384u
 /** The header of an ensemble workspace (emd_ens_init_*), rounded to 8. */
-#define EMD_STATIC_ENS_HDR_BYTES_F32 248u
-#define EMD_STATIC_ENS_HDR_BYTES_F64 256u
+#define EMD_STATIC_ENS_HDR_BYTES_F32 256u
+#define EMD_STATIC_ENS_HDR_BYTES_F64 264u
 /** The largest opts.mirror_n and the smallest opts.min_seg_halfwaves that
  *  emd_opts_check() accepts. */
 #define EMD_STATIC_MAX_MIRROR        16u
@@ -236,7 +236,7 @@
                             EMD_STATIC_MAX_MIRROR, EMD_STATIC_MIN_SEG_HALFWAVES)
 
 /** The header of a block-processing state (emd_block_init_*), rounded to 8. */
-#define EMD_STATIC_BLOCK_HDR_BYTES 240u
+#define EMD_STATIC_BLOCK_HDR_BYTES 248u
 /** == emd_block_size_f32 / _f64(block, overlap, rows, o) when ws_bytes is
  *  the workspace size of o for `block` samples (an EMD_WORKSPACE_* macro of
  *  n = block; o's max_imfs does not matter): the state header, the input

@@ -329,6 +329,64 @@ decompose_args(const ST *st, const R *x, const R *rows, size_t ld, const size_t 
 }
 
 EMD_API int
+FN(emd_regroup)(ST *st, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
+{
+    size_t isz;
+    int rc = check_handle(st);
+    if (rc != EMD_OK)
+        return rc;
+    if (rows == NULL || n_rows == NULL || info_size(info, &isz) != EMD_OK)
+        return EMD_EINVAL;
+    size_t n = (size_t)st->h.n, nr = *n_rows;
+    if (ld < n || nr < 1 || (nr > 1 && ld > SIZE_MAX / nr))
+        return EMD_EINVAL;
+    ctx c;
+    ctx_load(&c, st);
+    R ratio = ROPT(&c, regroup);
+    size_t K = nr - 1;
+    if (!(ratio > (R)1) || nr < 3 || 6u * K + 8u > c.cap_k || c.k[1] == NULL)
+        return EMD_OK;
+    R *s = c.k[0], *home = c.k[1];
+    size_t nr2 = regroup_rows(rows, ld, n, nr, ratio, s, home);
+    if (nr2 < nr)
+        memmove(rows + (nr2 - 1) * ld, rows + K * ld, n * sizeof(R));
+    if (info != NULL && nr2 < nr) {
+        /* per component: the sifts, merges and segments of the IMFs whose
+         * own scale is nearest to it; the first such IMF's scale */
+        size_t nc = nr2 - 1;
+        for (size_t j = 0; j < nc; j++) {
+            uint32_t sifts = 0, nseg = 0, merged = 0, hit = 0, cnt = 0;
+            double scale = 0.0;
+            for (size_t k = 0; k < K; k++) {
+                if ((size_t)home[k] != j)
+                    continue;
+                emd_imf_info v;
+                memset(&v, 0, sizeof(v));
+                memcpy(&v, (unsigned char *)info + k * isz, isz < sizeof(v) ? isz : sizeof(v));
+                sifts += v.sifts;
+                nseg = v.n_segments > nseg ? v.n_segments : nseg;
+                merged += v.n_merged + (cnt > 0);
+                hit |= v.max_sift_hit;
+                if (cnt++ == 0)
+                    scale = v.scale;
+            }
+            s[4 * j] = (R)sifts, s[4 * j + 1] = (R)nseg, s[4 * j + 2] = (R)merged,
+                  s[4 * j + 3] = (R)hit;
+            memcpy(&home[2 * K + 2 * j], &scale, sizeof scale);
+        }
+        for (size_t j = 0; j < nc; j++) {
+            double scale;
+            memcpy(&scale, &home[2 * K + 2 * j], sizeof scale);
+            fill_info((emd_imf_info *)(void *)((unsigned char *)info + j * isz), isz,
+                      (uint32_t)s[4 * j], (uint32_t)s[4 * j + 1], (uint32_t)s[4 * j + 2],
+                      (uint32_t)s[4 * j + 3], scale);
+        }
+    }
+    *n_rows = nr2;
+    return EMD_OK;
+}
+
+EMD_API int
 FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
 {
     size_t isz;
@@ -367,5 +425,6 @@ FN(emd_decompose)(ST *st, const R *x, R *rows, size_t ld, size_t *n_rows, emd_im
         status = EMD_TRUNCATED;
     memcpy(rows + k * ld, CPTR(st, st->h.off_r), n * sizeof(R));
     *n_rows = k + 1;
-    return status;
+    rc = FN(emd_regroup)(st, rows, ld, n_rows, info);
+    return rc != EMD_OK ? rc : status;
 }

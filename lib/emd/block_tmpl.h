@@ -93,6 +93,8 @@ FN(blk_opts)(emd_opts *c, const emd_opts *o, size_t rows)
     if (emdi_opts_load(c, o) != EMD_OK || rows < 2 || rows > (size_t)UINT32_MAX)
         return EMD_EINVAL;
     c->max_imfs = (uint32_t)(rows - 1u);
+    if (!(emdi_dle(c->regroup, 0.0) && emdi_dle(0.0, c->regroup))) /* fixed rows */
+        return EMD_EINVAL;
     return emd_opts_check(c);
 }
 

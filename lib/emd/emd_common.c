@@ -298,6 +298,10 @@ emdi_opts_load(emd_opts *dst, const emd_opts *src)
         return EMD_EINVAL;
     if (!in_range(o->fixed_period, 0.0, DBL_MAX, 0))
         return EMD_EINVAL;
+    /* regroup: 0 (off) or a factor > 1; not with the lean workspace */
+    if (!(emdi_dle(o->regroup, 0.0) && emdi_dle(0.0, o->regroup)) &&
+        (!in_range(o->regroup, 1.0, 1e6, 1) || (o->flags & EMD_F_LEAN)))
+        return EMD_EINVAL;
     if (!(emdi_dle(0.0, o->residue_tol) && emdi_dlt(o->residue_tol, 1.0)))
         return EMD_EINVAL;
     return EMD_OK;
@@ -337,6 +341,7 @@ emdi_hdr_round(emdi_hdr *h)
     h->f_gap_factor = emdi_d2f(h->o.gap_factor);
     h->f_fixed_period = emdi_d2f(h->o.fixed_period);
     h->f_rho_merge = emdi_d2f(h->o.rho_merge);
+    h->f_regroup = emdi_d2f(h->o.regroup);
 }
 
 /* The offsets of a layout (the emdi_hdr fields of the same names). */

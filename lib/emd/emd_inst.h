@@ -22,6 +22,7 @@
 
 /* the EMD/IEMD engine */
 #include "util_tmpl.h"
+#include "emd_math_tmpl.h"
 #include "ctx_tmpl.h"
 #include "extrema_tmpl.h"
 #include "spline_tmpl.h"
@@ -29,6 +30,7 @@
 #include "mean_tmpl.h"
 #include "segment_tmpl.h"
 #include "sift_tmpl.h"
+#include "regroup_tmpl.h"
 #include "api_tmpl.h"
 
 /* the lean workspace (EMD_F_LEAN): uses the engine, the engine never calls it */
@@ -40,7 +42,6 @@
 #undef PTR
 #undef CPTR
 
-#include "emd_math_tmpl.h"
 #include "ens_tmpl.h"
 #include "hht_tmpl.h"
 #include "block_tmpl.h"

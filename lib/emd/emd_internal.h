@@ -105,7 +105,7 @@ typedef struct emdi_hdr {
      * f32 engine does no double arithmetic (on a Cortex-M4F that would be
      * soft-float).  The f64 engine uses o and the doubles above. */
     float f_residue_tol, f_rilling_t1, f_rilling_t2, f_rilling_alpha, f_sd_tol;
-    float f_rho, f_gap_factor, f_fixed_period, f_rho_merge;
+    float f_rho, f_gap_factor, f_fixed_period, f_rho_merge, f_regroup;
     float f_xmax, f_pend_scale, f_prev_scale;
 } emdi_hdr;
 
