@@ -26,7 +26,7 @@
  *       the first starting at x = 26.435 m, one every 2.87 m of travel to
  *       the end of the record, point-sampled (in distance a pulse shorter
  *       than dx may fall between samples).
- * Methods: default (emd_opts_init as the library gives it), iemd, iemd-env,
+ * Methods: default (emd_opts_init as the library gives it), iemd, iemd-env, iemd-efm,
  * emd, pyemd (emd_opts_preset as iemd -m NAME), eemd, ceemdan (inner
  * EMD_PRESET_EEMD, emd_ens_opts_init: rows floor(log2 n), members 100 or
  * --members, noise 0.2, seed 0; one thread, emd_ens_decompose_f64).  Double
@@ -79,7 +79,7 @@ static const char usage_text[] =
     "usage: " PROG " [--methods LIST] [--family R1|R2|R4]... [--speeds LIST]\n"
     "       [--axis time|distance] [--case single|bi] [--snr 20|10] [--members N]\n"
     "       [--gate 'METHOD:FAMILY[/PART]:METRIC>=VALUE']... [--dump DIR] [-o FILE]\n"
-    "methods: default,iemd,iemd-env,emd,pyemd,eemd,ceemdan (default: all but pyemd)\n"
+    "methods: default,iemd,iemd-env,iemd-efm,emd,pyemd,eemd,ceemdan (default: all but pyemd)\n"
     "speeds (km/h): 150,200,250,300,350 by default\n"
     "gate metrics: share corr energy_pct components cpu_ratio end_start end_end\n";
 
@@ -276,8 +276,9 @@ method_setup(struct method *m, const char *name, uint32_t members)
         int32_t preset; /* -1: emd_opts_init */
         int32_t ens;    /* -1: none */
     } table[] = {{"default", -1, -1},
-                 {"iemd", EMD_PRESET_IEMD_EFM, -1},
+                 {"iemd", EMD_PRESET_IEMD, -1},
                  {"iemd-env", EMD_PRESET_IEMD_ENV, -1},
+                 {"iemd-efm", EMD_PRESET_IEMD_EFM, -1},
                  {"emd", EMD_PRESET_EMD, -1},
                  {"pyemd", EMD_PRESET_PYEMD, -1},
                  {"eemd", EMD_PRESET_EEMD, EMD_ENS_EEMD},
@@ -379,12 +380,15 @@ decompose(const struct method *m, const double *x, size_t n, double **rows, size
         *truncated = rc == EMD_TRUNCATED;
         if (rc == EMD_DONE || rc == EMD_TRUNCATED)
             rc = emd_residual_f64(st, *rows + k * n);
+        size_t nr = k + 1;
+        if (rc == EMD_OK) /* opts.regroup: the generalized IMFs (a no-op when 0) */
+            rc = emd_regroup_f64(st, *rows, n, &nr, NULL);
         c1 = cpu_now();
         if (rc != EMD_OK) {
             fprintf(stderr, PROG ": %s: %s\n", m->name, emd_strerror(rc));
             exit(70);
         }
-        *nrows = k + 1;
+        *nrows = nr;
         free(mem);
         return c1 - c0;
     }

@@ -20,7 +20,7 @@ import sys
 
 FAMILIES = ["R1", "R2-20dB", "R2-10dB", "R4"]
 AXES = ["time", "distance"]
-METHODS = ["default", "iemd", "iemd-env", "emd", "pyemd", "eemd", "ceemdan"]
+METHODS = ["default", "iemd", "iemd-env", "iemd-efm", "emd", "pyemd", "eemd", "ceemdan"]
 PARTS = [("single", "h10"), ("bi", "h10"), ("bi", "h5"), ("single", "impacts"), ("bi", "impacts")]
 
 

@@ -57,7 +57,7 @@ main(int argc, char **argv)
     memset(&e, 0, sizeof e);
     app_cli_init("iemd", iemd_usage_line);
     app_cli_atexit(cleanup);
-    G.cfg.preset = EMD_PRESET_IEMD_EFM;
+    G.cfg.preset = EMD_PRESET_IEMD;
     G.cfg.ens = ENS_NONE;
     G.cfg.hht_method = HHT_FFT;
     G.cfg.threads = 1;

@@ -54,6 +54,8 @@ struct config {
     int32_t plateau;
     int no_refine;
     int have_max_sifts;
+    int have_regroup;
+    double regroup;
     uint32_t max_sifts;
     const char *max_sifts_arg;
     int strict;

@@ -22,7 +22,7 @@
 const char iemd_usage_line[] =
     "usage: iemd [-hV] [-c column]... [-m method] [-n max_imfs] [-o file] [-x axis] "
     "[--block n] [--classic] [--ends rule] [--ensemble n] [--float] [--hilbert] [--hilbert-method method] [--lowpass f] "
-    "[--marginal bins] [--max-sifts n] [--no-refine] [--noise r] [--overlap m] [--plateau rule] [--seed s] "
+    "[--marginal bins] [--max-sifts n] [--no-refine] [--noise r] [--overlap m] [--plateau rule] [--regroup r] [--seed s] "
     "[--show-opts] [--spline type] [--stats] [--stop rule] [--strict] [--threads n] "
     "[file | -]";
 
@@ -52,7 +52,8 @@ static const char help_text[] =
     "                        Butterworth, cut-off F per axis unit (1/m, Hz)\n"
     "\n"
     "Method (each method's defaults are listed in iemd(1)):\n"
-    "  -m, --method METHOD   iemd (default), iemd-env, emd, pyemd, eemd, ceemdan\n"
+    "  -m, --method METHOD   iemd (default), iemd-env, iemd-efm, emd, pyemd, eemd,\n"
+    "                        ceemdan\n"
     "  -n, --max-imfs N      at most N IMFs; 0 = until the residue has fewer\n"
     "                        than 3 extrema (default 0)\n"
     "      --stop RULE       rilling[:T1,T2,ALPHA], sd[:TOL], snumber[:S], fixed[:K]\n"
@@ -61,6 +62,9 @@ static const char help_text[] =
     "      --plateau RULE    center, round, drop\n"
     "      --no-refine       no parabolic sub-sample refinement of extrema\n"
     "      --max-sifts N     cap of sifts per IMF, N >= 1\n"
+    "      --regroup R       IEMD: half-waves of one scale into one generalized IMF,\n"
+    "                        scales within the factor R > 1 merged; 0 = off\n"
+    "                        (iemd: 1.8, the others 0)\n"
     "      --classic         emd.m's exact stop conditions (|N_ext - N_zc| <= 1,\n"
     "                        Rilling's sigma <= T2 at every sample)\n"
     "      --strict          fail (exit 1) when an IMF reaches the sift cap\n"
@@ -97,6 +101,7 @@ enum {
     OPT_PLATEAU,
     OPT_NO_REFINE,
     OPT_MAX_SIFTS,
+    OPT_REGROUP,
     OPT_STRICT,
     OPT_CLASSIC,
     OPT_FLOAT,
@@ -128,6 +133,7 @@ static const struct option long_opts[] = {
     {"plateau", required_argument, NULL, OPT_PLATEAU},
     {"no-refine", no_argument, NULL, OPT_NO_REFINE},
     {"max-sifts", required_argument, NULL, OPT_MAX_SIFTS},
+    {"regroup", required_argument, NULL, OPT_REGROUP},
     {"strict", no_argument, NULL, OPT_STRICT},
     {"classic", no_argument, NULL, OPT_CLASSIC},
     {"float", no_argument, NULL, OPT_FLOAT},
@@ -151,13 +157,11 @@ struct name_val {
 };
 
 /* -m: a libemd preset; the ensembles are EMD_PRESET_EEMD + an emd_ens method */
-static const struct name_val methods[] = {{"iemd", EMD_PRESET_IEMD_EFM},
-                                          {"iemd-env", EMD_PRESET_IEMD_ENV},
-                                          {"emd", EMD_PRESET_EMD},
-                                          {"pyemd", EMD_PRESET_PYEMD},
-                                          {"eemd", EMD_PRESET_EEMD},
-                                          {"ceemdan", EMD_PRESET_EEMD},
-                                          {NULL, 0}};
+static const struct name_val methods[] = {
+    {"iemd", EMD_PRESET_IEMD},         {"iemd-env", EMD_PRESET_IEMD_ENV},
+    {"iemd-efm", EMD_PRESET_IEMD_EFM}, {"emd", EMD_PRESET_EMD},
+    {"pyemd", EMD_PRESET_PYEMD},       {"eemd", EMD_PRESET_EEMD},
+    {"ceemdan", EMD_PRESET_EEMD},      {NULL, 0}};
 static const struct name_val ens_methods[] = {
     {"eemd", EMD_ENS_EEMD}, {"ceemdan", EMD_ENS_CEEMDAN}, {NULL, 0}};
 static const struct name_val hht_methods[] = {{"fft", HHT_FFT}, {"nht", HHT_NHT}, {NULL, 0}};
@@ -309,9 +313,10 @@ iemd_parse_args(int argc, char **argv, struct config *cfg)
             break;
         case 'm':
             if (lookup(methods, optarg, &v) != 0)
-                app_die_usage("-m: unknown method '%s' (iemd, iemd-env, emd, pyemd, eemd, "
-                              "ceemdan)",
-                              optarg);
+                app_die_usage(
+                    "-m: unknown method '%s' (iemd, iemd-env, iemd-efm, emd, pyemd, eemd, "
+                    "ceemdan)",
+                    optarg);
             cfg->preset = v;
             if (lookup(ens_methods, optarg, &cfg->ens) != 0)
                 cfg->ens = ENS_NONE;
@@ -357,6 +362,12 @@ iemd_parse_args(int argc, char **argv, struct config *cfg)
                 app_die_usage("--max-sifts: bad count '%s' (want an integer >= 1)", optarg);
             cfg->have_max_sifts = 1;
             cfg->max_sifts_arg = optarg;
+            break;
+        case OPT_REGROUP:
+            if (app_parse_real(optarg, &cfg->regroup) != 0 ||
+                !(cfg->regroup == 0.0 || (cfg->regroup > 1.0 && cfg->regroup <= 1e6)))
+                app_die_usage("--regroup: bad factor '%s' (want 0 or a number > 1)", optarg);
+            cfg->have_regroup = 1;
             break;
         case OPT_STRICT:
             cfg->strict = 1;
@@ -472,6 +483,8 @@ iemd_build_opts(const struct config *cfg, emd_opts *o)
         app_diag("libemd rejects its own preset %d", (int)cfg->preset);
         app_die(EX_SOFTWARE);
     }
+    if (cfg->block > 0)
+        o->regroup = 0.0; /* the blocks keep fixed rows */
     if (cfg->have_max_imfs) {
         o->max_imfs = cfg->max_imfs;
         if (emd_opts_check(o) != EMD_OK)
@@ -520,8 +533,12 @@ iemd_build_opts(const struct config *cfg, emd_opts *o)
         if (emd_opts_check(o) != EMD_OK)
             app_die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
     }
-    if (getenv("VTC_REGROUP"))
-        o->regroup = atof(getenv("VTC_REGROUP"));
+    if (cfg->have_regroup) {
+        o->regroup = cfg->regroup;
+        if (emd_opts_check(o) != EMD_OK)
+            app_die_usage("--regroup: libemd rejects it with these options (the ensembles and "
+                          "--block keep their rows)");
+    }
     if (cfg->strict)
         o->flags |= (uint32_t)EMD_F_STRICT;
     if (cfg->classic)
@@ -599,6 +616,7 @@ show_opts(const emd_opts *o)
     show_r("fixed_period", o->fixed_period);
     show_r("rho_merge", o->rho_merge);
     show_r("residue_tol", o->residue_tol);
+    show_r("regroup", o->regroup);
 }
 
 static void

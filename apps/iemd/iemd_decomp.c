@@ -118,7 +118,7 @@ struct prec {
     {                                                                                              \
         return emd_residual_##S(st, res);                                                          \
     }                                                                                              \
-    static int regroup_##S(void *st, void *rows, size_t ld, size_t *n_rows, emd_imf_info *info)   \
+    static int regroup_##S(void *st, void *rows, size_t ld, size_t *n_rows, emd_imf_info *info)    \
     {                                                                                              \
         return emd_regroup_##S(st, rows, ld, n_rows, info);                                        \
     }                                                                                              \
@@ -162,38 +162,22 @@ struct prec {
 PREC_ADAPTERS(f64, double)
 PREC_ADAPTERS(f32, float)
 
-static const struct prec P64 = {"double",
-                                "f64",
-                                sizeof(double),
-                                emd_workspace_size_f64,
-                                init_f64,
-                                begin_f64,
-                                next_f64,
-                                residual_f64,
-                                regroup_f64,
-                                emd_block_size_f64,
-                                block_init_f64,
-                                block_push_f64,
-                                block_flush_f64,
-                                ens_f64,
-                                to_f64,
-                                from_f64};
-static const struct prec P32 = {"single",
-                                "f32",
-                                sizeof(float),
-                                emd_workspace_size_f32,
-                                init_f32,
-                                begin_f32,
-                                next_f32,
-                                residual_f32,
-                                regroup_f32,
-                                emd_block_size_f32,
-                                block_init_f32,
-                                block_push_f32,
-                                block_flush_f32,
-                                ens_f32,
-                                to_f32,
-                                from_f32};
+static const struct prec P64 = {"double",        "f64",
+                                sizeof(double),  emd_workspace_size_f64,
+                                init_f64,        begin_f64,
+                                next_f64,        residual_f64,
+                                regroup_f64,     emd_block_size_f64,
+                                block_init_f64,  block_push_f64,
+                                block_flush_f64, ens_f64,
+                                to_f64,          from_f64};
+static const struct prec P32 = {"single",        "f32",
+                                sizeof(float),   emd_workspace_size_f32,
+                                init_f32,        begin_f32,
+                                next_f32,        residual_f32,
+                                regroup_f32,     emd_block_size_f32,
+                                block_init_f32,  block_push_f32,
+                                block_flush_f32, ens_f32,
+                                to_f32,          from_f32};
 
 /* "emd_next_f64" etc. for messages */
 static const char *

@@ -101,13 +101,17 @@ enum emd_stop {
 
 /** emd_opts_preset() profiles */
 enum emd_preset {
-    EMD_PRESET_IEMD_EFM = 0, /* default: IEMD, extremum-field mean, mirror ends, Rilling */
+    EMD_PRESET_IEMD_EFM = 0, /* IEMD, extremum-field mean, mirror ends, Rilling (the seed's
+                                low-passed records; the default before 0.2) */
     EMD_PRESET_IEMD_ENV = 1, /* IEMD with the envelope mean (identical to EMD when no gap) */
     EMD_PRESET_EMD = 2,      /* classic EMD: envelope mean, mirror ends, Rilling (emd.m) */
     EMD_PRESET_PYEMD = 3,    /* PyEMD 1.10 conventions: mirror 2, not-a-knot, rounded
                                 plateaus, no refinement, fixed 10 sifts, 3-knot natural */
-    EMD_PRESET_EEMD = 4      /* the ensembles' inner EMD (Wu & Huang 2009): EMD preset
+    EMD_PRESET_EEMD = 4,     /* the ensembles' inner EMD (Wu & Huang 2009): EMD preset
                                 with exactly 10 sifts per IMF */
+    EMD_PRESET_IEMD = 5      /* default: classic sifting (as EMD_PRESET_EMD), then the
+                                half-waves of one scale grouped into one generalized
+                                IMF (regroup 1.8) */
 };
 
 /** opts.flags bits */
@@ -132,8 +136,8 @@ enum emd_flags {
  */
 typedef struct emd_opts {
     uint32_t size;              /* sizeof(emd_opts), set by emd_opts_init() */
-    int32_t method;             /* enum emd_method             (IEMD)            */
-    int32_t mean;               /* enum emd_mean               (EFM)             */
+    int32_t method;             /* enum emd_method             (EMD)             */
+    int32_t mean;               /* enum emd_mean               (ENV)             */
     int32_t ends;               /* enum emd_ends               (MIRROR)          */
     uint32_t mirror_n;          /* extrema mirrored per end, 1..16 (2)           */
     int32_t spline;             /* enum emd_spline             (NOT_A_KNOT)      */
@@ -145,7 +149,8 @@ typedef struct emd_opts {
     uint32_t max_sifts;         /* hard cap of sifts per IMF, >= 1 (1000)        */
     uint32_t max_imfs;          /* 0 = until the residue has < 3 extrema (0)     */
     uint32_t min_seg_halfwaves; /* IEMD: half-waves of a mode segment, >= 2 (3)  */
-    uint32_t merge;             /* IEMD: 1 = scale-consistency merge (1)         */
+    uint32_t merge;             /* IEMD: 1 = scale-consistency merge (0; 1 in the
+                                   IEMD-ENV and IEMD-EFM presets)               */
     uint32_t flags;             /* enum emd_flags bits (0)                       */
     double rilling_t1;          /* RILLING theta1 (0.05)                         */
     double rilling_t2;          /* RILLING theta2 (0.5)                          */
@@ -176,7 +181,7 @@ typedef struct emd_imf_info {
 typedef struct emd_f32 emd_f32; /* opaque; lives at the start of the caller's memory */
 typedef struct emd_f64 emd_f64;
 
-/** Defaults (IEMD-EFM profile).  Never fails. */
+/** Defaults (EMD_PRESET_IEMD).  Never fails. */
 EMD_API void emd_opts_init(emd_opts *o);
 /** Fill *o with a profile (enum emd_preset).  EMD_OK or EMD_EINVAL. */
 EMD_API int emd_opts_preset(emd_opts *o, int32_t preset);
@@ -244,8 +249,10 @@ EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t
  * §3.13).  In place; *n_rows may shrink; the residue and the sum of the rows
  * are unchanged.  emd_decompose does it itself; callers of the step API call
  * it after emd_residual.  EMD_OK or an error (EINVAL, ESTATE, EALIGN). */
-EMD_API int emd_regroup_f32(emd_f32 *st, float *rows, size_t ld, size_t *n_rows, emd_imf_info *info);
-EMD_API int emd_regroup_f64(emd_f64 *st, double *rows, size_t ld, size_t *n_rows, emd_imf_info *info);
+EMD_API int emd_regroup_f32(emd_f32 *st, float *rows, size_t ld, size_t *n_rows,
+                            emd_imf_info *info);
+EMD_API int emd_regroup_f64(emd_f64 *st, double *rows, size_t ld, size_t *n_rows,
+                            emd_imf_info *info);
 
 /** emd_decompose_*() for a workspace initialised with EMD_F_LEAN (the
  *  others: EMD_ESTATE): the same rows, statuses and infos, bit for bit, with

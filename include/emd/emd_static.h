@@ -107,7 +107,11 @@
 /* ---- the presets (emd_opts_preset; any change of fields other than
  * method, mean, stop, mirror_n, min_seg_halfwaves keeps the size) ---- */
 
-/** EMD_PRESET_IEMD_EFM (emd_opts_init defaults): IEMD, EFM mean, Rilling,
+/** EMD_PRESET_IEMD (emd_opts_init defaults): as EMD_PRESET_EMD (the
+ *  regrouping needs no workspace of its own). */
+#define EMD_WORKSPACE_IEMD(n, elem) \
+    EMD_WORKSPACE_BYTES(n, elem, EMD_METHOD_EMD, EMD_MEAN_ENV, EMD_STOP_RILLING, 2u, 3u)
+/** EMD_PRESET_IEMD_EFM: IEMD, EFM mean, Rilling,
  *  mirror_n 2, min_seg_halfwaves 3. */
 #define EMD_WORKSPACE_IEMD_EFM(n, elem) \
     EMD_WORKSPACE_BYTES(n, elem, EMD_METHOD_IEMD, EMD_MEAN_EFM, EMD_STOP_RILLING, 2u, 3u)
@@ -124,11 +128,13 @@
 #define EMD_WORKSPACE_EEMD(n, elem) \
     EMD_WORKSPACE_BYTES(n, elem, EMD_METHOD_EMD, EMD_MEAN_ENV, EMD_STOP_FIXED, 2u, 3u)
 
+#define EMD_WORKSPACE_F32_IEMD(n)     EMD_WORKSPACE_IEMD(n, 4u)
 #define EMD_WORKSPACE_F32_IEMD_EFM(n) EMD_WORKSPACE_IEMD_EFM(n, 4u)
 #define EMD_WORKSPACE_F32_IEMD_ENV(n) EMD_WORKSPACE_IEMD_ENV(n, 4u)
 #define EMD_WORKSPACE_F32_EMD(n)      EMD_WORKSPACE_EMD(n, 4u)
 #define EMD_WORKSPACE_F32_PYEMD(n)    EMD_WORKSPACE_PYEMD(n, 4u)
 #define EMD_WORKSPACE_F32_EEMD(n)     EMD_WORKSPACE_EEMD(n, 4u)
+#define EMD_WORKSPACE_F64_IEMD(n)     EMD_WORKSPACE_IEMD(n, 8u)
 #define EMD_WORKSPACE_F64_IEMD_EFM(n) EMD_WORKSPACE_IEMD_EFM(n, 8u)
 #define EMD_WORKSPACE_F64_IEMD_ENV(n) EMD_WORKSPACE_IEMD_ENV(n, 8u)
 #define EMD_WORKSPACE_F64_EMD(n)      EMD_WORKSPACE_EMD(n, 8u)

@@ -11,8 +11,8 @@ emd_opts_init(emd_opts *o)
         return;
     memset(o, 0, sizeof(*o));
     o->size = (uint32_t)sizeof(*o);
-    o->method = EMD_METHOD_IEMD;
-    o->mean = EMD_MEAN_EFM;
+    o->method = EMD_METHOD_EMD;
+    o->mean = EMD_MEAN_ENV;
     o->ends = EMD_ENDS_MIRROR;
     o->mirror_n = 2;
     o->spline = EMD_SPLINE_NOT_A_KNOT;
@@ -24,7 +24,7 @@ emd_opts_init(emd_opts *o)
     o->max_sifts = 1000;
     o->max_imfs = 0;
     o->min_seg_halfwaves = 3;
-    o->merge = 1;
+    o->merge = 0;
     o->flags = 0;
     o->rilling_t1 = 0.05;
     o->rilling_t2 = 0.5;
@@ -35,6 +35,7 @@ emd_opts_init(emd_opts *o)
     o->fixed_period = 0.0;
     o->rho_merge = 1.5;
     o->residue_tol = 1e-10;
+    o->regroup = 1.8;
 }
 
 int
@@ -198,11 +199,19 @@ emd_opts_preset(emd_opts *o, int32_t preset)
     if (o == NULL)
         return EMD_EINVAL;
     emd_opts_init(o);
+    if (preset != EMD_PRESET_IEMD)
+        o->regroup = 0.0;
     switch (preset) {
+    case EMD_PRESET_IEMD:
+        return EMD_OK;
     case EMD_PRESET_IEMD_EFM:
+        o->method = EMD_METHOD_IEMD;
+        o->mean = EMD_MEAN_EFM;
+        o->merge = 1;
         return EMD_OK;
     case EMD_PRESET_IEMD_ENV:
-        o->mean = EMD_MEAN_ENV;
+        o->method = EMD_METHOD_IEMD;
+        o->merge = 1;
         return EMD_OK;
     case EMD_PRESET_EMD:
         o->method = EMD_METHOD_EMD;

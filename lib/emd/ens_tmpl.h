@@ -273,7 +273,8 @@ ens_load(size_t n, const emd_opts *o, const emd_ens_opts *e, emd_opts *io, emd_e
 {
     if (emdi_ens_opts_load(eo, e) != EMD_OK || emdi_opts_load(io, o) != EMD_OK)
         return 0;
-    if ((io->flags & EMD_F_LEAN) || !(emdi_dle(io->regroup, 0.0) && emdi_dle(0.0, io->regroup))) /* members use the step API */
+    if ((io->flags & EMD_F_LEAN) ||
+        !(emdi_dle(io->regroup, 0.0) && emdi_dle(0.0, io->regroup))) /* members use the step API */
         return 0;
     size_t M = emd_ens_rows(n, eo);
     if (M < 2)

@@ -69,8 +69,7 @@ rg_sort(R *v, size_t k)
 /* Energy-weighted mean log half-wave length of every half-wave of rows
  * [0, K) that is nearest to each class (acl / acw per class; nc classes). */
 static EMDI_NOINLINE void
-rg_accumulate(const R *rows, size_t ld, size_t n, size_t K, const R *cs, size_t nc, R *acl,
-              R *acw)
+rg_accumulate(const R *rows, size_t ld, size_t n, size_t K, const R *cs, size_t nc, R *acl, R *acw)
 {
     for (size_t j = 0; j < nc; j++)
         acl[j] = acw[j] = (R)0;
@@ -92,22 +91,40 @@ rg_accumulate(const R *rows, size_t ld, size_t n, size_t K, const R *cs, size_t 
     }
 }
 
+/* The median length of the half-waves of row c that carry energy, as a log
+ * (log n for a row without any); d: scratch of n reals. */
+static EMDI_NOINLINE R
+rg_median_scale(const R *c, size_t n, R *d)
+{
+    size_t q = 0;
+    for (size_t i = 0; i < n;) {
+        size_t e = rg_run(c, i, n);
+        int any = 0;
+        for (size_t j = i; j < e; j++)
+            any |= c[j] != (R)0;
+        if (any)
+            d[q++] = (R)(e - i);
+        i = e;
+    }
+    return FN(emdi_log)(q > 0 ? median(d, q) : (R)n);
+}
+
 /* Regroup rows [0, n_rows - 1) (IMFs; the last row is the residue) in place.
- * Scratch s: at least 6 K + 8 reals.  Returns the new row count. */
+ * Scratch s: at least 6 K + 8 reals, d: n reals.  Returns the new row count. */
 static EMDI_NOINLINE size_t
-regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home)
+regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home, R *d)
 {
     if (n_rows < 3 || !(ratio > (R)1))
         return n_rows;
     size_t K = n_rows - 1;
-    R *cs = s, *acl = s + K, *acw = s + 2 * K, *col = s + 3 * K, *pcl = s + 4 * K,
-      *end = s + 5 * K;
+    R *cs = s, *acl = s + K, *acw = s + 2 * K, *col = s + 3 * K, *pcl = s + 4 * K, *end = s + 5 * K;
     R lr = FN(emdi_log)(ratio);
-    /* every row its own class first: its energy-weighted log-scale */
+    /* every row its own class first, at the median length of its
+     * half-waves (a count: the scale of the oscillation that makes most of
+     * the row's extrema, as the sifting saw it, not of the piece of another
+     * mode that carries most of its energy) */
     for (size_t k = 0; k < K; k++) {
-        R one = (R)0;
-        rg_accumulate(rows + k * ld, ld, n, 1, &one, 1, acl, acw);
-        cs[k] = acw[0] > (R)0 ? acl[0] / acw[0] : FN(emdi_log)((R)n);
+        cs[k] = rg_median_scale(rows + k * ld, n, d);
         home[k] = cs[k];
     }
     rg_sort(cs, K);

@@ -59,3 +59,7 @@ target_link_libraries(check_lean PRIVATE emd)
 # atan2), instantiated in the test for float and double, against libm
 emd_check(check_math)
 target_include_directories(check_math PRIVATE ${PROJECT_SOURCE_DIR}/lib/emd)
+
+# the generalized IMFs of emd_regroup_* (opts.regroup) through the public API
+emd_check(check_regroup)
+target_link_libraries(check_regroup PRIVATE emd)

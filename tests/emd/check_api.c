@@ -476,9 +476,11 @@ START_TEST(test_bad_options)
     BAD(o.fixed_period = -1);
     BAD(o.residue_tol = 1.0);
     BAD(o.residue_tol = NAN);
+    BAD(o.regroup = 1.0);
+    BAD(o.regroup = NAN);
 #undef BAD
     ck_assert_int_eq(emd_opts_check(NULL), EMD_EINVAL);
-    ck_assert_int_eq(emd_opts_preset(&o, EMD_PRESET_EEMD + 1), EMD_EINVAL);
+    ck_assert_int_eq(emd_opts_preset(&o, EMD_PRESET_IEMD + 1), EMD_EINVAL);
     ck_assert_int_eq(emd_opts_preset(&o, -1), EMD_EINVAL);
     ck_assert_int_eq(emd_opts_preset(NULL, 0), EMD_EINVAL);
     emd_opts_init(NULL); /* no crash */

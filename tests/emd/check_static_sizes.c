@@ -42,9 +42,9 @@ static float static_rows[EMD_MAX_ROWS(NSTATIC, 0) * NSTATIC];
 typedef char static_log2_check[EMD_STATIC_FLOOR_LOG2(NSTATIC) == 9 ? 1 : -1];
 typedef char static_zero_check[EMD_WORKSPACE_F32_EMD(3) == 0 ? 1 : -1];
 
-static const int32_t presets[] = {EMD_PRESET_IEMD_EFM, EMD_PRESET_IEMD_ENV, EMD_PRESET_EMD,
-                                  EMD_PRESET_PYEMD, EMD_PRESET_EEMD};
-static const char *const preset_name[] = {"IEMD-EFM", "IEMD-ENV", "EMD", "PYEMD", "EEMD"};
+static const int32_t presets[] = {EMD_PRESET_IEMD, EMD_PRESET_IEMD_EFM, EMD_PRESET_IEMD_ENV,
+                                  EMD_PRESET_EMD,  EMD_PRESET_PYEMD,    EMD_PRESET_EEMD};
+static const char *const preset_name[] = {"IEMD", "IEMD-EFM", "IEMD-ENV", "EMD", "PYEMD", "EEMD"};
 #define NPRESET (sizeof presets / sizeof presets[0])
 
 /* the preset macro for (preset, n, elem) */
@@ -52,6 +52,8 @@ static size_t
 preset_macro(int32_t p, size_t n, int f64)
 {
     switch (p) {
+    case EMD_PRESET_IEMD:
+        return f64 ? EMD_WORKSPACE_F64_IEMD(n) : EMD_WORKSPACE_F32_IEMD(n);
     case EMD_PRESET_IEMD_EFM:
         return f64 ? EMD_WORKSPACE_F64_IEMD_EFM(n) : EMD_WORKSPACE_F32_IEMD_EFM(n);
     case EMD_PRESET_IEMD_ENV:
@@ -153,6 +155,7 @@ random_opts(ts_rng *r)
     o.max_imfs = (uint32_t)(ts_next(r) % 12u);
     o.fixed_sifts = 1u + (uint32_t)(ts_next(r) % 20u);
     o.max_sifts = 50u + (uint32_t)(ts_next(r) % 200u);
+    o.regroup = ts_next(r) & 1u ? 0.0 : 1.001 + 2.0 * ts_unif(r);
     ck_assert_int_eq(emd_opts_check(&o), EMD_OK);
     return o;
 }
@@ -219,7 +222,10 @@ init_and_decompose(const emd_opts *o, size_t n, int f64, size_t bytes, int decom
             double v = fabs(f64 ? rows[i] : (double)rows32[i]);
             xmax = v > xmax ? v : xmax;
         }
-        double tol = 4.0 * (double)nr * (f64 ? DBL_EPSILON : (double)FLT_EPSILON) * xmax;
+        /* each sample is a sum of at most cap rounded values (the regrouping
+         * adds the rows of one scale before the rows are summed here) */
+        double tol = 4.0 * (double)(o->regroup > 0.0 ? cap : nr) *
+                     (f64 ? DBL_EPSILON : (double)FLT_EPSILON) * xmax;
         ck_assert_msg(err <= tol, "rows do not add up: %g > %g", err, tol);
         free(x);
         free(rows);
@@ -282,7 +288,7 @@ START_TEST(test_max_is_attained_and_limits)
     grid_build();
     /* MAX is the layout of IEMD, EFM, mirror_n 16, min_seg_halfwaves 2 */
     emd_opts o;
-    emd_opts_init(&o);
+    emd_opts_preset(&o, EMD_PRESET_IEMD_EFM);
     o.mirror_n = EMD_STATIC_MAX_MIRROR;
     o.min_seg_halfwaves = EMD_STATIC_MIN_SEG_HALFWAVES;
     ck_assert_int_eq(emd_opts_check(&o), EMD_OK);
@@ -454,6 +460,7 @@ START_TEST(test_ens_exact)
     ck_assert_int_eq(emd_opts_preset(&eemd, EMD_PRESET_EEMD), EMD_OK);
     for (int t = 0; t < 60; t++) {
         emd_opts o = t == 0 ? eemd : random_opts(&r);
+        o.regroup = 0.0; /* an ensemble's members keep their rows */
         emd_ens_opts e;
         emd_ens_opts_init(&e);
         e.method = (int32_t)(ts_next(&r) % 2u);

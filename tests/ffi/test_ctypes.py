@@ -54,6 +54,7 @@ class EmdOpts(ctypes.Structure):
         ("fixed_period", c_double),
         ("rho_merge", c_double),
         ("residue_tol", c_double),
+        ("regroup", c_double),
     ]
 
 
