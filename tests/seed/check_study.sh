@@ -3,18 +3,23 @@
 # (docs/seed-study.md §8):
 #  1. with seed-paper.params every peak |a_w1| is within 0.8 % of the seed's
 #     (the README's and docs/seed-study.md's claim; the largest is -0.78 %);
-#  2. IEMD (mirror ends, low-passed) puts >= 99 % of the single-harmonic
+#  2. IEMD-EFM (mirror ends, low-passed) puts >= 99 % of the single-harmonic
 #     response into one IMF whose mean spatial frequency is 0.1 1/m within
 #     1 %, at every speed;
-#  3. bi-harmonic: IEMD has one IMF at 0.2 1/m and one at 0.1 1/m (mean
+#  3. bi-harmonic: IEMD-EFM has one IMF at 0.2 1/m and one at 0.1 1/m (mean
 #     frequency within 2 %), whose shares agree within 5 percentage points
 #     with the energies of the responses to each harmonic alone;
-#  4. the seed's comparison under its naive end condition: IEMD keeps
+#  4. the seed's comparison under its naive end condition: IEMD-EFM keeps
 #     >= 99 % in the IMF at 0.1 1/m, EMD's IMF there holds < 50 %;
 #  5. the power-law fit of the seed's own five peaks reproduces them within
 #     0.5 % and our fit's exponent b is within 0.1 of the seed's;
 #  6. every figure is well-formed XML with the expected number of panels
-#     (xmllint; without it the test ends skipped, exit 77, after 1-5).
+#     (xmllint; without it the test ends skipped, exit 77, after 1-5);
+#  7. unfiltered (mirror ends), libemd's default IEMD puts >= 70 % of the
+#     single-harmonic record's energy into its component at 0.1 1/m, at least
+#     10 points more than EMD, at every speed (measured 2026-12-21: IEMD
+#     74.7 / 85.7 / 93.7 / 97.8 / 94.1 %, EMD 31.7 / 52.3 / 59.5 / 51.9 /
+#     71.8 % at 150 ... 350 km/h).
 #   check_study.sh SOURCE_DIR BUILD_DIR DIR
 set -euo pipefail
 src=$1 build=$2 dir=$3
@@ -28,26 +33,34 @@ awk -F, 'NR > 1 { d = $5 < 0 ? -$5 : $5; printf "peak %s %s km/h: seed %s, vtc %
 [ "$(tail -n +2 "$dir/peaks.csv" | wc -l)" -eq 10 ] || bad "peaks.csv has not 10 rows"
 
 # 2
-awk -F, '$1 == "single" && $2 == "IEMD" && $3 == "mirror" {
-             n++; printf "single IEMD mirror %s km/h: IMF%s %.3f %% at %.5f 1/m\n", $4, $6, $7, $8
+awk -F, '$1 == "single" && $2 == "IEMD-EFM" && $3 == "mirror" {
+             n++; printf "single IEMD-EFM mirror %s km/h: IMF%s %.3f %% at %.5f 1/m\n", $4, $6, $7, $8
              if (!($7 >= 99 && $8 > 0.099 && $8 < 0.101)) bad = 1 }
-         END { exit bad || n != 5 }' "$dir/components.csv" || bad "single harmonic: IEMD not >= 99 % at 0.1 1/m"
+         END { exit bad || n != 5 }' "$dir/components.csv" || bad "single harmonic: IEMD-EFM not >= 99 % at 0.1 1/m"
 
 # 3
 awk -F, 'FNR == NR { if (FNR > 1) { e5[$1] = $2; e10[$1] = $3 }; next }
-         $1 == "bi" && $2 == "IEMD" && $3 == "mirror" {
+         $1 == "bi" && $2 == "IEMD-EFM" && $3 == "mirror" {
              n++; ex = ($5 == 0.2) ? e5[$4] : e10[$4]; d = $7 - ex; if (d < 0) d = -d
-             printf "bi IEMD mirror %s km/h, %s 1/m: IMF%s %.3f %% at %.5f 1/m (alone: %.3f %%)\n", $4, $5, $6, $7, $8, ex
+             printf "bi IEMD-EFM mirror %s km/h, %s 1/m: IMF%s %.3f %% at %.5f 1/m (alone: %.3f %%)\n", $4, $5, $6, $7, $8, ex
              if (!($6 != "" && $8 > 0.98 * $5 && $8 < 1.02 * $5 && d <= 5)) bad = 1 }
          END { exit bad || n != 10 }' "$dir/bi_expected.csv" "$dir/components.csv" ||
-    bad "bi-harmonic: IEMD's two IMFs not at 0.2 and 0.1 1/m with the expected shares"
+    bad "bi-harmonic: IEMD-EFM's two IMFs not at 0.2 and 0.1 1/m with the expected shares"
 
 # 4
-awk -F, '$1 == "single" && $3 == "endpoints" && ($2 == "IEMD" || $2 == "EMD") {
+awk -F, '$1 == "single" && $3 == "endpoints" && ($2 == "IEMD-EFM" || $2 == "EMD") {
              printf "single %s endpoints %s km/h: IMF at 0.1 1/m holds %.3f %%\n", $2, $4, $7
-             if ($2 == "IEMD" && $7 < 99) bad = 1
+             if ($2 == "IEMD-EFM" && $7 < 99) bad = 1
              if ($2 == "EMD" && $7 >= 50) bad = 1 }
          END { exit bad }' "$dir/components.csv" || bad "naive end condition: the seed's contrast does not appear"
+
+# 7
+awk -F, '$1 == "single" && $3 == "mirror-unfiltered" && ($2 == "IEMD" || $2 == "EMD") {
+             p[$2, $4] = $7; v[$4] = 1 }
+         END { for (s in v) { printf "single unfiltered %s km/h: IEMD %.3f %%, EMD %.3f %%\n", s, p["IEMD", s], p["EMD", s]
+                              if (!(p["IEMD", s] >= 70 && p["IEMD", s] >= p["EMD", s] + 10)) bad = 1; n++ }
+               exit bad || n != 5 }' "$dir/components.csv" ||
+    bad "unfiltered: the default IEMD does not concentrate the single harmonic"
 
 # 5
 for c in single bi; do

@@ -3,7 +3,7 @@
 # other panels keep the range of their values
 . "$CASE_DIR/xml.inc"
 need_xmllint
-iemd -n 2 --hilbert "$DATA/signals/axlebox_x_m.csv" > hht.csv; echo "iemd exit $?"
+iemd -m iemd-efm -n 2 --hilbert "$DATA/signals/axlebox_x_m.csv" > hht.csv; echo "iemd exit $?"
 vtplot --fmax 0.5 -c a_w1_imf1_m_s2 -c a_w1_imf1_freq_1_m hht.csv > out.svg; echo "exit $?"
 xmllint --noout out.svg && echo well-formed
 for k in 1 2; do

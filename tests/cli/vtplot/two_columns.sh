@@ -4,7 +4,7 @@
 # The seed's layout: IMFs 1..3 on the left, their frequencies on the right.
 . "$CASE_DIR/xml.inc"
 need_xmllint
-iemd -n 3 --hilbert "$DATA/signals/axlebox_x_m.csv" > hht.csv; echo "iemd exit $?"
+iemd -m iemd-efm -n 3 --hilbert "$DATA/signals/axlebox_x_m.csv" > hht.csv; echo "iemd exit $?"
 vtplot --columns 2 --each 'a_w1_imf?_m_s2' --each 'a_w1_imf?_freq_1_m' hht.csv > out.svg
 echo "exit $?"
 xmllint --noout out.svg && echo "well-formed, $(panels out.svg) panels"
