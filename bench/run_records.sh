@@ -31,7 +31,7 @@ if [ $reuse = 0 ]; then
     rev=$(git -C "$here" rev-parse --short HEAD 2> /dev/null || echo unknown)
     dirty=$(git -C "$here/.." status --porcelain -- lib bench 2> /dev/null | wc -l)
     t0=$(date +%s)
-    nice "$bench" --methods default,iemd,iemd-env,emd,eemd -o "$work/all.csv"
+    nice "$bench" --methods iemd,iemd-efm,iemd-env,emd,eemd -o "$work/all.csv"
     t1=$(date +%s)
     nice "$bench" --methods emd,ceemdan --speeds 300 -o "$work/ceemdan300.csv"
     t2=$(date +%s)
@@ -50,7 +50,7 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2> /dev/null | head 
     echo "| date | $start |"
     echo "| machine | ${cpu:-?}, nproc = $(nproc), $(uname -sr) |"
     echo "| build | git $rev ($dirty uncommitted files in lib/ and bench/); ${flags:-?} |"
-    echo "| commands | \`bench_records --methods default,iemd,iemd-env,emd,eemd -o all.csv\` ($((t1 - t0)) s); \`bench_records --methods emd,ceemdan --speeds 300 -o ceemdan300.csv\` ($((t2 - t1)) s); \`python3 bench/records_table.py all.csv ceemdan300.csv\` |"
+    echo "| commands | \`bench_records --methods iemd,iemd-efm,iemd-env,emd,eemd -o all.csv\` ($((t1 - t0)) s); \`bench_records --methods emd,ceemdan --speeds 300 -o ceemdan300.csv\` ($((t2 - t1)) s); \`python3 bench/records_table.py all.csv ceemdan300.csv\` |"
     echo
     cat "$work/tables.md"
     echo "<!-- records-table end -->"

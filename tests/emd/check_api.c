@@ -45,12 +45,12 @@ START_TEST(test_reconstruction_all_presets)
 {
     /* IMFs + residue reproduce the input to <= 1e-12 relative (f64) */
     const int32_t presets[] = {EMD_PRESET_IEMD_EFM, EMD_PRESET_IEMD_ENV, EMD_PRESET_EMD,
-                               EMD_PRESET_PYEMD};
+                               EMD_PRESET_PYEMD, EMD_PRESET_IEMD};
     const int32_t ends[] = {EMD_ENDS_MIRROR, EMD_ENDS_WU_HUANG, EMD_ENDS_ENDPOINTS, EMD_ENDS_NONE};
     double *xs[3] = {sines(N0), noise(N0, 7), noise(333, 9)};
     size_t ns[3] = {N0, N0, 333};
     for (int s = 0; s < 3; s++)
-        for (int p = 0; p < 4; p++)
+        for (int p = 0; p < 5; p++)
             for (int e = 0; e < 4; e++) {
                 emd_opts o = ts_preset(presets[p]);
                 o.ends = ends[e];
@@ -116,7 +116,10 @@ START_TEST(test_every_preset_ends_on_a_trend)
         x[n++] = b;
     fclose(f);
     ck_assert_uint_eq(n, 2000);
-    for (int p = 0; p < 4; p++) {
+    const int32_t pr[] = {EMD_PRESET_IEMD_EFM, EMD_PRESET_IEMD_ENV, EMD_PRESET_EMD,
+                          EMD_PRESET_PYEMD, EMD_PRESET_IEMD};
+    for (size_t q = 0; q < sizeof pr / sizeof pr[0]; q++) {
+        int32_t p = pr[q];
         emd_opts o = ts_preset(p);
         ts_dec d = ts_decompose(x, n, &o);
         ck_assert_int_eq(d.rc, EMD_OK);
@@ -124,7 +127,7 @@ START_TEST(test_every_preset_ends_on_a_trend)
         ck_assert_msg(count_extrema(d.res, n) <= 4, "preset %d: residue has %zu extrema", p,
                       count_extrema(d.res, n));
         ck_assert_double_le(ts_recon(&d, x), 1e-12);
-        if (p == EMD_PRESET_IEMD_ENV || p == EMD_PRESET_EMD) {
+        if (p == EMD_PRESET_IEMD_ENV || p == EMD_PRESET_EMD || p == EMD_PRESET_IEMD) {
             /* the 10 m wave (200 samples per period) stays in one IMF: with
              * segments of inconsistent scale allowed (spec 3.6 without the
              * definition's condition (iii)) IEMD-ENV leaked it into the burst
