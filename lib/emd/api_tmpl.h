@@ -328,6 +328,42 @@ decompose_args(const ST *st, const R *x, const R *rows, size_t ld, const size_t 
     return EMD_OK;
 }
 
+/* The info entries of the regrouped rows (nc components from K IMFs, home[k]
+ * the component of IMF k): per component the sifts and merges summed and the
+ * segments' maximum over its IMFs, the first such IMF's scale.  Scratch s:
+ * 4 nc reals, home: 4 K reals (the scales from home + 2 K). */
+static EMDI_NOINLINE void
+regroup_info(emd_imf_info *info, size_t isz, size_t K, size_t nc, R *home, R *s)
+{
+    for (size_t j = 0; j < nc; j++) {
+        uint32_t sifts = 0, nseg = 0, merged = 0, hit = 0, cnt = 0;
+        double scale = 0.0;
+        for (size_t k = 0; k < K; k++) {
+            if ((size_t)home[k] != j)
+                continue;
+            emd_imf_info v;
+            memset(&v, 0, sizeof(v));
+            memcpy(&v, (unsigned char *)info + k * isz, isz < sizeof(v) ? isz : sizeof(v));
+            sifts += v.sifts;
+            nseg = v.n_segments > nseg ? v.n_segments : nseg;
+            merged += v.n_merged + (cnt > 0);
+            hit |= v.max_sift_hit;
+            if (cnt++ == 0)
+                scale = v.scale;
+        }
+        s[4 * j] = (R)sifts, s[4 * j + 1] = (R)nseg, s[4 * j + 2] = (R)merged,
+              s[4 * j + 3] = (R)hit;
+        memcpy(&home[2 * K + 2 * j], &scale, sizeof scale);
+    }
+    for (size_t j = 0; j < nc; j++) {
+        double scale;
+        memcpy(&scale, &home[2 * K + 2 * j], sizeof scale);
+        fill_info((emd_imf_info *)(void *)((unsigned char *)info + j * isz), isz,
+                  (uint32_t)s[4 * j], (uint32_t)s[4 * j + 1], (uint32_t)s[4 * j + 2],
+                  (uint32_t)s[4 * j + 3], scale);
+    }
+}
+
 EMD_API int
 FN(emd_regroup)(ST *st, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
 {
@@ -350,38 +386,8 @@ FN(emd_regroup)(ST *st, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
     size_t nr2 = regroup_rows(rows, ld, n, nr, ratio, s, home, c.k[2]);
     if (nr2 < nr)
         memmove(rows + (nr2 - 1) * ld, rows + K * ld, n * sizeof(R));
-    if (info != NULL && nr2 < nr) {
-        /* per component: the sifts, merges and segments of the IMFs whose
-         * own scale is nearest to it; the first such IMF's scale */
-        size_t nc = nr2 - 1;
-        for (size_t j = 0; j < nc; j++) {
-            uint32_t sifts = 0, nseg = 0, merged = 0, hit = 0, cnt = 0;
-            double scale = 0.0;
-            for (size_t k = 0; k < K; k++) {
-                if ((size_t)home[k] != j)
-                    continue;
-                emd_imf_info v;
-                memset(&v, 0, sizeof(v));
-                memcpy(&v, (unsigned char *)info + k * isz, isz < sizeof(v) ? isz : sizeof(v));
-                sifts += v.sifts;
-                nseg = v.n_segments > nseg ? v.n_segments : nseg;
-                merged += v.n_merged + (cnt > 0);
-                hit |= v.max_sift_hit;
-                if (cnt++ == 0)
-                    scale = v.scale;
-            }
-            s[4 * j] = (R)sifts, s[4 * j + 1] = (R)nseg, s[4 * j + 2] = (R)merged,
-                  s[4 * j + 3] = (R)hit;
-            memcpy(&home[2 * K + 2 * j], &scale, sizeof scale);
-        }
-        for (size_t j = 0; j < nc; j++) {
-            double scale;
-            memcpy(&scale, &home[2 * K + 2 * j], sizeof scale);
-            fill_info((emd_imf_info *)(void *)((unsigned char *)info + j * isz), isz,
-                      (uint32_t)s[4 * j], (uint32_t)s[4 * j + 1], (uint32_t)s[4 * j + 2],
-                      (uint32_t)s[4 * j + 3], scale);
-        }
-    }
+    if (info != NULL && nr2 < nr)
+        regroup_info(info, isz, K, nr2 - 1, home, s);
     *n_rows = nr2;
     return EMD_OK;
 }

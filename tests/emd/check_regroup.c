@@ -140,8 +140,10 @@ START_TEST(test_intermittent_burst_separated)
     double cs = 0, cf = 0, ces = 0, cef = 0;
     double ss = best_share(&d, slow, &cs), sf = best_share(&d, fast, &cf);
     double es = best_share(&de, slow, &ces), ef = best_share(&de, fast, &cef);
-    fprintf(stderr, "intermittent: regroup slow %.4f/%.4f fast %.4f/%.4f; emd slow %.4f/%.4f fast %.4f/%.4f\n",
-            ss, cs, sf, cf, es, ces, ef, cef);
+    fprintf(
+        stderr,
+        "intermittent: regroup slow %.4f/%.4f fast %.4f/%.4f; emd slow %.4f/%.4f fast %.4f/%.4f\n",
+        ss, cs, sf, cf, es, ces, ef, cef);
     ck_assert_double_ge(ss, 0.98);
     ck_assert_double_ge(cs, 0.97);
     ck_assert_double_ge(sf, 0.99);
