@@ -26,13 +26,25 @@ set(RECORDS_GATES_EMD
     "emd:R4/impacts:share>=0.45"  # [0.525: bi]
     "emd:R4/impacts:corr>=0.28"   # [0.323: bi]
     "emd:R:components<=16")       # [13]
-# The default method (emd_opts_init): to be set by whoever changes the
-# default.  The targets it is meant to meet, to enable one by one:
-#   "default:R1:share>=0.99" "default:R1:corr>=0.995"
-#   "default:R2-20dB:share>=0.97" "default:R4/h10:share>=0.99"
-#   "default:R4/h5:share>=0.99" "default:R4/impacts:share>=0.80"
-#   "default:R1:cpu_ratio<=2"
-set(RECORDS_GATES_DEFAULT)
+# The default method (emd_opts_init: EMD_PRESET_IEMD, classic sifting and
+# the regrouping of docs/emd-algorithms.md §3.13) as it is now, each gate
+# below the worst value measured on this subset (in brackets, same build)
+# with a margin: regression guards, not the targets.  The targets it is
+# meant to meet, not all met yet (docs/records-benchmark.md):
+#   R1 share >= 0.99 and corr >= 0.995; R2 20 dB share >= 0.97; R4 each
+#   harmonic >= 0.99, the impacts >= 0.80; CPU <= 2x EMD.
+set(RECORDS_GATES_DEFAULT
+    "default:R1:share>=0.90"          # [0.938: bi h10]
+    "default:R1:corr>=0.94"           # [0.964: single h10]
+    "default:R2-20dB:share>=0.90"     # [0.935: bi h10]
+    "default:R2-20dB:corr>=0.94"      # [0.965: single h10]
+    "default:R4/h10:share>=0.86"      # [0.908: bi]
+    "default:R4/h5:share>=0.95"       # [0.9995: bi]
+    "default:R4/h10:corr>=0.90"       # [0.932: bi]
+    "default:R4/h5:corr>=0.90"        # [0.934: bi]
+    "default:R4/impacts:share>=0.38"  # [0.419: bi]
+    "default:R4/impacts:corr>=0.50"   # [0.546: bi]
+    "default:R:components<=10")       # [8]
 
 set(_gate_args)
 foreach(_g IN LISTS RECORDS_GATES_EMD RECORDS_GATES_DEFAULT)
