@@ -329,17 +329,20 @@ decompose_args(const ST *st, const R *x, const R *rows, size_t ld, const size_t 
 }
 
 /* The info entries of the regrouped rows (nc components from K IMFs, home[k]
- * the component of IMF k): per component the sifts and merges summed and the
- * segments' maximum over its IMFs, the first such IMF's scale.  Scratch s:
- * 4 nc reals, home: 4 K reals (the scales from home + 2 K). */
+ * the component of IMF k, home[K + j] the IMF standing for component j): per
+ * component the sifts and merges summed and the segments' maximum over its
+ * IMFs, the first such IMF's scale; a component that is no IMF's own takes
+ * the entry of the IMF of nearest scale.  Scratch s: 4 nc reals, home: 4 K
+ * reals (the scales from home + 2 K). */
 static EMDI_NOINLINE void
 regroup_info(emd_imf_info *info, size_t isz, size_t K, size_t nc, R *home, R *s)
 {
     for (size_t j = 0; j < nc; j++) {
         uint32_t sifts = 0, nseg = 0, merged = 0, hit = 0, cnt = 0;
         double scale = 0.0;
+        size_t rep = (size_t)home[K + j];
         for (size_t k = 0; k < K; k++) {
-            if ((size_t)home[k] != j)
+            if ((size_t)home[k] != j && !(k == rep && (size_t)home[rep] != j))
                 continue;
             emd_imf_info v;
             memset(&v, 0, sizeof(v));

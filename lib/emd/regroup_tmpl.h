@@ -110,7 +110,8 @@ rg_median_scale(const R *c, size_t n, R *d)
 }
 
 /* Regroup rows [0, n_rows - 1) (IMFs; the last row is the residue) in place.
- * Scratch s: at least 6 K + 8 reals, d: n reals.  Returns the new row count. */
+ * Scratch s: at least 6 K + 8 reals, d: n reals; home: 2 K reals out (see
+ * below).  Returns the new row count. */
 static EMDI_NOINLINE size_t
 regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home, R *d)
 {
@@ -119,12 +120,16 @@ regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home
     size_t K = n_rows - 1;
     R *cs = s, *acl = s + K, *acw = s + 2 * K, *col = s + 3 * K, *pcl = s + 4 * K, *end = s + 5 * K;
     R lr = FN(emdi_log)(ratio);
-    /* every row its own class first, at the median length of its
-     * half-waves (a count: the scale of the oscillation that makes most of
-     * the row's extrema, as the sifting saw it, not of the piece of another
-     * mode that carries most of its energy) */
+    /* every row its own class first, at the energy-weighted mean log-length
+     * of its half-waves (the median length, a count, for a row without
+     * energy).  The energy weight follows the mode that carries the row;
+     * the count-median would follow the oscillation that makes most of its
+     * extrema: better on weak bursts in a strong mode, worse on the impacts
+     * and the harmonics of the records (docs/emd-algorithms.md §3.13) */
     for (size_t k = 0; k < K; k++) {
-        cs[k] = rg_median_scale(rows + k * ld, n, d);
+        R one = (R)0;
+        rg_accumulate(rows + k * ld, ld, n, 1, &one, 1, acl, acw);
+        cs[k] = acw[0] > (R)0 ? acl[0] / acw[0] : rg_median_scale(rows + k * ld, n, d);
         home[k] = cs[k];
     }
     rg_sort(cs, K);
@@ -142,8 +147,26 @@ regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home
         rg_sort(cs, m);
         nc = rg_merge(cs, m, lr);
     }
-    for (size_t k = 0; k < K; k++)
+    /* home[k]: the component of IMF k's own scale; home[K + j]: the IMF that
+     * stands for component j in the info (its first home IMF, else the IMF
+     * of nearest scale) */
+    for (size_t k = 0; k < K; k++) {
+        acl[k] = home[k];
         home[k] = (R)rg_nearest(cs, nc, home[k]);
+    }
+    for (size_t j = 0; j < nc; j++) {
+        size_t r = 0;
+        R bd = rabs(acl[0] - cs[j]);
+        for (size_t k = 1; k < K; k++)
+            if (rabs(acl[k] - cs[j]) < bd) {
+                bd = rabs(acl[k] - cs[j]);
+                r = k;
+            }
+        for (size_t k = K; k-- > 0;)
+            if ((size_t)home[k] == j)
+                r = k;
+        home[K + j] = (R)r;
+    }
     /* column by column: read every row at sample i, write the classes */
     for (size_t k = 0; k < K; k++)
         end[k] = (R)0;

@@ -120,6 +120,7 @@ def signatures(real, tag):
         ("emd_residual_" + tag, c_int, [c_void_p, p_real]),
         ("emd_decompose_" + tag, c_int,
          [c_void_p, p_real, p_real, c_size_t, POINTER(c_size_t), P_INFO]),
+        ("emd_regroup_" + tag, c_int, [c_void_p, p_real, c_size_t, POINTER(c_size_t), P_INFO]),
         # ensembles
         ("emd_ens_opts_init", None, [P_ENS]),
         ("emd_ens_opts_check", c_int, [P_ENS]),
@@ -375,6 +376,15 @@ def check_decompose(ck, lib, real, tag, consts, tol, n=1000):
             ck.check(f("emd_residual")(st_b, res) == consts["EMD_OK"], "emd_residual")
             err = max(abs(sum(g[i] for g in got) + res[i] - xr[i]) for i in range(n))
             ck.check(err <= tol * peak, "%s: step-wise reconstruction error %.3g" % (tag, err / peak))
+            # the generalized IMFs of the default (opts.regroup): emd_regroup on
+            # the step-wise rows, as emd_decompose does on its own
+            srows = (real * ((len(got) + 1) * n))()
+            for k, g in enumerate(got + [list(res)]):
+                srows[k * n:(k + 1) * n] = g
+            nr = c_size_t(len(got) + 1)
+            rc3 = f("emd_regroup")(st_b, srows, n, byref(nr), None)
+            ck.check(rc3 == consts["EMD_OK"], "%s: emd_regroup -> %d" % (tag, rc3))
+            got = [list(srows[k * n:(k + 1) * n]) for k in range(nr.value - 1)]
             if rc == consts["EMD_DONE"] and m - 1 == len(got):
                 diff = max([abs(got[k][i] - rows[k * n + i]) for k in range(m - 1)
                             for i in range(n)] or [0.0])

@@ -34,17 +34,17 @@ set(RECORDS_GATES_EMD
 #   R1 share >= 0.99 and corr >= 0.995; R2 20 dB share >= 0.97; R4 each
 #   harmonic >= 0.99, the impacts >= 0.80; CPU <= 2x EMD.
 set(RECORDS_GATES_DEFAULT
-    "default:R1:share>=0.90"          # [0.938: bi h10]
-    "default:R1:corr>=0.94"           # [0.964: single h10]
-    "default:R2-20dB:share>=0.90"     # [0.935: bi h10]
-    "default:R2-20dB:corr>=0.94"      # [0.965: single h10]
-    "default:R4/h10:share>=0.86"      # [0.908: bi]
-    "default:R4/h5:share>=0.95"       # [0.9995: bi]
-    "default:R4/h10:corr>=0.90"       # [0.932: bi]
-    "default:R4/h5:corr>=0.90"        # [0.934: bi]
-    "default:R4/impacts:share>=0.38"  # [0.419: bi]
-    "default:R4/impacts:corr>=0.50"   # [0.546: bi]
-    "default:R:components<=10")       # [8]
+    "default:R1:share>=0.88"          # [0.933: bi h10]
+    "default:R1:corr>=0.93"           # [0.972: single h10]
+    "default:R2-20dB:share>=0.92"     # [0.966: single h10]
+    "default:R2-20dB:corr>=0.64"      # [0.686: bi h5]
+    "default:R4/h10:share>=0.66"      # [0.716: bi]
+    "default:R4/h5:share>=0.95"       # [1.019: bi]
+    "default:R4/h10:corr>=0.82"       # [0.870: bi]
+    "default:R4/h5:corr>=0.84"        # [0.891: bi]
+    "default:R4/impacts:share>=0.90"  # [0.958: bi]
+    "default:R4/impacts:corr>=0.90"   # [0.948: bi]
+    "default:R:components<=12")       # [10]
 
 set(_gate_args)
 foreach(_g IN LISTS RECORDS_GATES_EMD RECORDS_GATES_DEFAULT)
