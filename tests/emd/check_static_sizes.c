@@ -155,7 +155,9 @@ random_opts(ts_rng *r)
     o.max_imfs = (uint32_t)(ts_next(r) % 12u);
     o.fixed_sifts = 1u + (uint32_t)(ts_next(r) % 20u);
     o.max_sifts = 50u + (uint32_t)(ts_next(r) % 200u);
-    o.regroup = ts_next(r) & 1u ? 0.0 : 1.001 + 2.0 * ts_unif(r);
+    /* the regrouping in one option set of four (it costs its time under
+     * valgrind, and the sizes do not depend on it) */
+    o.regroup = ts_next(r) % 4u == 0u ? 1.001 + 2.0 * ts_unif(r) : 0.0;
     ck_assert_int_eq(emd_opts_check(&o), EMD_OK);
     return o;
 }
@@ -330,7 +332,7 @@ START_TEST(test_init_and_decompose_presets)
                 if (n < EMD_MIN_SAMPLES || n > ((size_t)1 << 20) + 1u)
                     continue;
                 int dec = n <= 300 || (n <= 4097 && (n & (n - 1)) <= 1) ||
-                          (n == ((size_t)1 << 16) + 1u && p == 1);
+                          (n == ((size_t)1 << 16) + 1u && presets[p] == EMD_PRESET_IEMD_ENV);
                 init_and_decompose(&o, n, f64, preset_macro(presets[p], n, f64), dec);
                 inits++;
                 decs += dec;
