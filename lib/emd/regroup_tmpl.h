@@ -14,7 +14,8 @@ rg_run(const R *c, size_t i, size_t n)
     return j;
 }
 
-/* the class whose log-scale is nearest to lg (cs ascending, nc >= 1) */
+/* the index of the log-scale in cs[0..nc) nearest to lg (nc >= 1; the
+ * first of equals) */
 static size_t
 rg_nearest(const R *cs, size_t nc, R lg)
 {
@@ -91,45 +92,26 @@ rg_accumulate(const R *rows, size_t ld, size_t n, size_t K, const R *cs, size_t 
     }
 }
 
-/* The median length of the half-waves of row c that carry energy, as a log
- * (log n for a row without any); d: scratch of n reals. */
-static EMDI_NOINLINE R
-rg_median_scale(const R *c, size_t n, R *d)
-{
-    size_t q = 0;
-    for (size_t i = 0; i < n;) {
-        size_t e = rg_run(c, i, n);
-        int any = 0;
-        for (size_t j = i; j < e; j++)
-            any |= c[j] != (R)0;
-        if (any)
-            d[q++] = (R)(e - i);
-        i = e;
-    }
-    return FN(emdi_log)(q > 0 ? median(d, q) : (R)n);
-}
-
-/* Regroup rows [0, n_rows - 1) (IMFs; the last row is the residue) in place.
- * Scratch s: at least 6 K + 8 reals, d: n reals; home: 2 K reals out (see
- * below).  Returns the new row count. */
+/* Regroup rows [0, n_rows - 1) (IMFs; the last row is the residue) in place;
+ * the rows past the new count are left as they are.  Scratch s: at least
+ * 5 K reals; home: 2 K reals out (see below).  Returns the new row count. */
 static EMDI_NOINLINE size_t
-regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home, R *d)
+regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home)
 {
     if (n_rows < 3 || !(ratio > (R)1))
         return n_rows;
     size_t K = n_rows - 1;
-    R *cs = s, *acl = s + K, *acw = s + 2 * K, *col = s + 3 * K, *pcl = s + 4 * K, *end = s + 5 * K;
+    R *cs = s, *acl = s + K, *acw = s + 2 * K, *pcl = s + 3 * K, *end = s + 4 * K;
     R lr = FN(emdi_log)(ratio);
     /* every row its own class first, at the energy-weighted mean log-length
-     * of its half-waves (the median length, a count, for a row without
-     * energy).  The energy weight follows the mode that carries the row;
+     * of its half-waves (log n for a row without energy).  The energy weight follows the mode that carries the row;
      * the count-median would follow the oscillation that makes most of its
      * extrema: better on weak bursts in a strong mode, worse on the impacts
      * and the harmonics of the records (docs/emd-algorithms.md §3.13) */
     for (size_t k = 0; k < K; k++) {
         R one = (R)0;
         rg_accumulate(rows + k * ld, ld, n, 1, &one, 1, acl, acw);
-        cs[k] = acw[0] > (R)0 ? acl[0] / acw[0] : rg_median_scale(rows + k * ld, n, d);
+        cs[k] = acw[0] > (R)0 ? acl[0] / acw[0] : FN(emdi_log)((R)n);
         home[k] = cs[k];
     }
     rg_sort(cs, K);
@@ -155,22 +137,19 @@ regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home
         home[k] = (R)rg_nearest(cs, nc, home[k]);
     }
     for (size_t j = 0; j < nc; j++) {
-        size_t r = 0;
-        R bd = rabs(acl[0] - cs[j]);
-        for (size_t k = 1; k < K; k++)
-            if (rabs(acl[k] - cs[j]) < bd) {
-                bd = rabs(acl[k] - cs[j]);
-                r = k;
-            }
+        size_t r = rg_nearest(acl, K, cs[j]);
         for (size_t k = K; k-- > 0;)
             if ((size_t)home[k] == j)
                 r = k;
         home[K + j] = (R)r;
     }
-    /* column by column: read every row at sample i, write the classes */
+    /* column by column: every row's sample i added to its half-wave's
+     * component (acl), then the components written over the rows */
     for (size_t k = 0; k < K; k++)
         end[k] = (R)0;
     for (size_t i = 0; i < n; i++) {
+        for (size_t j = 0; j < nc; j++)
+            acl[j] = (R)0;
         for (size_t k = 0; k < K; k++) {
             const R *c = rows + k * ld;
             if ((size_t)end[k] == i) {
@@ -178,18 +157,10 @@ regroup_rows(R *rows, size_t ld, size_t n, size_t n_rows, R ratio, R *s, R *home
                 end[k] = (R)e;
                 pcl[k] = (R)rg_nearest(cs, nc, FN(emdi_log)((R)(e - i)));
             }
-            col[k] = c[i];
+            acl[(size_t)pcl[k]] += c[i];
         }
-        for (size_t j = 0; j < nc; j++) {
-            R v = (R)0;
-            for (size_t k = 0; k < K; k++)
-                if ((size_t)pcl[k] == j)
-                    v += col[k];
-            rows[j * ld + i] = v;
-        }
+        for (size_t j = 0; j < nc; j++)
+            rows[j * ld + i] = acl[j];
     }
-    for (size_t j = nc; j < K; j++)
-        for (size_t i = 0; i < n; i++)
-            rows[j * ld + i] = (R)0;
     return nc + 1;
 }
