@@ -56,6 +56,7 @@ struct config {
     int have_max_sifts;
     int have_regroup;
     double regroup;
+    const char *regroup_arg;
     uint32_t max_sifts;
     const char *max_sifts_arg;
     int strict;

@@ -368,6 +368,7 @@ iemd_parse_args(int argc, char **argv, struct config *cfg)
                 !(cfg->regroup == 0.0 || (cfg->regroup > 1.0 && cfg->regroup <= 1e6)))
                 app_die_usage("--regroup: bad factor '%s' (want 0 or a number > 1)", optarg);
             cfg->have_regroup = 1;
+            cfg->regroup_arg = optarg;
             break;
         case OPT_STRICT:
             cfg->strict = 1;
@@ -534,10 +535,12 @@ iemd_build_opts(const struct config *cfg, emd_opts *o)
             app_die_usage("--max-sifts: value '%s' rejected by libemd", cfg->max_sifts_arg);
     }
     if (cfg->have_regroup) {
+        if (cfg->regroup != 0.0 && (cfg->ens != ENS_NONE || cfg->block > 0))
+            app_die_usage("--regroup %s: not with %s (it keeps fixed rows)", cfg->regroup_arg,
+                          cfg->block > 0 ? "--block" : "an ensemble method");
         o->regroup = cfg->regroup;
         if (emd_opts_check(o) != EMD_OK)
-            app_die_usage("--regroup: libemd rejects it with these options (the ensembles and "
-                          "--block keep their rows)");
+            app_die_usage("--regroup: value '%s' rejected by libemd", cfg->regroup_arg);
     }
     if (cfg->strict)
         o->flags |= (uint32_t)EMD_F_STRICT;
