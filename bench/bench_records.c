@@ -17,10 +17,9 @@
  *       only that harmonic minus the run on a smooth track.
  *   R2  R1 + white Gaussian noise at 20 dB and 10 dB below the power of the
  *       harmonic response (the sum of the parts; mean over the whole
- *       record), from a splitmix64 + Box-Muller generator seeded by the
- *       record (the same samples on every machine with a correctly rounded
- *       libm; glibc's log/cos/sin agree across x86-64 and aarch64).  Parts
- *       as R1.
+ *       record), libemd's own noise (emd_noise_f64, member 0) seeded by the
+ *       record: the same samples on every machine (its Box-Muller uses the
+ *       library's own elementary functions, not libm).  Parts as R1.
  *   R4  R1 + an impact train (part "impacts", the added signal itself):
  *       half-sines of 20 m/s^2 peak lasting 0.5 ms (0.5 ms x V in distance),
  *       the first starting at x = 26.435 m, one every 2.87 m of travel to
@@ -84,38 +83,6 @@ static const char usage_text[] =
     "gate metrics: share corr energy_pct components cpu_ratio end_start end_end\n";
 
 /* ---------------------------------------------------------------------- */
-/* deterministic noise: splitmix64 + Box-Muller */
-
-static uint64_t
-splitmix64(uint64_t *s)
-{
-    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-/* uniform in (0, 1): 53 bits, never 0 */
-static double
-uniform01(uint64_t *s)
-{
-    return ((double)(splitmix64(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-}
-
-static void
-gaussian_fill(uint64_t seed, double *w, size_t n)
-{
-    const double two_pi = 6.283185307179586476925286766559;
-    uint64_t s = seed;
-    size_t i;
-    for (i = 0; i < n; i += 2) {
-        double u1 = uniform01(&s), u2 = uniform01(&s), r = sqrt(-2.0 * log(u1));
-        w[i] = r * cos(two_pi * u2);
-        if (i + 1 < n)
-            w[i + 1] = r * sin(two_pi * u2);
-    }
-}
-
 /* ---------------------------------------------------------------------- */
 /* utilities */
 
@@ -987,7 +954,7 @@ main(int argc, char **argv)
                         }
                         power /= (double)n;
                         sigma = sqrt(power / pow(10.0, snrs[q] / 10.0));
-                        gaussian_fill(record_seed(&r2), w, n);
+                        emd_noise_f64(record_seed(&r2), 0u, w, n);
                         r2.x = xmalloc(n * sizeof *r2.x);
                         for (j = 0; j < n; j++)
                             r2.x[j] = r1.x[j] + sigma * w[j];
