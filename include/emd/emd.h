@@ -245,8 +245,9 @@ EMD_API int emd_decompose_f64(emd_f64 *st, const double *x, double *rows, size_t
 /** Generalized IMFs from a finished decomposition (rows as emd_decompose
  * writes them: IMFs, the residue last; info: one entry per IMF or NULL) when
  * opts.regroup > 1, else nothing: every IMF is cut at its zero crossings and
- * each half-wave goes to the component of its scale (docs/emd-algorithms.md
- * §3.13).  In place; *n_rows may shrink; the residue and the sum of the rows
+ * each half-wave goes to the component of its scale; then each component but
+ * the last that is not a train of short bursts hands its slow part to the
+ * next (docs/emd-algorithms.md §3.13).  In place; *n_rows may shrink; the residue and the sum of the rows
  * are unchanged.  emd_decompose does it itself; callers of the step API call
  * it after emd_residual.  EMD_OK or an error (EINVAL, ESTATE, EALIGN). */
 EMD_API int emd_regroup_f32(emd_f32 *st, float *rows, size_t ld, size_t *n_rows,

@@ -383,10 +383,10 @@ FN(emd_regroup)(ST *st, R *rows, size_t ld, size_t *n_rows, emd_imf_info *info)
     ctx_load(&c, st);
     R ratio = ROPT(&c, regroup);
     size_t K = nr - 1;
-    if (!(ratio > (R)1) || nr < 3 || 5u * K > c.cap_k || c.k[1] == NULL)
+    if (!(ratio > (R)1) || nr < 3 || 5u * K > c.cap_k || c.k[3] == NULL || c.cap_k < n)
         return EMD_OK;
     R *s = c.k[0], *home = c.k[1];
-    size_t nr2 = regroup_rows(rows, ld, n, nr, ratio, s, home);
+    size_t nr2 = regroup_rows(rows, ld, n, nr, ratio, s, home, c.k[2], c.k[3]);
     if (nr2 < nr)
         memmove(rows + (nr2 - 1) * ld, rows + K * ld, n * sizeof(R));
     if (info != NULL && nr2 < nr)

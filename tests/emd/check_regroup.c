@@ -127,7 +127,9 @@ END_TEST
 /* Ground truth where EMD mixes modes: the slow sine back in one component.
  * Measured (n = 6000, x86-64): EMD share / correlation slow 0.609 / 0.749,
  * burst 0.999 / 0.213 (its IMF 1 carries the slow sine outside the burst);
- * regrouped slow 0.987 / 0.969, burst 0.995 / 0.169.  The burst's share is
+ * regrouped slow 0.987 / 0.976, burst 0.996 / 0.171 (0.987 / 0.969 and
+ * 0.995 / 0.169 before the leak transfer; with the mean full-wave length
+ * instead of its mode the slow share was 0.911).  The burst's share is
  * in one component, but that component also holds slow pieces: IMF 1's
  * energy is the slow sine's, so its class is at the slow scale and no class
  * is left at the burst's (the limitation of docs/emd-algorithms.md §3.13;
@@ -163,7 +165,8 @@ END_TEST
 
 /* The gated tone of a raw record (quiet lead-in and tail, a small steady
  * sleeper-passing tone): the tone in one component.  Measured: regrouped
- * share 0.995, correlation 0.950 (4 rows); EMD 0.773 / 0.699 (8 rows). */
+ * share 0.994, correlation 0.979 (4 rows; 0.995 / 0.950 before the leak
+ * transfer); EMD 0.773 / 0.699 (8 rows). */
 START_TEST(test_gated_tone_in_one_component)
 {
     size_t n = 15600;
