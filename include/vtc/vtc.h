@@ -307,6 +307,85 @@ VTC_API int vtc_model_add_profile(vtc_model *m, const double *x_m, const double 
 VTC_API int vtc_model_set_irreg_fn(vtc_model *m, vtc_irreg_fn fn, void *user);
 VTC_API int vtc_model_irreg(const vtc_model *m, double x_m, double *z_m);
 
+/* ---- random profiles (PSD) ---- */
+/*
+ * A random vertical profile from a one-sided power spectral density (PSD).
+ * Conventions: the spatial frequency is the angular one, Omega in rad/m
+ * (Omega = 2 pi / wavelength); S(Omega) is ONE-SIDED, in m^2/(rad/m), so
+ * that the variance over a band is the integral of S dOmega over it (no
+ * factor 2, no negative frequencies).  A table may be given in cycles per
+ * metre instead (f = Omega / 2 pi, S_f = 2 pi S_Omega in m^2/(1/m)).
+ * The profile is z0(x) = w(x) sum_k a_k cos(Omega_k x + phi_k) with a fixed
+ * number of cosines: the band is cut into n_waves bins of equal width in
+ * log Omega, a_k = sqrt(2 * integral of S over bin k), Omega_k drawn in bin
+ * k (uniform in log Omega) and phi_k uniform in [0, 2 pi), both from the
+ * seed by libvtc's own generator (splitmix64), the same on every machine;
+ * w(x) is the window (1 inside, 0 outside, raised-cosine ramps of length
+ * taper_m at its finite ends).  z0 at x depends on the spec only, not on
+ * the run.  docs/vtc-model.md names the spectra, constants and sources.
+ */
+enum vtc_psd_kind {
+    VTC_PSD_GERMAN_LOW = 0,  /* German (ORE B176) high-speed, low interference */
+    VTC_PSD_GERMAN_HIGH = 1, /* German high-speed, high interference */
+    VTC_PSD_FRA = 2,         /* US FRA track class fra_class (1..6), vertical profile */
+    VTC_PSD_CHINA_HS = 3,    /* Chinese high-speed ballastless track (TB/T 3352), vertical */
+    VTC_PSD_TABLE = 4        /* the table_* arrays, log-log interpolated */
+};
+
+/** vtc_psd_spec.table_unit */
+enum vtc_psd_unit {
+    VTC_PSD_RAD_M = 0,   /* frequency Omega in rad/m, PSD in m^2/(rad/m) */
+    VTC_PSD_CYCLES_M = 1 /* frequency f in 1/m, PSD in m^2/(1/m) */
+};
+
+/**
+ * The spec of a random profile.  Append-only; set size = sizeof (done by
+ * vtc_psd_spec_init(), which sets every default); fields beyond the
+ * caller's size are read as their defaults.
+ */
+typedef struct vtc_psd_spec {
+    uint32_t size;            /* sizeof(vtc_psd_spec) */
+    int32_t spectrum;         /* enum vtc_psd_kind (VTC_PSD_GERMAN_LOW) */
+    int32_t fra_class;        /* VTC_PSD_FRA: 1..6 (6) */
+    int32_t n_waves;          /* cosines in the sum, 16..65536, 0 = 1024 */
+    uint64_t seed;            /* random phases and frequencies (1) */
+    double lambda_min_m;      /* shortest wavelength, 0 = the spectrum's default */
+    double lambda_max_m;      /* longest wavelength, 0 = the spectrum's default */
+    double from_m, to_m;      /* window (-HUGE_VAL, HUGE_VAL = the whole track) */
+    double taper_m;           /* ramp at each finite window end; < 0 = auto (-1):
+                              lambda_max, at most a quarter of the window */
+    double rms_m;             /* > 0: amplitudes scaled to this RMS; 0 = as S (0) */
+    const double *table_freq; /* VTC_PSD_TABLE: table_n frequencies, > 0, increasing */
+    const double *table_psd;  /* VTC_PSD_TABLE: table_n one-sided PSD values, > 0 */
+    size_t table_n;           /* >= 2 */
+    int32_t table_unit;       /* enum vtc_psd_unit (VTC_PSD_RAD_M) */
+    int32_t reserved;
+} vtc_psd_spec;
+
+typedef struct vtc_psd_profile vtc_psd_profile;
+
+/** Defaults: German low interference, seed 1, whole track, default band. */
+VTC_API void vtc_psd_spec_init(vtc_psd_spec *s);
+/** The one-sided PSD S(Omega) of the spec's spectrum in m^2/(rad/m) at
+ *  Omega (rad/m, > 0), without band or rms scaling (a table: 0 outside its
+ *  range).  VTC_ERANGE for Omega <= 0, VTC_EINVAL for a bad spec. */
+VTC_API int vtc_psd_eval(const vtc_psd_spec *s, double omega_rad_m, double *S_m2_rad_m);
+/** The band used (wavelengths, m) and the variance of the synthesised
+ *  profile before rms scaling (m^2: the integral of S over the band, by
+ *  Gauss-Legendre quadrature over the n_waves bins).  Any output may be NULL. */
+VTC_API int vtc_psd_band(const vtc_psd_spec *s, double *lambda_min_m, double *lambda_max_m,
+                         double *variance_m2);
+/** A profile object (memory O(n_waves), independent of the run). */
+VTC_API int vtc_psd_profile_create(vtc_psd_profile **out, const vtc_psd_spec *s);
+VTC_API void vtc_psd_profile_free(vtc_psd_profile *p);
+/** z0 at n positions (any order). */
+VTC_API int vtc_psd_profile_eval(const vtc_psd_profile *p, const double *x_m, double *z_m,
+                                 size_t n);
+/** Add a random profile to the model's irregularities (the spec and its
+ *  table are copied as needed; not while a sim exists). */
+VTC_API int vtc_model_add_psd(vtc_model *m, const vtc_psd_spec *s);
+/* ---- end of random profiles (PSD) ---- */
+
 /* ---- simulation (Zhai's explicit method) ---- */
 /** Static equilibrium under gravity at t = 0, step chosen or checked.  On
  *  failure *out is NULL and vtc_model_errmsg(m) says why (VTC_ESTEP names

@@ -1,20 +1,23 @@
 /* libvtc: track irregularities (docs/vtc-model.md §10): harmonic, cosine dip or bump,
- * measured profile (natural cubic spline, end values held outside), and the
- * user's callback, summed behind one interface (vtci_irregs). */
+ * measured profile (natural cubic spline, end values held outside), random
+ * profile from a PSD (psd.c), and the user's callback, summed behind one
+ * interface (vtci_irregs). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "vtci_irreg.h"
+#include "vtci_psd.h"
 
 static const double two_pi = 6.283185307179586476925286766559;
 
 typedef struct vtci_irreg {
-    int32_t kind; /* 0 harmonic, 1 cosine, 2 profile */
+    int32_t kind; /* 0 harmonic, 1 cosine, 2 profile, 3 random (PSD) */
     double wavelength, depth, from, to, phase;
     size_t n; /* profile */
     double *x, *z, *z2;
+    vtc_psd_profile *psd; /* random */
 } vtci_irreg;
 
 static int
@@ -91,6 +94,8 @@ irreg_eval(const vtci_irreg *r, double x, size_t *hint)
         if (x < r->from || x > r->from + r->wavelength)
             return 0.0;
         return 0.5 * r->depth * (1.0 - cos(two_pi * (x - r->from) / r->wavelength));
+    case 3:
+        return vtci_psd_eval(r->psd, x);
     default:
         return profile_eval(r, x, hint);
     }
@@ -179,10 +184,25 @@ vtci_irregs_add_profile(vtci_irregs *set, const double *x, const double *z, size
     return rc;
 }
 
+int
+vtci_irregs_add_psd(vtci_irregs *set, const vtc_psd_spec *spec)
+{
+    vtci_irreg r;
+    memset(&r, 0, sizeof r);
+    r.kind = 3;
+    int rc = vtci_psd_create(&r.psd, spec);
+    if (!rc)
+        rc = push(set, &r);
+    if (rc)
+        vtci_psd_free(r.psd);
+    return rc;
+}
+
 void
 vtci_irregs_free(vtci_irregs *r)
 {
     for (size_t i = 0; i < r->n; i++) {
+        vtci_psd_free(r->item[i].psd);
         free(r->item[i].x);
         free(r->item[i].z);
         free(r->item[i].z2);

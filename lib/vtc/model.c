@@ -376,6 +376,16 @@ vtc_model_add_profile(vtc_model *m, const double *x, const double *z, size_t n)
 }
 
 int
+vtc_model_add_psd(vtc_model *m, const vtc_psd_spec *s)
+{
+    if (!m || !s)
+        return VTC_EINVAL;
+    if (m->nsims)
+        return VTC_ESTATE;
+    return vtci_irregs_add_psd(&m->irr, s);
+}
+
+int
 vtc_model_set_irreg_fn(vtc_model *m, vtc_irreg_fn fn, void *user)
 {
     if (!m)
