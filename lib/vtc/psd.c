@@ -131,7 +131,7 @@ vtci_psd_spec_copy(const vtc_psd_spec *in, vtc_psd_spec *out)
 
 /* The spec checked, with the band resolved (in rad/m: w0 < w1). */
 static int
-check(const vtc_psd_spec *in, vtc_psd_spec *s, double *w0, double *w1)
+check(const vtc_psd_spec *in, vtc_psd_spec *s, double *w0, double *w1, double *lam)
 {
     int rc = vtci_psd_spec_copy(in, s);
     if (rc)
@@ -191,6 +191,10 @@ check(const vtc_psd_spec *in, vtc_psd_spec *s, double *w0, double *w1)
         return VTC_ERANGE;
     *w0 = two_pi / lmax;
     *w1 = two_pi / lmin;
+    if (lam) {
+        lam[0] = lmin;
+        lam[1] = lmax;
+    }
     if (s->spectrum == VTC_PSD_TABLE) {
         double c = s->table_unit == VTC_PSD_CYCLES_M ? two_pi : 1.0;
         /* the band inside the table (a relative slack of 1e-12 for the
@@ -200,7 +204,7 @@ check(const vtc_psd_spec *in, vtc_psd_spec *s, double *w0, double *w1)
             return VTC_ERANGE;
     }
     if (s->n_waves == 0)
-        s->n_waves = 1024;
+        s->n_waves = 256;
     return VTC_OK;
 }
 
@@ -211,7 +215,7 @@ vtc_psd_eval(const vtc_psd_spec *in, double w, double *S)
     double w0, w1;
     if (!S)
         return VTC_EINVAL;
-    int rc = check(in, &s, &w0, &w1);
+    int rc = check(in, &s, &w0, &w1, NULL);
     if (rc)
         return rc;
     if (!isfinite(w))
@@ -222,40 +226,65 @@ vtc_psd_eval(const vtc_psd_spec *in, double w, double *S)
     return VTC_OK;
 }
 
-/* integral of S over bin k of n between w0 and w1 (log-spaced), by 4-point
- * Gauss-Legendre in u = ln w: integral of S(e^u) e^u du */
+/* The bins: equal steps du of u = ln(w + ws) from w0 to w1, ws = 4 w0
+ * (log-spaced above a few w0, nearly even below, so that the lines at the
+ * bottom of the band are not much denser than 0.07 w0). */
+typedef struct grid {
+    double ws, u0, du;
+} grid;
+
+static grid
+make_grid(double w0, double w1, size_t n)
+{
+    grid g;
+    g.ws = 4.0 * w0;
+    g.u0 = log(w0 + g.ws);
+    g.du = (log(w1 + g.ws) - g.u0) / (double)n;
+    return g;
+}
+
+/* w at position t (0..1) of bin k */
 static double
-bin_integral(const vtc_psd_spec *s, double lw0, double du, size_t k)
+grid_w(const grid *g, size_t k, double t)
+{
+    return exp(g->u0 + ((double)k + t) * g->du) - g->ws;
+}
+
+/* integral of S over bin k by 4-point Gauss-Legendre in u:
+ * integral of S(e^u - ws) e^u du */
+static double
+bin_integral(const vtc_psd_spec *s, const grid *g, size_t k)
 {
     static const double x[4] = {-0.86113631159405257522, -0.33998104358485626480,
                                 0.33998104358485626480, 0.86113631159405257522};
-    static const double g[4] = {0.34785484513745385737, 0.65214515486254614263,
-                                0.65214515486254614263, 0.34785484513745385737};
-    double c = lw0 + ((double)k + 0.5) * du, acc = 0.0;
+    static const double gw[4] = {0.34785484513745385737, 0.65214515486254614263,
+                                 0.65214515486254614263, 0.34785484513745385737};
+    double acc = 0.0;
     for (int i = 0; i < 4; i++) {
-        double w = exp(c + 0.5 * du * x[i]);
-        acc += g[i] * spectrum(s, w) * w;
+        double t = 0.5 + 0.5 * x[i], e = exp(g->u0 + ((double)k + t) * g->du);
+        acc += gw[i] * spectrum(s, e - g->ws) * e;
     }
-    return 0.5 * du * acc;
+    return 0.5 * g->du * acc;
 }
 
 int
 vtc_psd_band(const vtc_psd_spec *in, double *lmin, double *lmax, double *var)
 {
     vtc_psd_spec s;
-    double w0, w1;
-    int rc = check(in, &s, &w0, &w1);
+    double w0, w1, lam[2];
+    int rc = check(in, &s, &w0, &w1, lam);
     if (rc)
         return rc;
     if (lmin)
-        *lmin = two_pi / w1;
+        *lmin = lam[0];
     if (lmax)
-        *lmax = two_pi / w0;
+        *lmax = lam[1];
     if (var) {
         size_t n = (size_t)s.n_waves;
-        double lw0 = log(w0), du = (log(w1) - lw0) / (double)n, v = 0.0;
+        grid g = make_grid(w0, w1, n);
+        double v = 0.0;
         for (size_t k = 0; k < n; k++)
-            v += bin_integral(&s, lw0, du, k);
+            v += bin_integral(&s, &g, k);
         *var = v;
     }
     return VTC_OK;
@@ -283,7 +312,7 @@ vtci_psd_create(vtc_psd_profile **out, const vtc_psd_spec *in)
     if (!out)
         return VTC_EINVAL;
     *out = NULL;
-    int rc = check(in, &s, &w0, &w1);
+    int rc = check(in, &s, &w0, &w1, NULL);
     if (rc)
         return rc;
     size_t n = (size_t)s.n_waves;
@@ -298,13 +327,14 @@ vtci_psd_create(vtc_psd_profile **out, const vtc_psd_spec *in)
         vtci_psd_free(p);
         return VTC_ENOMEM;
     }
-    double lw0 = log(w0), du = (log(w1) - lw0) / (double)n, var = 0.0;
+    grid g = make_grid(w0, w1, n);
+    double var = 0.0;
     for (size_t k = 0; k < n; k++) {
-        double I = bin_integral(&s, lw0, du, k);
+        double I = bin_integral(&s, &g, k);
         var += I;
         p->a[k] = sqrt(2.0 * I);
         /* stream positions 2k (frequency in the bin) and 2k + 1 (phase) */
-        p->f[k] = exp(lw0 + ((double)k + uniform(s.seed, 2u * k)) * du) / two_pi;
+        p->f[k] = grid_w(&g, k, uniform(s.seed, 2u * k)) / two_pi;
         p->p[k] = uniform(s.seed, 2u * k + 1u);
     }
     if (!(var > 0.0) || !isfinite(var)) {
