@@ -41,6 +41,7 @@ app_spec_free(app_spec *sp)
     for (i = 0; i < sp->nirr; i++) {
         free(sp->irr[i].x);
         free(sp->irr[i].z);
+        free(sp->irr[i].path_buf);
     }
     free(sp->irr);
     sp->irr = NULL;

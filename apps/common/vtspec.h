@@ -50,15 +50,17 @@ enum {
         "max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP                   \
     }
 
-enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE };
+enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE, APP_SPEC_IRR_PSD };
 
 struct app_spec_irreg {
     int kind;
     const char *spec; /* the -i argument, for messages */
     double wavelength, depth, from, to, phase, at;
-    const char *path; /* profile */
-    double *x, *z;
+    const char *path; /* profile; psd: the table (spectrum=table:FILE) or NULL */
+    double *x, *z;    /* profile: x, z; psd table: frequency, PSD */
     size_t n;
+    vtc_psd_spec psd; /* psd (table pointers set when the model is built) */
+    char *path_buf;   /* psd: the table's name (allocated) */
 };
 
 /* What the options say (strings point into argv). */
@@ -109,6 +111,11 @@ void app_spec_set_speed(app_spec_run *r, double kmh, const char *arg);
 /** The default irregularity when no -i was given, then the profiles read
  *  (at most one from stdin). */
 void app_spec_irregularities(app_spec *sp);
+
+/** Warnings (vtsim: warning: ...) for irregularities that make steps in
+ *  the rail: a windowed harmonic that ends (or, with a phase, starts) off
+ *  zero, a profile with a jump (|dz| > 1 mm at a slope |dz/dx| > 0.02). */
+void app_spec_irreg_warnings(const app_spec *sp);
 
 /** The run length (--length, else run_length_m when set, else the end of
  *  the irregularities + 5 m, else 130 m) into r->length_m and

@@ -1,7 +1,8 @@
 /*
  * app_spec_irreg -- the excitation of a case (vtspec.h): the -i specs
- * (harmonic, cosine, profile), the profile CSV files, the seed's default
- * irregularity, and the irregularities added to a libvtc model.
+ * (harmonic, cosine, profile, psd), the profile and PSD table CSV files,
+ * the seed's default irregularity, the irregularities added to a libvtc
+ * model, and the warnings for steps in the rail.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -27,6 +28,141 @@ bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
     app_die_usage("-i '%s': %s", r->spec, msg);
 }
 
+/* a field NAME=VALUE of length flen at p: the value's start and length */
+static const char *
+field_value(const struct app_spec_irreg *r, const char *p, size_t flen, size_t *nlen, size_t *vlen)
+{
+    const char *eq = memchr(p, '=', flen);
+    if (flen == 0)
+        bad_spec(r, "empty field");
+    if (eq == NULL)
+        bad_spec(r, "expected NAME=VALUE, found '%.*s'", (int)flen, p);
+    *nlen = (size_t)(eq - p);
+    *vlen = flen - *nlen - 1;
+    return eq + 1;
+}
+
+static double
+psd_real(const struct app_spec_irreg *r, const char *name, const char *v, size_t vlen)
+{
+    char num[64];
+    double x;
+    if (vlen >= sizeof num || vlen == 0 ||
+        (memcpy(num, v, vlen), num[vlen] = '\0', app_parse_real(num, &x) != 0))
+        bad_spec(r, "%s: not a number: '%.*s'", name, (int)vlen, v);
+    return x;
+}
+
+#define PSD_FIELDS  "spectrum, band, seed, from, to, rms, taper, waves"
+#define PSD_SPECTRA "german-low, german-high, fra:1..6, china-hs, table:FILE"
+
+/* psd:spectrum=...[,band=LMIN:LMAX][,seed=S][,from=X0][,to=X1][,rms=R]
+ * [,taper=T][,waves=N]; the spectrum's value runs to the next comma */
+static void
+parse_psd(struct app_spec_irreg *r, const char *p)
+{
+    static const char *const names[] = {"spectrum", "band",  "seed",  "from", "to",
+                                        "rms",      "taper", "waves", NULL};
+    unsigned seen = 0;
+    vtc_psd_spec *ps = &r->psd;
+
+    r->kind = APP_SPEC_IRR_PSD;
+    vtc_psd_spec_init(ps);
+    if (*p == '\0')
+        bad_spec(r, "no fields after 'psd:'");
+    for (;;) {
+        const char *comma = strchr(p, ',');
+        size_t flen = comma != NULL ? (size_t)(comma - p) : strlen(p), nlen, vlen;
+        const char *v = field_value(r, p, flen, &nlen, &vlen);
+        char num[64];
+        int k;
+        for (k = 0; names[k] != NULL; k++)
+            if (strlen(names[k]) == nlen && strncmp(names[k], p, nlen) == 0)
+                break;
+        if (names[k] == NULL)
+            bad_spec(r, "unknown field '%.*s' (" PSD_FIELDS ")", (int)nlen, p);
+        if (seen & (1u << k))
+            bad_spec(r, "field '%s' given twice", names[k]);
+        seen |= 1u << k;
+        switch (k) {
+        case 0: /* spectrum */
+            if (vlen == 10 && strncmp(v, "german-low", 10) == 0) {
+                ps->spectrum = VTC_PSD_GERMAN_LOW;
+            } else if (vlen == 11 && strncmp(v, "german-high", 11) == 0) {
+                ps->spectrum = VTC_PSD_GERMAN_HIGH;
+            } else if (vlen == 8 && strncmp(v, "china-hs", 8) == 0) {
+                ps->spectrum = VTC_PSD_CHINA_HS;
+            } else if (vlen >= 4 && strncmp(v, "fra:", 4) == 0) {
+                ps->spectrum = VTC_PSD_FRA;
+                if (vlen != 5 || v[4] < '1' || v[4] > '6')
+                    bad_spec(r, "spectrum: FRA class must be 1..6, found '%.*s'", (int)vlen - 4,
+                             v + 4);
+                ps->fra_class = v[4] - '0';
+            } else if (vlen >= 6 && strncmp(v, "table:", 6) == 0) {
+                ps->spectrum = VTC_PSD_TABLE;
+                if (vlen == 6)
+                    bad_spec(r, "spectrum: table needs a file name (table:FILE)");
+                r->path_buf = app_xrealloc(NULL, vlen - 5, 1);
+                memcpy(r->path_buf, v + 6, vlen - 6);
+                r->path_buf[vlen - 6] = '\0';
+                r->path = r->path_buf;
+            } else {
+                bad_spec(r, "unknown spectrum '%.*s' (" PSD_SPECTRA ")", (int)vlen, v);
+            }
+            break;
+        case 1: { /* band=LMIN:LMAX */
+            const char *c = memchr(v, ':', vlen);
+            if (c == NULL)
+                bad_spec(r, "band: expected LMIN:LMAX (wavelengths in m), found '%.*s'", (int)vlen,
+                         v);
+            ps->lambda_min_m = psd_real(r, "band", v, (size_t)(c - v));
+            ps->lambda_max_m = psd_real(r, "band", c + 1, vlen - (size_t)(c - v) - 1);
+            if (!(ps->lambda_min_m > 0.0) || !(ps->lambda_min_m < ps->lambda_max_m))
+                bad_spec(r, "band: need 0 < LMIN < LMAX, found '%.*s'", (int)vlen, v);
+            break;
+        }
+        case 2: /* seed */
+            if (vlen >= sizeof num || vlen == 0 ||
+                (memcpy(num, v, vlen), num[vlen] = '\0', app_parse_u64(num, &ps->seed) != 0))
+                bad_spec(r, "seed: not an unsigned integer: '%.*s'", (int)vlen, v);
+            break;
+        case 3:
+            ps->from_m = psd_real(r, "from", v, vlen);
+            break;
+        case 4:
+            ps->to_m = psd_real(r, "to", v, vlen);
+            break;
+        case 5:
+            ps->rms_m = psd_real(r, "rms", v, vlen);
+            if (!(ps->rms_m > 0.0))
+                bad_spec(r, "rms must be > 0");
+            break;
+        case 6:
+            ps->taper_m = psd_real(r, "taper", v, vlen);
+            if (!(ps->taper_m >= 0.0))
+                bad_spec(r, "taper must be >= 0");
+            break;
+        default: {
+            uint32_t nw;
+            if (vlen >= sizeof num || vlen == 0 ||
+                (memcpy(num, v, vlen), num[vlen] = '\0', app_parse_u32(num, 16, 65536, &nw) != 0))
+                bad_spec(r, "waves: not an integer in 16..65536: '%.*s'", (int)vlen, v);
+            ps->n_waves = (int32_t)nw;
+            break;
+        }
+        }
+        if (comma == NULL)
+            break;
+        p = comma + 1;
+    }
+    if (!(seen & 1u))
+        bad_spec(r, "missing spectrum=NAME (" PSD_SPECTRA ")");
+    if (!(ps->from_m < ps->to_m))
+        bad_spec(r, "from must be below to");
+    r->from = ps->from_m;
+    r->to = ps->to_m;
+}
+
 void
 spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
 {
@@ -44,6 +180,10 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
     if (colon == NULL)
         bad_spec(r, "expected KIND:FIELDS, KIND one of harmonic, cosine, profile");
     klen = (size_t)(colon - spec);
+    if (klen == 3 && strncmp(spec, "psd", 3) == 0) {
+        parse_psd(r, colon + 1);
+        return;
+    }
     if (klen == 7 && strncmp(spec, "profile", 7) == 0) {
         r->kind = APP_SPEC_IRR_PROFILE;
         r->path = colon + 1;
@@ -179,18 +319,124 @@ load_profile(app_spec *sp, struct app_spec_irreg *r)
     app_close_input(&sp->pf);
 }
 
+/* A PSD table: columns f_1_m and S_m2_1_m (cycles per metre), or
+ * omega_rad_m and S_m2_rad_m; frequencies increasing, PSD > 0. */
+static void
+load_psd_table(app_spec *sp, struct app_spec_irreg *r)
+{
+    const char *name;
+    size_t iff, iS, cap = 0;
+    int rc, cyc = 1;
+
+    sp->pf = app_open_input(r->path, 1, &name);
+    app_csv_init(&sp->csv, sp->pf, name);
+    sp->have_csv = 1;
+    if ((rc = app_csv_read_header(&sp->csv)) != APP_CSV_OK)
+        die_profile(sp, name, rc);
+    if (app_csv_find_column(&sp->csv, "f_1_m", &iff) != APP_CSV_OK) {
+        cyc = 0;
+        if (app_csv_find_column(&sp->csv, "omega_rad_m", &iff) != APP_CSV_OK) {
+            app_csv_fail(&sp->csv, 1, "no column 'f_1_m' or 'omega_rad_m'");
+            die_profile(sp, name, APP_CSV_EDATA);
+        }
+    }
+    if ((rc = app_csv_find_column(&sp->csv, cyc ? "S_m2_1_m" : "S_m2_rad_m", &iS)) != APP_CSV_OK)
+        die_profile(sp, name, rc);
+    r->psd.table_unit = cyc ? VTC_PSD_CYCLES_M : VTC_PSD_RAD_M;
+    for (;;) {
+        double f, S;
+        rc = app_csv_read_row(&sp->csv);
+        if (rc == APP_CSV_EOF)
+            break;
+        if (rc != APP_CSV_OK)
+            die_profile(sp, name, rc);
+        if ((rc = app_csv_number(&sp->csv, iff, &f)) != APP_CSV_OK ||
+            (rc = app_csv_number(&sp->csv, iS, &S)) != APP_CSV_OK)
+            die_profile(sp, name, rc);
+        if (!(f > 0.0) || !(S > 0.0)) {
+            app_csv_fail(&sp->csv, 0, "%s must be > 0",
+                         !(f > 0.0) ? (cyc ? "f_1_m" : "omega_rad_m")
+                                    : (cyc ? "S_m2_1_m" : "S_m2_rad_m"));
+            die_profile(sp, name, APP_CSV_EDATA);
+        }
+        if (r->n > 0 && !(f > r->x[r->n - 1])) {
+            char a[32], b[32];
+            app_csv_fail(&sp->csv, 0, "%s not increasing (%s after %s)",
+                         cyc ? "f_1_m" : "omega_rad_m", app_fmt_real(a, f),
+                         app_fmt_real(b, r->x[r->n - 1]));
+            die_profile(sp, name, APP_CSV_EDATA);
+        }
+        if (r->n == cap) {
+            size_t c2 = cap;
+            r->x = app_grow(r->x, &c2, r->n, sizeof *r->x);
+            r->z = app_grow(r->z, &cap, r->n, sizeof *r->z);
+        }
+        r->x[r->n] = f;
+        r->z[r->n] = S;
+        r->n++;
+    }
+    if (r->n < 2) {
+        app_csv_fail(&sp->csv, sp->csv.line + 1, "%zu data row%s, at least 2 needed", r->n,
+                     r->n == 1 ? "" : "s");
+        die_profile(sp, name, APP_CSV_EDATA);
+    }
+    app_csv_free(&sp->csv);
+    sp->have_csv = 0;
+    app_close_input(&sp->pf);
+    r->psd.table_freq = r->x;
+    r->psd.table_psd = r->z;
+    r->psd.table_n = r->n;
+}
+
+/* libvtc's check of a psd spec, as one line naming what is wrong */
+static void
+check_psd(const struct app_spec_irreg *r)
+{
+    const vtc_psd_spec *ps = &r->psd;
+    double lmin, lmax, var;
+    char a[32], b[32];
+    int rc = vtc_psd_band(ps, &lmin, &lmax, &var);
+    if (rc == VTC_OK) {
+        vtc_psd_profile *p = NULL;
+        rc = vtc_psd_profile_create(&p, ps);
+        vtc_psd_profile_free(p);
+        if (rc == VTC_ERANGE)
+            bad_spec(r, "the window from..to is shorter than its two tapers (taper=T)");
+    }
+    if (rc == VTC_OK)
+        return;
+    if (rc == VTC_ENOMEM)
+        app_die_nomem();
+    if (ps->spectrum == VTC_PSD_TABLE) {
+        double c = ps->table_unit == VTC_PSD_CYCLES_M ? 1.0 : 6.283185307179586476925286766559;
+        bad_spec(r, "band outside the table's wavelengths %s:%s m",
+                 app_fmt_real(a, c / ps->table_freq[ps->table_n - 1]),
+                 app_fmt_real(b, c / ps->table_freq[0]));
+    }
+    bad_spec(r, "band: wavelengths from 0.01 m to 100 km with LMIN < LMAX (the default band "
+                "of this spectrum and the one given)");
+}
+
 static void
 load_profiles(app_spec *sp)
 {
     size_t i, nstdin = 0;
     for (i = 0; i < sp->nirr; i++)
-        if (sp->irr[i].kind == APP_SPEC_IRR_PROFILE && strcmp(sp->irr[i].path, "-") == 0)
+        if ((sp->irr[i].kind == APP_SPEC_IRR_PROFILE ||
+             (sp->irr[i].kind == APP_SPEC_IRR_PSD && sp->irr[i].path != NULL)) &&
+            strcmp(sp->irr[i].path, "-") == 0)
             nstdin++;
     if (nstdin > 1)
         app_die_usage("-i: only one profile can come from the standard input");
-    for (i = 0; i < sp->nirr; i++)
+    for (i = 0; i < sp->nirr; i++) {
         if (sp->irr[i].kind == APP_SPEC_IRR_PROFILE)
             load_profile(sp, &sp->irr[i]);
+        if (sp->irr[i].kind == APP_SPEC_IRR_PSD) {
+            if (sp->irr[i].path != NULL)
+                load_psd_table(sp, &sp->irr[i]);
+            check_psd(&sp->irr[i]);
+        }
+    }
 }
 
 /* The seed's case when no -i is given. */
@@ -217,7 +463,7 @@ spec_irreg_end(const app_spec *sp)
     size_t i;
     for (i = 0; i < sp->nirr; i++) {
         const struct app_spec_irreg *r = &sp->irr[i];
-        double e = r->kind == APP_SPEC_IRR_HARMONIC ? r->to
+        double e = (r->kind == APP_SPEC_IRR_HARMONIC || r->kind == APP_SPEC_IRR_PSD) ? r->to
                    : r->kind == APP_SPEC_IRR_COSINE ? r->at + r->wavelength
                                                     : r->x[r->n - 1];
         if (isfinite(e) && e > end)
@@ -241,6 +487,9 @@ spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
         case APP_SPEC_IRR_COSINE:
             rc = vtc_model_add_cosine(m, r->wavelength, r->depth, r->at);
             break;
+        case APP_SPEC_IRR_PSD:
+            rc = vtc_model_add_psd(m, &r->psd);
+            break;
         default:
             rc = vtc_model_add_profile(m, r->x, r->z, r->n);
             break;
@@ -262,4 +511,90 @@ app_spec_irregularities(app_spec *sp)
     if (sp->nirr == 0)
         default_irreg(sp);
     load_profiles(sp);
+}
+
+/* ---- warnings: steps in the rail ---- */
+
+static char *
+fmt3(char *buf, double v)
+{
+    snprintf(buf, 32, "%.3g", v);
+    return buf;
+}
+
+static double
+harmonic_z(const struct app_spec_irreg *r, double x)
+{
+    double s = isfinite(r->from) ? x - r->from : x;
+    return 0.5 * r->depth *
+           (1.0 - cos(6.283185307179586476925286766559 * s / r->wavelength + r->phase));
+}
+
+/* a step is worth a warning above 1 um or 1e-6 of the depth, whichever is larger */
+static int
+is_step(double step, double depth)
+{
+    return fabs(step) > 1e-6 && fabs(step) > 1e-6 * fabs(depth);
+}
+
+static void
+warn_harmonic(const struct app_spec_irreg *r)
+{
+    char a[32], b[32], c[32];
+    if (isfinite(r->from) && is_step(harmonic_z(r, r->from), r->depth))
+        app_diag("warning: -i '%s': a step of %s mm into the rail at x = %s m (the phase "
+                 "starts the harmonic off zero)",
+                 r->spec, fmt3(a, 1e3 * harmonic_z(r, r->from)), app_fmt_real(b, r->from));
+    if (isfinite(r->to) && is_step(harmonic_z(r, r->to), r->depth)) {
+        /* the nearest end where the harmonic is back at zero:
+         * 2 pi s / L + phase = 2 pi k, s > 0 */
+        double x0 = isfinite(r->from) ? r->from : 0.0, L = r->wavelength;
+        double q = r->phase / 6.283185307179586476925286766559;
+        double k = floor((r->to - x0) / L + q + 0.5);
+        double end = x0 + L * (k - q);
+        if (!(end > (isfinite(r->from) ? r->from : -HUGE_VAL)))
+            end += L;
+        app_diag("warning: -i '%s': ends mid-period, a step of %s mm out of the rail at x = %s m; "
+                 "the nearest whole-period end is to=%s",
+                 r->spec, fmt3(a, 1e3 * harmonic_z(r, r->to)), app_fmt_real(b, r->to),
+                 (snprintf(c, sizeof c, "%.10g", end), c));
+    }
+}
+
+/* jump: |dz| > 1 mm between consecutive points at a chord slope > 0.02 */
+static void
+warn_profile(const struct app_spec_irreg *r)
+{
+    size_t i, n = 0, worst = 0;
+    double wd = 0.0;
+    char a[32], b[32], c[32], d[32];
+    for (i = 1; i < r->n; i++) {
+        double dz = fabs(r->z[i] - r->z[i - 1]), dx = r->x[i] - r->x[i - 1];
+        if (dz > 1e-3 && dz > 0.02 * dx) {
+            n++;
+            if (dz > wd) {
+                wd = dz;
+                worst = i;
+            }
+        }
+    }
+    if (n == 0)
+        return;
+    app_diag("warning: %s: %zu jump%s above 1 mm at a slope above 0.02; the largest, %s mm, "
+             "from x = %s to %s m (slope %s)",
+             r->path, n, n == 1 ? "" : "s", fmt3(a, 1e3 * (r->z[worst] - r->z[worst - 1])),
+             app_fmt_real(b, r->x[worst - 1]), app_fmt_real(c, r->x[worst]),
+             fmt3(d, (r->z[worst] - r->z[worst - 1]) / (r->x[worst] - r->x[worst - 1])));
+}
+
+void
+app_spec_irreg_warnings(const app_spec *sp)
+{
+    size_t i;
+    for (i = 0; i < sp->nirr; i++) {
+        if (sp->irr[i].kind == APP_SPEC_IRR_HARMONIC)
+            warn_harmonic(&sp->irr[i]);
+        else if (sp->irr[i].kind == APP_SPEC_IRR_PROFILE)
+            warn_profile(&sp->irr[i]);
+    }
 }

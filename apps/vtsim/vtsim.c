@@ -66,6 +66,14 @@ static const char help_text[] =
     "      harmonic:wavelength=L,depth=A[,from=X0][,to=X1][,phase=RAD]\n"
     "      cosine:wavelength=L,depth=A,at=X   (depth > 0 dip, < 0 bump)\n"
     "      profile:FILE                       (CSV with x_m and z_m; - = stdin)\n"
+    "      psd:spectrum=NAME[,band=LMIN:LMAX][,seed=S][,from=X0][,to=X1][,rms=R]\n"
+    "          [,taper=T][,waves=N]  random profile from a one-sided PSD; NAME is\n"
+    "          german-low, german-high, fra:1..6, china-hs or table:FILE (CSV\n"
+    "          with f_1_m and S_m2_1_m, or omega_rad_m and S_m2_rad_m); band in m\n"
+    "          (default per spectrum), seed 1, rms in m, ramps of T m (default\n"
+    "          LMAX) at finite window ends, N cosines (256)\n"
+    "  A harmonic ending off zero and a profile jumping by more than 1 mm at a\n"
+    "  slope above 0.02 are warned about on stderr (vtsim(1)).\n"
     "\n"
     "Run and output:\n"
     "      --length M        distance wheelset 1 travels (default: the end of\n"
@@ -576,6 +584,7 @@ main(int argc, char **argv)
         return EX_OK;
     }
     select_channels();
+    app_spec_irreg_warnings(&G.cfg.spec);
     run();
     cleanup();
     return EX_OK;
