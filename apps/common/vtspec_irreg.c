@@ -409,9 +409,9 @@ check_psd(const struct app_spec_irreg *r)
         app_die_nomem();
     if (ps->spectrum == VTC_PSD_TABLE) {
         double c = ps->table_unit == VTC_PSD_CYCLES_M ? 1.0 : 6.283185307179586476925286766559;
-        bad_spec(r, "band outside the table's wavelengths %s:%s m",
-                 app_fmt_real(a, c / ps->table_freq[ps->table_n - 1]),
-                 app_fmt_real(b, c / ps->table_freq[0]));
+        snprintf(a, sizeof a, "%.6g", c / ps->table_freq[ps->table_n - 1]);
+        snprintf(b, sizeof b, "%.6g", c / ps->table_freq[0]);
+        bad_spec(r, "band outside the table's wavelengths %s:%s m", a, b);
     }
     bad_spec(r, "band: wavelengths from 0.01 m to 100 km with LMIN < LMAX (the default band "
                 "of this spectrum and the one given)");

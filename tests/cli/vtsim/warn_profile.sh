@@ -1,0 +1,10 @@
+#!/bin/sh
+# a profile with a jump of more than 1 mm at a slope above 0.02 between
+# consecutive points: one warning line, the run unchanged; a steep but
+# smooth profile (1.5 mm over 0.25 m, slope 0.006) is not warned about
+printf 'x_m,z_m\n0,0\n1,0\n1.01,0.003\n2,0.003\n3,0.0005\n3.02,0\n' > jump.csv
+vtsim -i profile:jump.csv --length 1 --dx 0.5 --channels x_m,z0_w1_m
+echo "exit $?"
+printf 'x_m,z_m\n0,0\n0.25,0.0015\n0.5,0.003\n' > smooth.csv
+vtsim -i profile:smooth.csv --length 1 --dx 0.5 --channels x_m
+echo "exit $?"
