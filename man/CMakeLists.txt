@@ -37,6 +37,9 @@ set(LIBVTC_MAN_LINKS
   vtc_sim_create vtc_sim_free vtc_sim_errmsg vtc_sim_advance vtc_sim_time vtc_sim_dt
   vtc_sim_probe_count vtc_sim_probe_name vtc_sim_probes vtc_sim_state
   vtc_sim_track_origin vtc_sim_stats_get vtc_sundials_version_string vtc_method_available)
+# random profiles (PSD)
+list(APPEND LIBVTC_MAN_LINKS vtc_psd_spec_init vtc_psd_eval vtc_psd_band
+  vtc_psd_profile_create vtc_psd_profile_free vtc_psd_profile_eval vtc_model_add_psd)
 set(LIBVTC_MAN_LINKS ${LIBVTC_MAN_LINKS} PARENT_SCOPE)
 
 foreach(page ${VTC_MAN_PAGES})
