@@ -51,6 +51,12 @@ variance(const double *z, size_t n)
 static void
 fft(double *re, double *im, size_t n)
 {
+    double *c = malloc(n / 2 * sizeof *c), *s = malloc(n / 2 * sizeof *s);
+    ck_assert(c && s);
+    for (size_t k = 0; k < n / 2; k++) {
+        c[k] = cos(two_pi * (double)k / (double)n);
+        s[k] = -sin(two_pi * (double)k / (double)n);
+    }
     for (size_t i = 1, j = 0; i < n; i++) {
         size_t bit = n >> 1;
         for (; j & bit; bit >>= 1)
@@ -66,19 +72,21 @@ fft(double *re, double *im, size_t n)
         }
     }
     for (size_t len = 2; len <= n; len <<= 1) {
-        double a = -two_pi / (double)len;
+        size_t step = n / len;
         for (size_t i = 0; i < n; i += len)
             for (size_t k = 0; k < len / 2; k++) {
-                double c = cos(a * (double)k), s = sin(a * (double)k);
+                double wc = c[k * step], ws = s[k * step];
                 double *ur = &re[i + k], *ui = &im[i + k];
                 double *vr = &re[i + k + len / 2], *vi = &im[i + k + len / 2];
-                double tr = *vr * c - *vi * s, ti = *vr * s + *vi * c;
+                double tr = *vr * wc - *vi * ws, ti = *vr * ws + *vi * wc;
                 *vr = *ur - tr;
                 *vi = *ui - ti;
                 *ur += tr;
                 *ui += ti;
             }
     }
+    free(c);
+    free(s);
 }
 
 /* ---- the spectra at a point, typed again from the published forms ---- */
