@@ -301,10 +301,12 @@ START_TEST(sample_20km)
         check_sample(kind[i], 5, &rv, &db, &rho);
         ck_assert_msg(fabs(rv) < 0.03, "spectrum %d: variance off by %g", kind[i], rv);
         ck_assert_msg(db < 1.5, "spectrum %d: Welch PSD off by %g dB", kind[i], db);
-        /* a period P shorter than the run would give a correlation ~1 at P;
-         * a finite sum of cosines keeps |rho| of order sqrt(sum of w_k^2),
-         * w_k the bins' shares of the variance (0.1 to 0.2 here) */
-        ck_assert_msg(rho < 0.5, "spectrum %d: autocorrelation %g beyond 2 lambda_max", kind[i],
+        /* a period P shorter than the run would give a correlation ~1 at P.
+         * The variance sits in a few bins at the bottom of the band (the
+         * spectra fall as Omega^-2 to Omega^-3.4), so the sample's |rho|
+         * at long lags is of order sqrt(sum of w_k^2), w_k the bins' shares:
+         * 0.32 to 0.51 over seeds 1..10 (TB/T 3352 the highest) */
+        ck_assert_msg(rho < 0.6, "spectrum %d: autocorrelation %g beyond 2 lambda_max", kind[i],
                       rho);
     }
 }
