@@ -114,7 +114,8 @@ void app_spec_irregularities(app_spec *sp);
 
 /** Warnings (vtsim: warning: ...) for irregularities that make steps in
  *  the rail: a windowed harmonic that ends (or, with a phase, starts) off
- *  zero, a profile with a jump (|dz| > 1 mm at a slope |dz/dx| > 0.02). */
+ *  zero, a profile with a jump (|dz| > 1 mm at a slope |dz/dx| > 0.02), a
+ *  windowed random profile with taper=0. */
 void app_spec_irreg_warnings(const app_spec *sp);
 
 /** The run length (--length, else run_length_m when set, else the end of

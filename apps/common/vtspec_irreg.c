@@ -522,6 +522,14 @@ fmt3(char *buf, double v)
     return buf;
 }
 
+/* a position */
+static char *
+fmtx(char *buf, double v)
+{
+    snprintf(buf, 32, "%.10g", v);
+    return buf;
+}
+
 static double
 harmonic_z(const struct app_spec_irreg *r, double x)
 {
@@ -544,7 +552,7 @@ warn_harmonic(const struct app_spec_irreg *r)
     if (isfinite(r->from) && is_step(harmonic_z(r, r->from), r->depth))
         app_diag("warning: -i '%s': a step of %s mm into the rail at x = %s m (the phase "
                  "starts the harmonic off zero)",
-                 r->spec, fmt3(a, 1e3 * harmonic_z(r, r->from)), app_fmt_real(b, r->from));
+                 r->spec, fmt3(a, 1e3 * harmonic_z(r, r->from)), fmtx(b, r->from));
     if (isfinite(r->to) && is_step(harmonic_z(r, r->to), r->depth)) {
         /* the nearest end where the harmonic is back at zero:
          * 2 pi s / L + phase = 2 pi k, s > 0 */
@@ -556,7 +564,7 @@ warn_harmonic(const struct app_spec_irreg *r)
             end += L;
         app_diag("warning: -i '%s': ends mid-period, a step of %s mm out of the rail at x = %s m; "
                  "the nearest whole-period end is to=%s",
-                 r->spec, fmt3(a, 1e3 * harmonic_z(r, r->to)), app_fmt_real(b, r->to),
+                 r->spec, fmt3(a, 1e3 * harmonic_z(r, r->to)), fmtx(b, r->to),
                  (snprintf(c, sizeof c, "%.10g", end), c));
     }
 }
@@ -583,8 +591,32 @@ warn_profile(const struct app_spec_irreg *r)
     app_diag("warning: %s: %zu jump%s above 1 mm at a slope above 0.02; the largest, %s mm, "
              "from x = %s to %s m (slope %s)",
              r->path, n, n == 1 ? "" : "s", fmt3(a, 1e3 * (r->z[worst] - r->z[worst - 1])),
-             app_fmt_real(b, r->x[worst - 1]), app_fmt_real(c, r->x[worst]),
+             fmtx(b, r->x[worst - 1]), fmtx(c, r->x[worst]),
              fmt3(d, (r->z[worst] - r->z[worst - 1]) / (r->x[worst] - r->x[worst - 1])));
+}
+
+/* a random profile with taper=0: the steps at the finite window ends */
+static void
+warn_psd(const struct app_spec_irreg *r)
+{
+    vtc_psd_profile *p = NULL;
+    double x[2], z[2];
+    char a[32], b[32];
+    int k;
+    if (r->psd.taper_m != 0.0 || vtc_psd_profile_create(&p, &r->psd) != VTC_OK)
+        return;
+    /* the value just inside each end: the profile without its window */
+    x[0] = r->psd.from_m;
+    x[1] = r->psd.to_m;
+    for (k = 0; k < 2; k++)
+        if (!isfinite(x[k]) || vtc_psd_profile_eval(p, &x[k], &z[k], 1) != VTC_OK)
+            z[k] = 0.0;
+    vtc_psd_profile_free(p);
+    for (k = 0; k < 2; k++)
+        if (is_step(z[k], 0.0))
+            app_diag("warning: -i '%s': taper=0 makes a step of %s mm %s the rail at x = %s m "
+                     "(a ramp: taper=T)",
+                     r->spec, fmt3(a, 1e3 * z[k]), k == 0 ? "into" : "out of", fmtx(b, x[k]));
 }
 
 void
@@ -596,5 +628,7 @@ app_spec_irreg_warnings(const app_spec *sp)
             warn_harmonic(&sp->irr[i]);
         else if (sp->irr[i].kind == APP_SPEC_IRR_PROFILE)
             warn_profile(&sp->irr[i]);
+        else if (sp->irr[i].kind == APP_SPEC_IRR_PSD)
+            warn_psd(&sp->irr[i]);
     }
 }
