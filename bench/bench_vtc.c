@@ -2,7 +2,9 @@
  * 25 m on) at 350 km/h over LENGTH metres with the default (converged)
  * model; one process per measurement.  Prints one CSV row:
  *   length_m,rail,dt_s,steps,sim_s,cpu_s,wall_s,rtf,ns_per_step,maxrss_kib
- * usage: bench_vtc LENGTH_M [KEY=VALUE ...] */
+ * usage: bench_vtc LENGTH_M [psd] [KEY=VALUE ...]
+ * psd: a German low-interference random profile (vtc_model_add_psd,
+ * defaults: 1-80 m, 256 cosines, whole track) instead of the harmonic. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -31,8 +33,13 @@ main(int argc, char **argv)
     vtc_params_init(&p);
     p.speed_m_s = 350.0 / 3.6;
     p.run_length_m = length;
+    int psd = 0;
     for (int i = 2; i < argc; i++) {
         char key[64];
+        if (strcmp(argv[i], "psd") == 0) {
+            psd = 1;
+            continue;
+        }
         double v;
         if (sscanf(argv[i], "%63[^=]=%lf", key, &v) != 2 || vtc_params_set(&p, key, v)) {
             fprintf(stderr, "bench_vtc: bad setting %s\n", argv[i]);
@@ -41,7 +48,11 @@ main(int argc, char **argv)
     }
     vtc_model *m;
     vtc_sim *s;
-    if (vtc_model_create(&m, &p) || vtc_model_add_harmonic(m, 10.0, 0.005, 25.0, HUGE_VAL, 0.0) ||
+    vtc_psd_spec ps;
+    vtc_psd_spec_init(&ps);
+    if (vtc_model_create(&m, &p) ||
+        (psd ? vtc_model_add_psd(m, &ps)
+             : vtc_model_add_harmonic(m, 10.0, 0.005, 25.0, HUGE_VAL, 0.0)) ||
         vtc_sim_create(&s, m)) {
         fprintf(stderr, "bench_vtc: set-up failed\n");
         return 1;

@@ -24,6 +24,8 @@ while [ "$i" -lt "$runs" ]; do
     for len in 200 2000; do
         printf '%s,' "$i" >> "$res"
         "$bench" "$len" >> "$res"
+        printf 'psd,' >> "$res"
+        "$bench" "$len" psd >> "$res"
     done
     printf 'modal,' >> "$res"; "$bench" 200 rail_model=1 rail_length_m=0 dt_s=1e-4 >> "$res"
     i=$((i + 1))
@@ -40,7 +42,8 @@ rows = {}
 for line in open(res):
     f = line.strip().split(',')
     tag, length, rail, dt, steps, sim, c, w, rtf, nsps, rss = f
-    key = ('modal, fixed rail (auto length)' if tag == 'modal' else rail + ' section', float(length))
+    key = ('modal, fixed rail (auto length)' if tag == 'modal' else
+           'element section, German-low random profile (PSD)' if tag == 'psd' else rail + ' section', float(length))
     rows.setdefault(key, []).append(dict(dt=float(dt), sim=float(sim), cpu=float(c), wall=float(w), rtf=float(rtf), ns=float(nsps), rss=int(rss)))
 def med(k, f): return st.median(r[f] for r in rows[k])
 print('<!-- libvtc -->')
@@ -59,15 +62,23 @@ print('Case: the seed\'s single harmonic (10 m, 5 mm) continuous from x = 25 m, 
       '(element rail, travelling section), Zhai\'s method at the automatic step, the 31 probes read after every step (as `vtsim` does). '
       'CPU = `CLOCK_PROCESS_CPUTIME_ID` of the integration loop; real-time factor = simulated seconds / CPU seconds; '
       'peak RSS = `ru_maxrss` of the whole process.\n')
+print('The random-profile rows run the same model over a German low-interference profile (`vtc_model_add_psd` with its defaults: '
+      '1–80 m, 256 cosines, seed 1, whole track) instead of the harmonic.\n')
 print('| rail | run | dt s | steps | simulated s | CPU s (median) | **real-time factor** | ns per step | peak RSS MiB |')
 print('|---|---|---|---|---|---|---|---|---|')
-for k in sorted(rows, key=lambda k: (k[0] != 'element section', k[1])):
+for k in sorted(rows, key=lambda k: (k[0] != 'element section', k[0].startswith('modal'), k[1])):
     print('| %s | %g m | %g | %d | %.3f | %.3f | **%.1f×** | %.0f | %.1f |' % (k[0], k[1], med(k, 'dt'), round(med(k, 'sim') / med(k, 'dt')), med(k, 'sim'), med(k, 'cpu'), med(k, 'rtf'), med(k, 'ns'), med(k, 'rss') / 1024))
 a, b = ('element section', 200.0), ('element section', 2000.0)
 if a in rows and b in rows:
     ratios = [rb['cpu'] / ra['cpu'] for ra, rb in zip(rows[a], rows[b])]
     print()
     print('2 km / 200 m, side by side per run: CPU ratio median **%.2f** (target ≤ 11; distance ratio 10), peak RSS %.1f / %.1f MiB.' % (st.median(ratios), med(b, 'rss') / 1024, med(a, 'rss') / 1024))
+pa, pb = ('element section, German-low random profile (PSD)', 200.0), ('element section, German-low random profile (PSD)', 2000.0)
+if pa in rows and pb in rows and a in rows and b in rows:
+    pr = [rb['cpu'] / ra['cpu'] for ra, rb in zip(rows[pa], rows[pb])]
+    ph = [rp['cpu'] / rh['cpu'] for rp, rh in zip(rows[pb], rows[b])]
+    print()
+    print('Random profile: 2 km / 200 m CPU ratio median **%.2f**, peak RSS %.1f / %.1f MiB; per metre against the harmonic (2 km, side by side per run): **%.2f×** (%.0f against %.0f ns per step).' % (st.median(pr), med(pb, 'rss') / 1024, med(pa, 'rss') / 1024, st.median(ph), med(pb, 'ns'), med(b, 'ns')))
 PY
 python3 "$(dirname "$0")/section.py" "$out" libvtc < "$res.md"
 rm -f "$res.md"
