@@ -120,11 +120,10 @@ vtc_psd_spec_init(vtc_psd_spec *s)
 int
 vtci_psd_spec_copy(const vtc_psd_spec *in, vtc_psd_spec *out)
 {
-    if (!in || !out || in->size < offsetof(vtc_psd_spec, lambda_min_m))
+    if (!in || !out || in->size < offsetof(vtc_psd_spec, lambda_min_m) || in->size > sizeof *out)
         return VTC_EINVAL;
     vtc_psd_spec_init(out);
-    size_t n = in->size < sizeof *out ? in->size : sizeof *out;
-    memcpy(out, in, n);
+    memcpy(out, in, in->size);
     out->size = sizeof *out;
     return VTC_OK;
 }

@@ -9,7 +9,8 @@
 #include "vtc/vtc.h"
 
 /* The caller's spec (any size) completed with the defaults into *out;
- * VTC_EINVAL for a NULL pointer or a size below the first fields. */
+ * VTC_EINVAL for a NULL pointer, a size below the first fields (up to
+ * seed) or above sizeof(vtc_psd_spec). */
 int vtci_psd_spec_copy(const vtc_psd_spec *in, vtc_psd_spec *out);
 
 /* Create a profile (vtc_psd_profile_create()'s checks and status codes). */

@@ -488,6 +488,8 @@ START_TEST(errors)
     ck_assert(lmin == 1.0 && lmax == 80.0);
     s.size = 4;
     ck_assert_int_eq(vtc_psd_band(&s, NULL, NULL, NULL), VTC_EINVAL);
+    s.size = (uint32_t)sizeof s + 8;
+    ck_assert_int_eq(vtc_psd_band(&s, NULL, NULL, NULL), VTC_EINVAL);
     ck_assert_int_eq(vtc_model_add_psd(NULL, &s), VTC_EINVAL);
 }
 END_TEST
