@@ -317,8 +317,8 @@ VTC_API int vtc_model_irreg(const vtc_model *m, double x_m, double *z_m);
  * metre instead (f = Omega / 2 pi, S_f = 2 pi S_Omega in m^2/(1/m)).
  * The profile is z0(x) = w(x) sum_k a_k cos(Omega_k x + phi_k) with a fixed
  * number of cosines: the band is cut into n_waves bins of equal width in
- * log Omega, a_k = sqrt(2 * integral of S over bin k), Omega_k drawn in bin
- * k (uniform in log Omega) and phi_k uniform in [0, 2 pi), both from the
+ * u = ln(Omega + 4 Omega_min), a_k = sqrt(2 * integral of S over bin k),
+ * Omega_k drawn in bin k (uniform in u) and phi_k uniform in [0, 2 pi), both from the
  * seed by libvtc's own generator (splitmix64), the same on every machine;
  * w(x) is the window (1 inside, 0 outside, raised-cosine ramps of length
  * taper_m at its finite ends).  z0 at x depends on the spec only, not on
@@ -347,7 +347,7 @@ typedef struct vtc_psd_spec {
     uint32_t size;            /* sizeof(vtc_psd_spec) */
     int32_t spectrum;         /* enum vtc_psd_kind (VTC_PSD_GERMAN_LOW) */
     int32_t fra_class;        /* VTC_PSD_FRA: 1..6 (6) */
-    int32_t n_waves;          /* cosines in the sum, 16..65536, 0 = 1024 */
+    int32_t n_waves;          /* cosines in the sum, 16..65536, 0 = 256 */
     uint64_t seed;            /* random phases and frequencies (1) */
     double lambda_min_m;      /* shortest wavelength, 0 = the spectrum's default */
     double lambda_max_m;      /* longest wavelength, 0 = the spectrum's default */
