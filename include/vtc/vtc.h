@@ -353,7 +353,8 @@ typedef struct vtc_psd_spec {
     double lambda_max_m;      /* longest wavelength, 0 = the spectrum's default */
     double from_m, to_m;      /* window (-HUGE_VAL, HUGE_VAL = the whole track) */
     double taper_m;           /* ramp at each finite window end; < 0 = auto (-1):
-                              lambda_max, at most a quarter of the window */
+                                 10 lambda_min, at most lambda_max and a quarter
+                                 of the window */
     double rms_m;             /* > 0: amplitudes scaled to this RMS; 0 = as S (0) */
     const double *table_freq; /* VTC_PSD_TABLE: table_n frequencies, > 0, increasing */
     const double *table_psd;  /* VTC_PSD_TABLE: table_n one-sided PSD values, > 0 */

@@ -349,7 +349,11 @@ vtci_psd_create(vtc_psd_profile **out, const vtc_psd_spec *in)
     p->to = s.to_m;
     double T = s.taper_m;
     if (T < 0.0) {
-        T = two_pi / w0;
+        /* ten shortest wavelengths (the ramp's own spectrum then lies at
+         * wavelengths above about 2 T, inside the band), at most the longest */
+        T = 10.0 * two_pi / w1;
+        if (T > two_pi / w0)
+            T = two_pi / w0;
         if (isfinite(s.from_m) && isfinite(s.to_m) && T > 0.25 * (s.to_m - s.from_m))
             T = 0.25 * (s.to_m - s.from_m);
     }

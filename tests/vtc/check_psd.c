@@ -339,6 +339,14 @@ START_TEST(seed_window_rms)
     ck_assert_double_eq_tol(b[i], a[i] * 0.5 * (1.0 - cos(0.5 * two_pi * 12.5 / 50.0)),
                             1e-11 * fabs(a[i]) + 1e-18);
     free(b);
+    /* the default ramp: 10 lambda_min = 10 m (German, 1-80 m) */
+    s.taper_m = -1.0;
+    b = sample(&s, 0.0, 20000);
+    i = (size_t)(305.0 / DX);
+    ck_assert_double_eq_tol(b[i], 0.5 * a[i], 1e-11 * fabs(a[i]) + 1e-18);
+    i = (size_t)(310.0 / DX);
+    ck_assert(b[i] == a[i]);
+    free(b);
     /* a different start of the sample (evaluated in another order) */
     s.from_m = -HUGE_VAL;
     s.to_m = HUGE_VAL;
