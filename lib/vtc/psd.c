@@ -12,6 +12,12 @@
 
 #include "vtci_psd.h"
 
+/* no fused multiply-add: the same rounding on every target (GCC in ISO C
+ * mode does not contract; clang does unless told) */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 static const double two_pi = 6.283185307179586476925286766559;
 
 struct vtc_psd_profile {
