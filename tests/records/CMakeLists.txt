@@ -27,21 +27,21 @@ set(RECORDS_GATES_EMD
     "emd:R4/impacts:corr>=0.28"   # [0.323: bi]
     "emd:R:components<=16")       # [13]
 # The default method (emd_opts_init: EMD_PRESET_IEMD, classic sifting and
-# the regrouping of docs/emd-algorithms.md §3.13) as it is now, each gate
+# the regrouping of docs/emd-algorithms.md §3.13, with its leak transfer) as it is now, each gate
 # below the worst value measured on this subset (in brackets, same build)
 # with a margin: regression guards, not the targets.  The targets it is
 # meant to meet, not all met yet (docs/records-benchmark.md):
 #   R1 share >= 0.99 and corr >= 0.995; R2 20 dB share >= 0.97; R4 each
 #   harmonic >= 0.99, the impacts >= 0.80; CPU <= 2x EMD.
 set(RECORDS_GATES_DEFAULT
-    "default:R1:share>=0.88"          # [0.933: bi h10]
-    "default:R1:corr>=0.93"           # [0.972: single h10]
-    "default:R2-20dB:share>=0.92"     # [0.966: single h10]
+    "default:R1:share>=0.89"          # [0.944: bi h10]
+    "default:R1:corr>=0.94"           # [0.979: single h10]
+    "default:R2-20dB:share>=0.92"     # [0.959: single h10]
     "default:R2-20dB:corr>=0.64"      # [0.686: bi h5]
-    "default:R4/h10:share>=0.66"      # [0.716: bi]
-    "default:R4/h5:share>=0.95"       # [1.019: bi]
-    "default:R4/h10:corr>=0.82"       # [0.870: bi]
-    "default:R4/h5:corr>=0.84"        # [0.891: bi]
+    "default:R4/h10:share>=0.76"      # [0.816: bi]
+    "default:R4/h5:share>=0.95"       # [1.017: bi]
+    "default:R4/h10:corr>=0.90"       # [0.947: bi]
+    "default:R4/h5:corr>=0.90"        # [0.946: bi]
     "default:R4/impacts:share>=0.90"  # [0.958: bi]
     "default:R4/impacts:corr>=0.90"   # [0.948: bi]
     "default:R:components<=12")       # [10]
