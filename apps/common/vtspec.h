@@ -50,7 +50,7 @@ enum {
         "max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP                   \
     }
 
-enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE };
+enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE, APP_SPEC_IRR_FLAT };
 
 struct app_spec_irreg {
     int kind;
@@ -59,6 +59,8 @@ struct app_spec_irreg {
     const char *path; /* profile */
     double *x, *z;
     size_t n;
+    int wheelset, shape; /* flat: 1..4, VTC_FLAT_*; length, depth, phase = angle */
+    double length;
 };
 
 /* What the options say (strings point into argv). */

@@ -31,4 +31,8 @@ double spec_irreg_end(const app_spec *sp);
 /** Add the irregularities to m; 0 or an exit status with a message. */
 int spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n);
 
+/* vtspec_flat.c */
+/** Parse the fields of a flat:... spec (after "flat:") into r (usage errors). */
+void spec_parse_flat(struct app_spec_irreg *r, const char *fields);
+
 #endif /* APP_VTSPEC_IMPL_H */

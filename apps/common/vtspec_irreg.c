@@ -51,6 +51,10 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
             bad_spec(r, "profile needs a file name (profile:FILE)");
         return;
     }
+    if (klen == 4 && strncmp(spec, "flat", 4) == 0) {
+        spec_parse_flat(r, colon + 1);
+        return;
+    }
     if (klen == 8 && strncmp(spec, "harmonic", 8) == 0) {
         r->kind = APP_SPEC_IRR_HARMONIC;
         names = hfields;
@@ -219,6 +223,7 @@ spec_irreg_end(const app_spec *sp)
         const struct app_spec_irreg *r = &sp->irr[i];
         double e = r->kind == APP_SPEC_IRR_HARMONIC ? r->to
                    : r->kind == APP_SPEC_IRR_COSINE ? r->at + r->wavelength
+                   : r->kind == APP_SPEC_IRR_FLAT   ? -HUGE_VAL /* on the wheel */
                                                     : r->x[r->n - 1];
         if (isfinite(e) && e > end)
             end = e;
@@ -240,6 +245,9 @@ spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
             break;
         case APP_SPEC_IRR_COSINE:
             rc = vtc_model_add_cosine(m, r->wavelength, r->depth, r->at);
+            break;
+        case APP_SPEC_IRR_FLAT:
+            rc = vtc_model_add_flat(m, r->wheelset, r->length, r->depth, r->shape, r->phase);
             break;
         default:
             rc = vtc_model_add_profile(m, r->x, r->z, r->n);

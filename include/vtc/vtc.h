@@ -307,6 +307,27 @@ VTC_API int vtc_model_add_profile(vtc_model *m, const double *x_m, const double 
 VTC_API int vtc_model_set_irreg_fn(vtc_model *m, vtc_irreg_fn fn, void *user);
 VTC_API int vtc_model_irreg(const vtc_model *m, double x_m, double *z_m);
 
+/* ---- wheel flats ---- */
+/** vtc_model_add_flat() shape */
+enum vtc_flat_shape { VTC_FLAT_FRESH = 0, VTC_FLAT_ROUNDED = 1 };
+/** A flat on one wheelset (1..4; several flats add up, not while a sim
+ *  exists): an irregularity fixed on the wheel, in that wheelset's contact
+ *  only (vtc_model_irreg() does not see it), once every 2 pi R of travel
+ *  (R = wheel_radius_m).  Its middle is under the wheel when the wheelset
+ *  has turned by angle_rad from t = 0 (mod 2 pi: pi = on top at t = 0).
+ *  With u the travel from that instant, on |u| <= L/2 (L = length_m < 2R):
+ *  VTC_FLAT_FRESH: z0 = s (R - sqrt(R^2 - (L/2 - |u|)^2)), the path of a
+ *  rigid wheel's centre pivoting on the chord's corners, depth at u = 0
+ *  R - sqrt(R^2 - L^2/4) ~ L^2/(8R), scaled by s to depth_m when given;
+ *  VTC_FLAT_ROUNDED: z0 = D (1 + cos(2 pi u/L))/2, D = depth_m or, with
+ *  depth_m = 0, L^2/(16R).  VTC_ERANGE: wheelset, length or depth (0 <= D <
+ *  R) out of range, the model's message says which. */
+VTC_API int vtc_model_add_flat(vtc_model *m, int32_t wheelset, double length_m, double depth_m,
+                               int32_t shape, double angle_rad);
+/** z0 of the flats alone under a wheelset (1..4) after it has rolled s_m
+ *  from its position at t = 0. */
+VTC_API int vtc_model_flat_z0(const vtc_model *m, int32_t wheelset, double s_m, double *z_m);
+
 /* ---- simulation (Zhai's explicit method) ---- */
 /** Static equilibrium under gravity at t = 0, step chosen or checked.  On
  *  failure *out is NULL and vtc_model_errmsg(m) says why (VTC_ESTEP names

@@ -39,6 +39,7 @@ vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a
         int rc = vtci_irregs_eval(&m->irr, xw, s->hints + (size_t)j * m->irr.n, &z0);
         if (rc)
             return rc;
+        vtci_flats_add_z0(&m->flats, j, xw - m->p.x_start_m - m->woff[j], &z0);
         double d = x[m->iv + 6 + (size_t)j] - zr - z0;
         double P = vtci_hertz_force(d, m->G);
         for (size_t q = 0; q < c; q++)
@@ -250,6 +251,7 @@ vtci_sim_contact_jacobian(vtc_sim *s, double t, const double *x, const double *s
             zr += s->w[q] * x[s->ix[q]];
         if (vtci_irregs_eval(&m->irr, xw, NULL, &z0))
             return VTC_ECALLBACK;
+        vtci_flats_add_z0(&m->flats, j, xw - m->p.x_start_m - m->woff[j], &z0);
         size_t zw = m->iv + 6 + (size_t)j;
         double d = x[zw] - zr - z0;
         if (!(d > 0.0))

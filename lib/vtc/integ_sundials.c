@@ -97,6 +97,7 @@ roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
             zr += s->w[q] * x[s->ix[q]];
         if (vtci_irregs_eval(&m->irr, xw, NULL, &z0))
             return -1;
+        vtci_flats_add_z0(&m->flats, j, xw - m->p.x_start_m - m->woff[j], &z0);
         g[j] = x[m->iv + 6 + (size_t)j] - zr - z0;
     }
     return 0;

@@ -225,6 +225,7 @@ vtc_model_free(vtc_model *m)
     free(m->mband.l);
     free(m->fg);
     vtci_irregs_free(&m->irr);
+    vtci_flats_free(&m->flats);
     if (m->dof_names)
         for (size_t i = 0; i < m->n; i++)
             free(m->dof_names[i]);
@@ -395,6 +396,33 @@ vtc_model_irreg(const vtc_model *m, double x, double *z)
     return vtci_irregs_eval(&m->irr, x, NULL, z);
 }
 
+/* ---- wheel flats (flat.c) ---- */
+int
+vtc_model_add_flat(vtc_model *m, int32_t wheelset, double L, double D, int32_t shape, double angle)
+{
+    if (!m)
+        return VTC_EINVAL;
+    if (m->nsims)
+        return VTC_ESTATE;
+    char msg[VTCI_MSG];
+    msg[0] = '\0';
+    int rc = vtci_flats_add(&m->flats, m->p.wheel_radius_m, wheelset, L, D, shape, angle, msg,
+                            sizeof msg);
+    if (rc && msg[0])
+        vtci_model_msg(m, "%s", msg);
+    return rc;
+}
+
+int
+vtc_model_flat_z0(const vtc_model *m, int32_t wheelset, double s, double *z)
+{
+    if (!m || !z || !isfinite(s) || wheelset < 1 || wheelset > 4)
+        return VTC_EINVAL;
+    *z = 0.0;
+    vtci_flats_add_z0(&m->flats, wheelset - 1, s, z);
+    return VTC_OK;
+}
+
 int
 vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
 {
@@ -407,6 +435,7 @@ vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
         int rc = vtci_irregs_eval(&m->irr, xw, NULL, &z0);
         if (rc)
             return rc;
+        vtci_flats_add_z0(&m->flats, j, m->p.speed_m_s * t, &z0);
         double d = x[m->iv + 6 + (size_t)j] - zr - z0;
         double P = d > 0.0 ? pow(d / m->G, 1.5) : 0.0;
         vtci_rail_point(m, xw - m->origin0, x, P, f);

@@ -104,6 +104,7 @@ vtci_model_static(const vtc_model *m, double *x)
             rc = vtci_irregs_eval(&m->irr, xw, NULL, &z0);
             if (rc)
                 break;
+            vtci_flats_add_z0(&m->flats, j, 0.0, &z0);
             x[iv + 6 + (size_t)j] = zr + z0 + m->delta0;
         }
         if (!rc) {

@@ -9,6 +9,7 @@
 
 #include "vtc/vtc.h"
 #include "vtci_csc.h"
+#include "vtci_flat.h"
 #include "vtci_irreg.h"
 #include "vtci_params.h"
 
@@ -45,6 +46,7 @@ struct vtc_model {
     int structured;   /* element rail: interior rail rows, sleepers, ballast by stencil */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
+    vtci_flats flats; /* wheel flats (flat.c) */
     int32_t nsims;
     char **dof_names;
     char msg[VTCI_MSG];

@@ -25,6 +25,7 @@ LAYERS='
 0 params: errors.c errors.def params.c params.def vtci_params.h
 1 csc: csc.c vtci_csc.h
 2 irreg: irreg.c vtci_irreg.h
+2 flat: flat.c vtci_flat.h
 2 contact: contact.c vtci_contact.h
 2 zhai_coef: zhai_coef.c vtci_zhai_coef.h
 3 model_data: vtci_model.h
