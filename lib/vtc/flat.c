@@ -1,4 +1,4 @@
-/* libvtc: wheel flats (docs/vtc-model.md §10.5).  A flat of length L on a
+/* libvtc: wheel flats (docs/vtc-model.md §10.4).  A flat of length L on a
  * wheel of radius R rolls into the contact once per revolution, every
  * 2 pi R of travel; its middle reaches the rail when the wheel has turned
  * by the start angle (mod 2 pi).  u is the travel from that instant, the

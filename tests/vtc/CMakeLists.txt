@@ -26,7 +26,7 @@ set_tests_properties(vtc_check_vtc_sundials PROPERTIES LABELS "unit;vtc" TIMEOUT
 # the contact Jacobian (plain CSC, no SUNDIALS needed) against central
 # differences of vtc_model_force and of the right-hand side
 vtc_check(check_contact unit)
-# wheel flats: shapes, errors, walking speed, impact, causality (docs/vtc-model.md §10.5)
+# wheel flats: shapes, errors, walking speed, impact, causality (docs/vtc-model.md §10.4)
 vtc_check(check_flat unit)
 # label seed as for tests/seed: natively only (scripts/test's ASan stage
 # leaves the labels seed and sundials out but in its long mode)

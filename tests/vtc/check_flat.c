@@ -1,4 +1,4 @@
-/* libvtc wheel flats (docs/vtc-model.md §10.5): the shapes and their
+/* libvtc wheel flats (docs/vtc-model.md §10.4): the shapes and their
  * period, the error paths, the wheel following a flat at walking speed,
  * the impact force of a fresh flat against an independent single-wheel
  * model, and causality (a flat on wheelset 1 reaches wheelset 3 only
