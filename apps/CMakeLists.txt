@@ -42,6 +42,7 @@ add_library(appvtc STATIC
   common/vtspec_params.c
   common/vtspec_irreg.c
   common/vtspec_flat.c
+  common/vtspec_support.c
   common/vtspec_model.c)
 target_compile_options(appvtc PRIVATE ${VTC_WARNINGS})
 target_link_libraries(appvtc PUBLIC appcore vtc)

@@ -50,7 +50,14 @@ enum {
         "max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP                   \
     }
 
-enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE, APP_SPEC_IRR_FLAT };
+enum {
+    APP_SPEC_IRR_HARMONIC,
+    APP_SPEC_IRR_COSINE,
+    APP_SPEC_IRR_PROFILE,
+    APP_SPEC_IRR_FLAT,
+    APP_SPEC_IRR_VOID,
+    APP_SPEC_IRR_FASTENER
+};
 
 struct app_spec_irreg {
     int kind;
@@ -61,6 +68,8 @@ struct app_spec_irreg {
     size_t n;
     int wheelset, shape; /* flat: 1..4, VTC_FLAT_*; length, depth, phase = angle */
     double length;
+    int sleepers; /* void: count from at; gap (< 0: lost); fastener: scale */
+    double gap, scale;
 };
 
 /* What the options say (strings point into argv). */

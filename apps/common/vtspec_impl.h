@@ -35,4 +35,9 @@ int spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t 
 /** Parse the fields of a flat:... spec (after "flat:") into r (usage errors). */
 void spec_parse_flat(struct app_spec_irreg *r, const char *fields);
 
+/* vtspec_support.c */
+/** Parse the fields of a void:... or fastener:... spec (kind one of
+ *  APP_SPEC_IRR_VOID, APP_SPEC_IRR_FASTENER) into r (usage errors). */
+void spec_parse_support(struct app_spec_irreg *r, int kind, const char *fields);
+
 #endif /* APP_VTSPEC_IMPL_H */

@@ -55,6 +55,14 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
         spec_parse_flat(r, colon + 1);
         return;
     }
+    if (klen == 4 && strncmp(spec, "void", 4) == 0) {
+        spec_parse_support(r, APP_SPEC_IRR_VOID, colon + 1);
+        return;
+    }
+    if (klen == 8 && strncmp(spec, "fastener", 8) == 0) {
+        spec_parse_support(r, APP_SPEC_IRR_FASTENER, colon + 1);
+        return;
+    }
     if (klen == 8 && strncmp(spec, "harmonic", 8) == 0) {
         r->kind = APP_SPEC_IRR_HARMONIC;
         names = hfields;
@@ -224,7 +232,9 @@ spec_irreg_end(const app_spec *sp)
         double e = r->kind == APP_SPEC_IRR_HARMONIC ? r->to
                    : r->kind == APP_SPEC_IRR_COSINE ? r->at + r->wavelength
                    : r->kind == APP_SPEC_IRR_FLAT   ? -HUGE_VAL /* on the wheel */
-                                                    : r->x[r->n - 1];
+                   : r->kind == APP_SPEC_IRR_VOID || r->kind == APP_SPEC_IRR_FASTENER
+                       ? r->at
+                       : r->x[r->n - 1];
         if (isfinite(e) && e > end)
             end = e;
     }
@@ -248,6 +258,12 @@ spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
             break;
         case APP_SPEC_IRR_FLAT:
             rc = vtc_model_add_flat(m, r->wheelset, r->length, r->depth, r->shape, r->phase);
+            break;
+        case APP_SPEC_IRR_VOID:
+            rc = vtc_model_add_void(m, r->at, r->sleepers, r->gap);
+            break;
+        case APP_SPEC_IRR_FASTENER:
+            rc = vtc_model_add_fastener(m, r->at, r->scale);
             break;
         default:
             rc = vtc_model_add_profile(m, r->x, r->z, r->n);

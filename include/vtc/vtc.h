@@ -328,6 +328,20 @@ VTC_API int vtc_model_add_flat(vtc_model *m, int32_t wheelset, double length_m, 
  *  from its position at t = 0. */
 VTC_API int vtc_model_flat_z0(const vtc_model *m, int32_t wheelset, double s_m, double *z_m);
 
+/* ---- support defects ---- */
+/** A hanging sleeper: the ballast support of `sleepers` consecutive
+ *  sleepers from the one nearest at_m (the grid sleeper_x_m + k l_s) lost
+ *  (gap_m < 0), or acting only once the sleeper has moved down by gap_m >=
+ *  0 relative to its ballast block (unilateral: no tension either).  Not
+ *  while a sim exists.  The defects travel with the track, not with the
+ *  rail section; the static start does not include them (keep them a few
+ *  metres ahead of wheelset 1 at t = 0). */
+VTC_API int vtc_model_add_void(vtc_model *m, double at_m, int32_t sleepers, double gap_m);
+/** A degraded (scale < 1), missing (0) or stiffer (> 1) fastener: the rail
+ *  pad's stiffness and damping at the sleeper nearest at_m times scale
+ *  (0 <= scale <= 1e6; repeated calls multiply). */
+VTC_API int vtc_model_add_fastener(vtc_model *m, double at_m, double scale);
+
 /* ---- simulation (Zhai's explicit method) ---- */
 /** Static equilibrium under gravity at t = 0, step chosen or checked.  On
  *  failure *out is NULL and vtc_model_errmsg(m) says why (VTC_ESTEP names

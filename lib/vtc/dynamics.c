@@ -17,6 +17,7 @@
 #include "vtci_params.h"
 #include "vtci_rail.h"
 #include "vtci_sim.h"
+#include "vtci_support.h"
 
 double
 vtci_wheel_x(const vtc_sim *s, int j, double t)
@@ -30,6 +31,7 @@ vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a
 {
     const vtc_model *m = s->m;
     vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
+    vtci_support_forces(m, s->origin, x, v, a);
     for (int j = 0; j < 4; j++) {
         double xw = vtci_wheel_x(s, j, t);
         size_t c = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);

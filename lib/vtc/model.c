@@ -11,6 +11,7 @@
 #include "vtci_assemble.h"
 #include "vtci_csc.h"
 #include "vtci_irreg.h"
+#include "vtci_support.h"
 #include "vtci_model.h"
 #include "vtci_params.h"
 #include "vtci_rail.h"
@@ -226,6 +227,7 @@ vtc_model_free(vtc_model *m)
     free(m->fg);
     vtci_irregs_free(&m->irr);
     vtci_flats_free(&m->flats);
+    vtci_support_free(m);
     if (m->dof_names)
         for (size_t i = 0; i < m->n; i++)
             free(m->dof_names[i]);
@@ -396,6 +398,27 @@ vtc_model_irreg(const vtc_model *m, double x, double *z)
     return vtci_irregs_eval(&m->irr, x, NULL, z);
 }
 
+/* ---- support defects (support.c) ---- */
+int
+vtc_model_add_void(vtc_model *m, double at, int32_t sleepers, double gap)
+{
+    if (!m)
+        return VTC_EINVAL;
+    if (m->nsims)
+        return VTC_ESTATE;
+    return vtci_support_add_void(m, at, sleepers, gap);
+}
+
+int
+vtc_model_add_fastener(vtc_model *m, double at, double scale)
+{
+    if (!m)
+        return VTC_EINVAL;
+    if (m->nsims)
+        return VTC_ESTATE;
+    return vtci_support_add_fastener(m, at, scale);
+}
+
 /* ---- wheel flats (flat.c) ---- */
 int
 vtc_model_add_flat(vtc_model *m, int32_t wheelset, double L, double D, int32_t shape, double angle)
@@ -429,6 +452,7 @@ vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
     if (!m || !x || !f || !isfinite(t))
         return VTC_EINVAL;
     memcpy(f, m->fg, m->n * sizeof *f);
+    vtci_support_forces(m, m->origin0, x, NULL, f);
     for (int j = 0; j < 4; j++) {
         double xw = m->p.x_start_m + m->woff[j] + m->p.speed_m_s * t, z0 = 0.0;
         double zr = vtci_rail_point(m, xw - m->origin0, x, 0.0, NULL);

@@ -15,6 +15,15 @@
 
 enum { VTCI_NV = 10 }; /* zc, bc, zt1, bt1, zt2, bt2, zw1..zw4 */
 
+/* One defective support (support.c): the sleeper k of the track's grid
+ * (x = sleeper_x_m + k l_s); ballast: 0 intact, 1 lost (gap < 0) or
+ * unilateral behind a gap >= 0; pad: stiffness and damping scale. */
+typedef struct vtci_sdef {
+    int64_t k;
+    int32_t ballast;
+    double gap, pad_scale;
+} vtci_sdef;
+
 struct vtc_model {
     vtc_params p;
     int32_t rail;      /* VTC_RAIL_* */
@@ -47,6 +56,8 @@ struct vtc_model {
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
     vtci_flats flats; /* wheel flats (flat.c) */
+    vtci_sdef *sdef;  /* support defects (support.c), sorted by k, one per sleeper */
+    size_t nsdef, capsdef;
     int32_t nsims;
     char **dof_names;
     char msg[VTCI_MSG];

@@ -28,6 +28,8 @@ set_tests_properties(vtc_check_vtc_sundials PROPERTIES LABELS "unit;vtc" TIMEOUT
 vtc_check(check_contact unit)
 # wheel flats: shapes, errors, walking speed, impact, causality (docs/vtc-model.md §10.4)
 vtc_check(check_flat unit)
+# support defects: deflection over a hanging sleeper, force change, errors (docs/vtc-model.md §10.5)
+vtc_check(check_support unit)
 # label seed as for tests/seed: natively only (scripts/test's ASan stage
 # leaves the labels seed and sundials out but in its long mode)
 vtc_check(seed_vtc "physics;seed")

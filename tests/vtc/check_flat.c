@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "vtc/vtc.h"
+#include "vbeam.h"
 #include "vsupport.h"
 
 static const double pi = 3.14159265358979323846;
@@ -200,200 +201,16 @@ START_TEST(flat_low_speed)
 }
 END_TEST
 
-/* ---- the independent single-wheel model ----
- * One wheel (half a wheelset, M_w/2) under a fixed bogie through the
- * primary spring and damper, the Hertz spring, and one rail: an Euler beam
- * by central finite differences (node spacing hb, ends held at 0; not the
- * library's Hermite elements), on the library's discrete supports (pad,
- * sleeper, ballast with shear coupling, subgrade) at the same sleeper grid;
- * the wheel reads and loads the rail by linear interpolation between nodes.
- * Static state by a dense solve, then velocity Verlet at step hs.  Returns
- * the largest contact force while wheelset 1's travel runs s0..s1; the
- * flat's z0 comes from the model m (vtc_model_flat_z0). */
-typedef struct beam {
-    const vtc_params *p;
-    const vtc_derived *d;
-    size_t nn, ns; /* rail nodes, supports */
-    double h, x0;  /* node spacing, track position of node 0 */
-    size_t *sn;    /* node of support k */
-} beam;
-
-static void
-beam_force(const beam *b, const double *x, const double *v, double xw, double zw, double vw,
-           double z0, double *f, double *P, double *fw)
-{
-    /* x: rail nodes [0, nn), sleepers [nn, nn + ns), ballast [nn + ns, nn + 2 ns) */
-    const vtc_params *p = b->p;
-    const vtc_derived *d = b->d;
-    size_t nn = b->nn, ns = b->ns;
-    double e = p->rail_EI_N_m2 / (b->h * b->h * b->h);
-    memset(f, 0, (nn + 2 * ns) * sizeof *f);
-    for (size_t i = 2; i + 2 < nn; i++)
-        f[i] = -e * (x[i - 2] - 4.0 * x[i - 1] + 6.0 * x[i] - 4.0 * x[i + 1] + x[i + 2]);
-    for (size_t k = 0; k < ns; k++) {
-        size_t r = b->sn[k], sl = nn + k, ba = nn + ns + k;
-        double fp = p->pad_stiffness_N_m * (x[r] - x[sl]) + p->pad_damping_N_s_m * (v[r] - v[sl]);
-        double fb =
-            d->ballast_stiffness_N_m * (x[sl] - x[ba]) + p->ballast_damping_N_s_m * (v[sl] - v[ba]);
-        double ff = d->subgrade_stiffness_N_m * x[ba] + p->subgrade_damping_N_s_m * v[ba];
-        double xl = k ? x[ba - 1] : 0.0, xr = k + 1 < ns ? x[ba + 1] : 0.0;
-        double vl = k ? v[ba - 1] : 0.0, vr = k + 1 < ns ? v[ba + 1] : 0.0;
-        double fw2 = p->ballast_shear_stiffness_N_m * (2.0 * x[ba] - xl - xr) +
-                     p->ballast_shear_damping_N_s_m * (2.0 * v[ba] - vl - vr);
-        f[r] -= fp;
-        f[sl] += fp - fb;
-        f[ba] += fb - ff - fw2;
-    }
-    double q = (xw - b->x0) / b->h;
-    size_t i = (size_t)floor(q);
-    double xi = q - (double)i;
-    double zr = (1.0 - xi) * x[i] + xi * x[i + 1];
-    double dl = zw - zr - z0;
-    double F = dl > 0.0 ? pow(dl / d->hertz_G_m_N23, 1.5) : 0.0;
-    f[i] += (1.0 - xi) * F;
-    f[i + 1] += xi * F;
-    *P = F;
-    (void)vw;
-    *fw = -F;
-}
-
-static void
-dense_solve(double *A, double *bv, size_t n)
-{
-    for (size_t c = 0; c < n; c++) {
-        size_t piv = c;
-        for (size_t r = c + 1; r < n; r++)
-            if (fabs(A[r * n + c]) > fabs(A[piv * n + c]))
-                piv = r;
-        if (piv != c) {
-            for (size_t j = 0; j < n; j++) {
-                double t = A[c * n + j];
-                A[c * n + j] = A[piv * n + j];
-                A[piv * n + j] = t;
-            }
-            double t = bv[c];
-            bv[c] = bv[piv];
-            bv[piv] = t;
-        }
-        for (size_t r = c + 1; r < n; r++) {
-            double l = A[r * n + c] / A[c * n + c];
-            if (l == 0.0)
-                continue;
-            for (size_t j = c; j < n; j++)
-                A[r * n + j] -= l * A[c * n + j];
-            bv[r] -= l * bv[c];
-        }
-    }
-    for (size_t c = n; c-- > 0;) {
-        double s = bv[c];
-        for (size_t j = c + 1; j < n; j++)
-            s -= A[c * n + j] * bv[j];
-        bv[c] = s / A[c * n + c];
-    }
-}
-
+/* ---- the impact force against an independent single-wheel model ----
+ * vb_wheel (vbeam.h): one wheel under the end of the bogie, Hertz contact
+ * and the rail as a finite-difference beam (0.1 m nodes, 12 m either side)
+ * on the same discrete supports. */
 static double
-beam_peak(const vtc_params *p, const vtc_derived *d, const vtc_model *m, double s0, double s1,
-          double hb, double hs)
+flat_z0(void *user, double x)
 {
-    beam b;
-    b.p = p;
-    b.d = d;
-    b.h = hb;
-    double ls = p->sleeper_spacing_m, half = 12.0;
-    /* the sleepers at sleeper_x_m + k l_s; the rail from 12 m behind to 12 m
-     * ahead of the wheel's path, node 0 on a sleeper */
-    double xa = floor((s0 - half - p->sleeper_x_m) / ls) * ls + p->sleeper_x_m;
-    int per = (int)lround(ls / hb);
-    b.ns = (size_t)lround((s1 - s0 + 2.0 * half) / ls);
-    b.nn = b.ns * (size_t)per + 1;
-    b.x0 = xa;
-    b.sn = malloc(b.ns * sizeof *b.sn);
-    for (size_t k = 0; k < b.ns; k++)
-        b.sn[k] = k * (size_t)per;
-    size_t n = b.nn + 2 * b.ns;
-    double *x = calloc(n, sizeof *x), *v = calloc(n, sizeof *v), *f = calloc(n, sizeof *f);
-    double *mass = calloc(n, sizeof *mass), *A = calloc(n * n, sizeof *A);
-    for (size_t i = 0; i < b.nn; i++)
-        mass[i] = p->rail_mass_kg_m * hb;
-    for (size_t k = 0; k < b.ns; k++) {
-        mass[b.nn + k] = p->sleeper_mass_kg;
-        mass[b.nn + b.ns + k] = d->ballast_mass_kg;
-    }
-    /* the static state: K from unit displacements (the force is linear in
-     * x with v = 0 and no contact: wheel far above) */
-    double P0 = d->static_wheel_load_N, P, fw;
-    for (size_t j = 0; j < n; j++) {
-        x[j] = 1.0;
-        beam_force(&b, x, v, s0, -1.0, 0.0, 0.0, f, &P, &fw);
-        for (size_t i = 0; i < n; i++)
-            A[i * n + j] = -f[i];
-        x[j] = 0.0;
-    }
-    for (size_t i = 0; i < n; i++)
-        if (i < 2 || i + 2 >= b.nn) { /* the held end nodes */
-            if (i < b.nn) {
-                for (size_t j = 0; j < n; j++)
-                    A[i * n + j] = A[j * n + i] = 0.0;
-                A[i * n + i] = 1.0;
-            }
-        }
-    {
-        double q = (s0 - b.x0) / hb;
-        size_t i = (size_t)floor(q);
-        double xi = q - (double)i;
-        x[i] = (1.0 - xi) * P0;
-        x[i + 1] = xi * P0;
-        dense_solve(A, x, n);
-    }
-    double z0, zw, vw = 0.0, aw, peak = 0.0;
-    vtc_model_flat_z0(m, 1, s0, &z0);
-    {
-        double q = (s0 - b.x0) / hb;
-        size_t i = (size_t)floor(q);
-        double xi = q - (double)i;
-        zw = (1.0 - xi) * x[i] + xi * x[i + 1] + z0 + d->hertz_G_m_N23 * pow(P0, 2.0 / 3.0);
-    }
-    double zw_s = zw, mw = 0.5 * p->wheelset_mass_kg, V = p->speed_m_s;
-    /* the bogie end over the wheel: a point mass mt (bogie bounce and
-     * pitch seen at the axle box, per side), its static state held by the
-     * static loads */
-    double lt = p->half_wheelbase_m;
-    double mt = 0.5 / (1.0 / p->bogie_mass_kg + lt * lt / p->bogie_pitch_inertia_kg_m2);
-    double zt = 0.0, vt = 0.0, at = 0.0;
-    beam_force(&b, x, v, s0, zw, vw, z0, f, &P, &fw);
-    aw = (P0 - P) / mw;
-    long nst = lround((s1 - s0) / V / hs);
-    for (long k = 1; k <= nst; k++) {
-        for (size_t i = 0; i < n; i++) {
-            v[i] += 0.5 * hs * f[i] / mass[i];
-            x[i] += hs * v[i];
-        }
-        vw += 0.5 * hs * aw;
-        zw += hs * vw;
-        vt += 0.5 * hs * at;
-        zt += hs * vt;
-        x[0] = x[1] = x[b.nn - 1] = x[b.nn - 2] = 0.0;
-        double xw = s0 + V * (double)k * hs;
-        vtc_model_flat_z0(m, 1, xw, &z0);
-        beam_force(&b, x, v, xw, zw, vw, z0, f, &P, &fw);
-        double fprim =
-            p->primary_stiffness_N_m * (zw - zw_s - zt) + p->primary_damping_N_s_m * (vw - vt);
-        aw = (P0 - fprim - P) / mw;
-        at = fprim / mt;
-        for (size_t i = 0; i < n; i++)
-            v[i] += 0.5 * hs * f[i] / mass[i];
-        vw += 0.5 * hs * aw;
-        vt += 0.5 * hs * at;
-        peak = fmax(peak, P);
-    }
-    free(x);
-    free(v);
-    free(f);
-    free(mass);
-    free(A);
-    free(b.sn);
-    return peak;
+    double z = 0.0;
+    vtc_model_flat_z0(user, 1, x, &z); /* x_start_m = 0: the travel is x */
+    return z;
 }
 
 START_TEST(flat_impact)
@@ -423,7 +240,10 @@ START_TEST(flat_impact)
         double pk = 0.0;
         for (size_t k = 0; k < a.n; k++)
             pk = fmax(pk, AT(a, k, a.iF[0]));
-        double pl = beam_peak(&p, &d, m, s1 - 0.3, s1 + 0.5, 0.1, 1e-6);
+        vbeam bm = vb_create(&p, &d, s1 - 12.3, s1 + 12.5, 0.1);
+        double pl, pmin;
+        vb_wheel(&bm, s1 - 0.3, s1 + 0.5, 1e-6, flat_z0, m, -HUGE_VAL, HUGE_VAL, &pl, &pmin);
+        vb_free(&bm);
         ck_assert_msg(fabs(pk / pl - 1.0) <= 0.04,
                       "shape %d, L %g m, %g km/h: peak %.1f kN, the single wheel %.1f kN",
                       (int)cs[c].shape, cs[c].L, cs[c].V, pk / 1e3, pl / 1e3);
@@ -499,7 +319,6 @@ int
 main(void)
 {
     SRunner *r = srunner_create(suite());
-    srunner_set_fork_status(r, CK_NOFORK);
     srunner_run_all(r, CK_NORMAL);
     int failed = srunner_ntests_failed(r);
     srunner_free(r);

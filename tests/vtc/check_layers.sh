@@ -31,6 +31,7 @@ LAYERS='
 3 model_data: vtci_model.h
 4 rail: rail.c vtci_rail.h
 5 assemble: assemble.c vtci_assemble.h
+5 support: support.c vtci_support.h
 6 stability: stability.c vtci_stability.h
 6 statics: statics.c vtci_statics.h
 7 model: model.c
