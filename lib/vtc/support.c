@@ -22,9 +22,14 @@
 static vtci_sdef *
 entry(vtc_model *m, int64_t k)
 {
-    size_t i = 0;
-    while (i < m->nsdef && m->sdef[i].k < k)
-        i++;
+    size_t i = 0, hi = m->nsdef; /* bisection: the first entry with k' >= k */
+    while (i < hi) {
+        size_t mid = i + (hi - i) / 2;
+        if (m->sdef[mid].k < k)
+            i = mid + 1;
+        else
+            hi = mid;
+    }
     if (i < m->nsdef && m->sdef[i].k == k)
         return &m->sdef[i];
     if (m->nsdef == m->capsdef) {
@@ -119,11 +124,21 @@ vtci_support_forces(const vtc_model *m, double origin, const double *x, const do
      * or origin + (i + 1/2) l_s (modal rail) */
     double first = m->rail == VTC_RAIL_ELEMENT ? origin + ls : origin + 0.5 * ls;
     int64_t k0 = (int64_t)llround((first - p->sleeper_x_m) / ls);
-    for (size_t q = 0; q < m->nsdef; q++) {
+    /* the defects are sorted by sleeper: the first inside the section by
+     * bisection, then up to its end */
+    size_t lo = 0, hi = m->nsdef;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (m->sdef[mid].k < k0)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    for (size_t q = lo; q < m->nsdef; q++) {
         const vtci_sdef *d = &m->sdef[q];
         int64_t i = d->k - k0;
-        if (i < 0 || i >= (int64_t)m->ns)
-            continue;
+        if (i >= (int64_t)m->ns)
+            break;
         size_t is = m->is + (size_t)i, ib = m->ib + (size_t)i;
         double zs = x[is], vs = v ? v[is] : 0.0, dfp = 0.0, dfb = 0.0;
         if (d->pad_scale != 1.0) {
