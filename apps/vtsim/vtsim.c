@@ -77,7 +77,7 @@ static const char help_text[] =
     "                 sleeper has moved down by the gap G\n"
     "      fastener:at=X,scale=F\n"
     "                 the rail pad's stiffness and damping at the sleeper\n"
-    "                 nearest X times F (0: the fastener missing)\n"
+    "                 nearest X times F, 0 <= F <= 1 (0: the fastener missing)\n"
     "\n"
     "Run and output:\n"
     "      --length M        distance wheelset 1 travels (default: the end of\n"

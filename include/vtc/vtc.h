@@ -337,9 +337,10 @@ VTC_API int vtc_model_flat_z0(const vtc_model *m, int32_t wheelset, double s_m, 
  *  rail section; the static start does not include them (keep them 5 m
  *  or more ahead of wheelset 1 at t = 0). */
 VTC_API int vtc_model_add_void(vtc_model *m, double at_m, int32_t sleepers, double gap_m);
-/** A degraded (scale < 1), missing (0) or stiffer (> 1) fastener: the rail
+/** A degraded (scale < 1) or missing (0) fastener: the rail
  *  pad's stiffness and damping at the sleeper nearest at_m times scale
- *  (0 <= scale <= 1e6; repeated calls multiply). */
+ *  (0 <= scale <= 1: the track only softens, so the step limit of the
+ *  uniform track holds; repeated calls multiply). */
 VTC_API int vtc_model_add_fastener(vtc_model *m, double at_m, double scale);
 
 /* ---- simulation (Zhai's explicit method) ---- */

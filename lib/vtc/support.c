@@ -90,8 +90,11 @@ vtci_support_add_fastener(vtc_model *m, double at, double scale)
 {
     if (!isfinite(at) || !isfinite(scale))
         return VTC_ENONFINITE;
-    if (!(scale >= 0.0) || scale > 1e6) {
-        vtci_model_msg(m, "fastener: scale %g is not in [0, 1e6]", scale);
+    if (!(scale >= 0.0) || scale > 1.0) {
+        /* <= 1: the track only softens, so the uniform track's step limit
+         * holds (a stiffer pad would raise omega_max: 10 x K_p diverges at
+         * the default step) */
+        vtci_model_msg(m, "fastener: scale %g is not in [0, 1] (a weaker or missing pad)", scale);
         return VTC_ERANGE;
     }
     int64_t k;

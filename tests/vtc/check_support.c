@@ -273,7 +273,7 @@ START_TEST(support_errors)
     ck_assert_int_eq(vtc_model_add_void(m, 1e300, 1, -1.0), VTC_ERANGE);
     ck_assert_int_eq(vtc_model_add_fastener(m, 1.0, -0.1), VTC_ERANGE);
     ck_assert(strstr(vtc_model_errmsg(m), "scale") != NULL);
-    ck_assert_int_eq(vtc_model_add_fastener(m, 1.0, 2e6), VTC_ERANGE);
+    ck_assert_int_eq(vtc_model_add_fastener(m, 1.0, 1.5), VTC_ERANGE);
     ck_assert_int_eq(vtc_model_add_fastener(m, INFINITY, 0.5), VTC_ENONFINITE);
     ck_assert_int_eq(vtc_model_add_fastener(m, 1.0, NAN), VTC_ENONFINITE);
     ck_assert_int_eq(vtc_sim_create(&s, m), VTC_OK);
