@@ -334,8 +334,7 @@ VTC_API int vtc_model_flat_z0(const vtc_model *m, int32_t wheelset, double s_m, 
  *  (gap_m < 0), or acting only once the sleeper has moved down by gap_m >=
  *  0 relative to its ballast block (unilateral: no tension either).  Not
  *  while a sim exists.  The defects travel with the track, not with the
- *  rail section; the static start does not include them (keep them 5 m
- *  or more ahead of wheelset 1 at t = 0). */
+ *  rail section; the static start includes those inside it at t = 0. */
 VTC_API int vtc_model_add_void(vtc_model *m, double at_m, int32_t sleepers, double gap_m);
 /** A degraded (scale < 1) or missing (0) fastener: the rail
  *  pad's stiffness and damping at the sleeper nearest at_m times scale

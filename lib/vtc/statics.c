@@ -10,6 +10,7 @@
 #include "vtci_model.h"
 #include "vtci_rail.h"
 #include "vtci_statics.h"
+#include "vtci_support.h"
 
 static int
 solve_dense(double *a, double *b, int n)
@@ -84,8 +85,35 @@ vtci_model_static(const vtc_model *m, double *x)
         klu_l_symbolic *sym = klu_l_analyze((int64_t)nt, (int64_t *)cp, (int64_t *)ri, &common);
         klu_l_numeric *num =
             sym ? klu_l_factor((int64_t *)cp, (int64_t *)ri, va, sym, &common) : NULL;
-        if (!num || !klu_l_solve(sym, num, (int64_t)nt, 1, x, &common))
+        double *f0 = m->nsdef ? malloc(2 * n * sizeof *f0) : NULL;
+        if (m->nsdef && !f0)
+            rc = VTC_ENOMEM;
+        if (f0)
+            memcpy(f0, x, n * sizeof *x);
+        if (!rc && (!num || !klu_l_solve(sym, num, (int64_t)nt, 1, x, &common)))
             rc = common.status == KLU_OUT_OF_MEMORY ? VTC_ENOMEM : VTC_ESOLVER;
+        /* support defects (support.c): K x = f + c(x), c the defects'
+         * corrections, by x <- K^-1 (f + c(x)) on the uniform track's
+         * factors; the defects only soften the track, so this contracts
+         * (rate: the defective share of the local stiffness); to 1e-13 of
+         * the largest displacement, at most 10000 passes */
+        for (int it = 0; f0 && !rc && it < 10000; it++) {
+            double *y = f0 + n, dmax = 0.0, xmax = 0.0;
+            memcpy(y, f0, n * sizeof *y);
+            vtci_support_forces(m, m->origin0, x, NULL, y);
+            if (!klu_l_solve(sym, num, (int64_t)nt, 1, y, &common)) {
+                rc = VTC_ESOLVER;
+                break;
+            }
+            for (size_t i = 0; i < nt; i++) {
+                dmax = fmax(dmax, fabs(y[i] - x[i]));
+                xmax = fmax(xmax, fabs(y[i]));
+                x[i] = y[i];
+            }
+            if (dmax <= 1e-13 * xmax)
+                break;
+        }
+        free(f0);
         if (num)
             klu_l_free_numeric(&num, &common);
         if (sym)

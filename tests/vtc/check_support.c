@@ -113,6 +113,14 @@ START_TEST(support_static)
         double *u = malloc(b.n * sizeof *u);
         int passes = vb_static(&b, xq, P, 2, u);
         double zb = vb_point(&b, X, u, 0.0, NULL);
+        /* the static start itself, with wheelset 1 over the defect */
+        vtc_params p0 = p;
+        p0.x_start_m = X;
+        double zr0, F0;
+        model_at(&p0, cs[c], nd, X, &zr0, &F0);
+        ck_assert_msg(fabs(zr0 / zb - 1.0) <= 3e-3 && fabs(zr0 / zr - 1.0) <= 1e-3,
+                      "case %zu: static start %.6g mm, rolling %.6g mm, the beam %.6g mm", c,
+                      zr0 * 1e3, zr * 1e3, zb * 1e3);
         /* measured -0.08 ... -0.12 % (the finite-difference beam's grid) */
         ck_assert_msg(fabs(zr / zb - 1.0) <= 3e-3 && passes <= 2,
                       "case %zu: rail under the wheel %.6g mm, the static beam %.6g mm", c,
