@@ -136,6 +136,38 @@ START_TEST(support_static)
 }
 END_TEST
 
+/* ---- the modal rail ----
+ * The same defects on the fixed modal rail (one mode per bay, automatic
+ * length): the static start over a hanging sleeper, a missing fastener and
+ * three hanging sleepers.  The truncated modes make the track 0.5 % stiffer
+ * (intact: 0.894 against 0.899 mm); the defect's share is the element
+ * rail's within 1 %. */
+START_TEST(support_modal)
+{
+    static const defect cs[] = {{D_NONE, 0, 0, 0, 0},
+                                {D_VOID, 30.2, 1, -1.0, 0},
+                                {D_FASTENER, 30.2, 0, 0, 0.0},
+                                {D_VOID, 29.6, 3, -1.0, 0}};
+    double z[2][4];
+    for (int rm = 0; rm < 2; rm++)
+        for (size_t c = 0; c < 4; c++) {
+            vtc_params p = defaults();
+            p.rail_model = rm ? VTC_RAIL_MODAL : VTC_RAIL_ELEMENT;
+            p.x_start_m = 30.2;
+            p.run_length_m = 1.0;
+            double F;
+            model_at(&p, &cs[c], cs[c].kind == D_NONE ? 0 : 1, 30.2, &z[rm][c], &F);
+        }
+    ck_assert(fabs(z[1][0] / z[0][0] - 1.0) < 0.01);
+    for (size_t c = 1; c < 4; c++) {
+        double re = z[0][c] / z[0][0], rm = z[1][c] / z[1][0];
+        ck_assert_msg(re > 1.4 && fabs(rm / re - 1.0) < 0.01,
+                      "case %zu: the defect deepens the rail %.4g x (element), %.4g x (modal)", c,
+                      re, rm);
+    }
+}
+END_TEST
+
 /* ---- the force change at speed ----
  * Wheelset 1 over the defect at speed (4 rail elements per bay: the change
  * below moves by < 0.2 % from 4 to 16): the change of its contact force
@@ -299,6 +331,7 @@ suite(void)
     TCase *t = tcase_create("unit");
     tcase_set_timeout(t, 600);
     tcase_add_test(t, support_static);
+    tcase_add_test(t, support_modal);
     tcase_add_test(t, support_dynamic);
     tcase_add_test(t, support_identical);
     tcase_add_test(t, support_errors);
