@@ -50,7 +50,15 @@ enum {
         "max-step", required_argument, NULL, APP_SPEC_OPT_MAX_STEP                   \
     }
 
-enum { APP_SPEC_IRR_HARMONIC, APP_SPEC_IRR_COSINE, APP_SPEC_IRR_PROFILE, APP_SPEC_IRR_PSD };
+enum {
+    APP_SPEC_IRR_HARMONIC,
+    APP_SPEC_IRR_COSINE,
+    APP_SPEC_IRR_PROFILE,
+    APP_SPEC_IRR_FLAT,
+    APP_SPEC_IRR_VOID,
+    APP_SPEC_IRR_FASTENER,
+    APP_SPEC_IRR_PSD
+};
 
 struct app_spec_irreg {
     int kind;
@@ -59,8 +67,12 @@ struct app_spec_irreg {
     const char *path; /* profile; psd: the table (spectrum=table:FILE) or NULL */
     double *x, *z;    /* profile: x, z; psd table: frequency, PSD */
     size_t n;
-    vtc_psd_spec psd; /* psd (table pointers set when the model is built) */
-    char *path_buf;   /* psd: the table's name (allocated) */
+    vtc_psd_spec psd;    /* psd (table pointers set when the model is built) */
+    char *path_buf;      /* psd: the table's name (allocated) */
+    int wheelset, shape; /* flat: 1..4, VTC_FLAT_*; length, depth, phase = angle */
+    double length;
+    int sleepers; /* void: count from at; gap (< 0: lost); fastener: scale */
+    double gap, scale;
 };
 
 /* What the options say (strings point into argv). */

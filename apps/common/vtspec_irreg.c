@@ -178,7 +178,9 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
     memset(r, 0, sizeof *r);
     r->spec = spec;
     if (colon == NULL)
-        bad_spec(r, "expected KIND:FIELDS, KIND one of harmonic, cosine, profile");
+        bad_spec(
+            r,
+            "expected KIND:FIELDS, KIND one of harmonic, cosine, profile, psd, flat, void, fastener");
     klen = (size_t)(colon - spec);
     if (klen == 3 && strncmp(spec, "psd", 3) == 0) {
         parse_psd(r, colon + 1);
@@ -191,6 +193,18 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
             bad_spec(r, "profile needs a file name (profile:FILE)");
         return;
     }
+    if (klen == 4 && strncmp(spec, "flat", 4) == 0) {
+        spec_parse_flat(r, colon + 1);
+        return;
+    }
+    if (klen == 4 && strncmp(spec, "void", 4) == 0) {
+        spec_parse_support(r, APP_SPEC_IRR_VOID, colon + 1);
+        return;
+    }
+    if (klen == 8 && strncmp(spec, "fastener", 8) == 0) {
+        spec_parse_support(r, APP_SPEC_IRR_FASTENER, colon + 1);
+        return;
+    }
     if (klen == 8 && strncmp(spec, "harmonic", 8) == 0) {
         r->kind = APP_SPEC_IRR_HARMONIC;
         names = hfields;
@@ -198,7 +212,8 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
         r->kind = APP_SPEC_IRR_COSINE;
         names = cfields;
     } else {
-        bad_spec(r, "unknown kind '%.*s' (harmonic, cosine, profile)", (int)klen, spec);
+        bad_spec(r, "unknown kind '%.*s' (harmonic, cosine, profile, psd, flat, void, fastener)",
+                 (int)klen, spec);
     }
     p = colon + 1;
     if (*p == '\0')
@@ -465,7 +480,10 @@ spec_irreg_end(const app_spec *sp)
         const struct app_spec_irreg *r = &sp->irr[i];
         double e = (r->kind == APP_SPEC_IRR_HARMONIC || r->kind == APP_SPEC_IRR_PSD) ? r->to
                    : r->kind == APP_SPEC_IRR_COSINE ? r->at + r->wavelength
-                                                    : r->x[r->n - 1];
+                   : r->kind == APP_SPEC_IRR_FLAT   ? -HUGE_VAL /* on the wheel */
+                   : r->kind == APP_SPEC_IRR_VOID || r->kind == APP_SPEC_IRR_FASTENER
+                       ? r->at
+                       : r->x[r->n - 1];
         if (isfinite(e) && e > end)
             end = e;
     }
@@ -489,6 +507,15 @@ spec_add_irregularities(const app_spec *sp, vtc_model *m, char *buf, size_t n)
             break;
         case APP_SPEC_IRR_PSD:
             rc = vtc_model_add_psd(m, &r->psd);
+            break;
+        case APP_SPEC_IRR_FLAT:
+            rc = vtc_model_add_flat(m, r->wheelset, r->length, r->depth, r->shape, r->phase);
+            break;
+        case APP_SPEC_IRR_VOID:
+            rc = vtc_model_add_void(m, r->at, r->sleepers, r->gap);
+            break;
+        case APP_SPEC_IRR_FASTENER:
+            rc = vtc_model_add_fastener(m, r->at, r->scale);
             break;
         default:
             rc = vtc_model_add_profile(m, r->x, r->z, r->n);

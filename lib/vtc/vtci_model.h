@@ -9,10 +9,20 @@
 
 #include "vtc/vtc.h"
 #include "vtci_csc.h"
+#include "vtci_flat.h"
 #include "vtci_irreg.h"
 #include "vtci_params.h"
 
 enum { VTCI_NV = 10 }; /* zc, bc, zt1, bt1, zt2, bt2, zw1..zw4 */
+
+/* One defective support (support.c): the sleeper k of the track's grid
+ * (x = sleeper_x_m + k l_s); ballast: 0 intact, 1 lost (gap < 0) or
+ * unilateral behind a gap >= 0; pad: stiffness and damping scale. */
+typedef struct vtci_sdef {
+    int64_t k;
+    int32_t ballast;
+    double gap, pad_scale;
+} vtci_sdef;
 
 struct vtc_model {
     vtc_params p;
@@ -45,6 +55,9 @@ struct vtc_model {
     int structured;   /* element rail: interior rail rows, sleepers, ballast by stencil */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
+    vtci_flats flats; /* wheel flats (flat.c) */
+    vtci_sdef *sdef;  /* support defects (support.c), sorted by k, one per sleeper */
+    size_t nsdef, capsdef;
     int32_t nsims;
     char **dof_names;
     char msg[VTCI_MSG];

@@ -29,6 +29,10 @@ vtc_check(check_contact unit)
 # random profiles from PSDs: the spectra, the band variance, 20 km samples
 # (variance, Welch PSD, no repetition), seeds, windows, rms (~1 s)
 vtc_check(check_psd unit)
+# wheel flats: shapes, errors, walking speed, impact, causality (docs/vtc-model.md §10.5)
+vtc_check(check_flat unit)
+# support defects: deflection over a hanging sleeper, force change, errors (docs/vtc-model.md §10.6)
+vtc_check(check_support unit)
 # label seed as for tests/seed: natively only (scripts/test's ASan stage
 # leaves the labels seed and sundials out but in its long mode)
 vtc_check(seed_vtc "physics;seed")

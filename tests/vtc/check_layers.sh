@@ -26,11 +26,13 @@ LAYERS='
 1 csc: csc.c vtci_csc.h
 1 psd: psd.c vtci_psd.h
 2 irreg: irreg.c vtci_irreg.h
+2 flat: flat.c vtci_flat.h
 2 contact: contact.c vtci_contact.h
 2 zhai_coef: zhai_coef.c vtci_zhai_coef.h
 3 model_data: vtci_model.h
 4 rail: rail.c vtci_rail.h
 5 assemble: assemble.c vtci_assemble.h
+5 support: support.c vtci_support.h
 6 stability: stability.c vtci_stability.h
 6 statics: statics.c vtci_statics.h
 7 model: model.c
