@@ -163,6 +163,44 @@ def bi_check(rows, out):
     out.append("")
 
 
+def claims(rows, out):
+    """The seed's three claims (fewer components, energy concentrated, smaller
+    end effect), method by method, per family and axis."""
+    methods = [m for m in ("iemd", "emd", "eemd", "ceemdan") if any(r["method"] == m for r in rows)]
+    if not methods:
+        return
+    out.append("### The seed's three claims, method by method\n")
+    out.append(
+        "Medians over the family's records (every speed the method ran; CEEMDAN at 300 km/h "
+        "only): the component count; the best row's share of each harmonic part (single h10, "
+        "bi h10, bi h5) and of the impacts; the end effect as |ratio − 1| of the "
+        "`end_*_ratio_1` columns over both ends of the harmonic parts (0 = the component's "
+        "ends look like the part's).\n"
+    )
+    out.append("| family | axis | method | components | harmonic share | impacts share | end effect |ratio − 1| |")
+    out.append("|---|---|---|---|---|---|---|")
+    for fam in FAMILIES:
+        for axis in AXES:
+            for m in methods:
+                g = [r for r in rows if r["family"] == fam and r["axis"] == axis and r["method"] == m]
+                if not g:
+                    continue
+                # one component count per record (the parts of a record share it)
+                recs = {}
+                for r in g:
+                    recs[(r["case"], r["speed_kmh"])] = num(r["components"])
+                harm = [r for r in g if r["part"] != "impacts"]
+                imp = [r for r in g if r["part"] == "impacts"]
+                ends = [abs(num(r[k]) - 1.0) for r in harm for k in ("end_start_ratio_1", "end_end_ratio_1")]
+                out.append(
+                    f"| {fam} | {axis} | {m} | {f(med(list(recs.values())), 0)} "
+                    f"| {f(med([num(r['share_best_1']) for r in harm]))} "
+                    f"| {f(med([num(r['share_best_1']) for r in imp])) if imp else '–'} "
+                    f"| {f(med(ends), 2)} |"
+                )
+    out.append("")
+
+
 def main(argv):
     if len(argv) < 2:
         sys.stderr.write(__doc__)
@@ -177,6 +215,7 @@ def main(argv):
         for axis in AXES:
             detail(rows, fam, axis, out)
     bi_check(rows, out)
+    claims(rows, out)
     sys.stdout.write("\n".join(out) + "\n")
     return 0
 
