@@ -18,7 +18,7 @@
 #  7. unfiltered (mirror ends), libemd's default IEMD puts >= 70 % of the
 #     single-harmonic record's energy into its component at 0.1 1/m, at least
 #     10 points more than EMD, at every speed (measured 2026-12-21: IEMD
-#     76.1 / 89.0 / 98.9 / 98.0 / 98.0 %, EMD 31.7 / 52.3 / 59.5 / 51.9 /
+#     76.7 / 90.2 / 99.2 / 98.0 / 98.7 %, EMD 31.7 / 52.3 / 59.5 / 51.9 /
 #     71.8 % at 150 ... 350 km/h).
 #   check_study.sh SOURCE_DIR BUILD_DIR DIR
 set -euo pipefail
