@@ -26,6 +26,17 @@ void spec_check_parameters(const app_spec_run *r);
 /* vtspec_irreg.c */
 /** Parse one -i spec into r (usage errors). */
 void spec_parse_irreg(struct app_spec_irreg *r, const char *spec);
+/** A usage error about -i r->spec: "-i 'SPEC': MESSAGE", exit 64. */
+APP_NORETURN void spec_bad(const struct app_spec_irreg *r, const char *fmt, ...) APP_PRINTF(2, 3);
+/** The next NAME=VALUE field of an -i spec at *p (fields end at a comma): its
+ *  index in names (NULL-terminated), also set in *seen, and its value's start
+ *  and length.  *p moves past the comma, or becomes NULL after the last
+ *  field.  An empty field, one without '=', a name not in names (known lists
+ *  them for the message) or one given twice: spec_bad. */
+int spec_field(const struct app_spec_irreg *r, const char **p, const char *const *names,
+               const char *known, unsigned *seen, const char **v, size_t *vlen);
+/** A field's value as a real; spec_bad "NAME: not a number: 'VALUE'". */
+double spec_real(const struct app_spec_irreg *r, const char *name, const char *v, size_t vlen);
 /** Largest finite end of the irregularities, or -HUGE_VAL. */
 double spec_irreg_end(const app_spec *sp);
 /** Add the irregularities to m; 0 or an exit status with a message. */

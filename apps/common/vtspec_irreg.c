@@ -15,10 +15,8 @@
 
 #include "util.h"
 
-static APP_NORETURN void bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
-    APP_PRINTF(2, 3);
-static void
-bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
+void
+spec_bad(const struct app_spec_irreg *r, const char *fmt, ...)
 {
     char msg[320];
     va_list ap;
@@ -28,28 +26,41 @@ bad_spec(const struct app_spec_irreg *r, const char *fmt, ...)
     app_die_usage("-i '%s': %s", r->spec, msg);
 }
 
-/* a field NAME=VALUE of length flen at p: the value's start and length */
-static const char *
-field_value(const struct app_spec_irreg *r, const char *p, size_t flen, size_t *nlen, size_t *vlen)
+int
+spec_field(const struct app_spec_irreg *r, const char **p, const char *const *names,
+           const char *known, unsigned *seen, const char **v, size_t *vlen)
 {
-    const char *eq = memchr(p, '=', flen);
+    const char *f = *p, *comma = strchr(f, ',');
+    size_t flen = comma != NULL ? (size_t)(comma - f) : strlen(f), nlen;
+    const char *eq = memchr(f, '=', flen);
+    int k;
     if (flen == 0)
-        bad_spec(r, "empty field");
+        spec_bad(r, "empty field");
     if (eq == NULL)
-        bad_spec(r, "expected NAME=VALUE, found '%.*s'", (int)flen, p);
-    *nlen = (size_t)(eq - p);
-    *vlen = flen - *nlen - 1;
-    return eq + 1;
+        spec_bad(r, "expected NAME=VALUE, found '%.*s'", (int)flen, f);
+    nlen = (size_t)(eq - f);
+    for (k = 0; names[k] != NULL; k++)
+        if (strlen(names[k]) == nlen && strncmp(names[k], f, nlen) == 0)
+            break;
+    if (names[k] == NULL)
+        spec_bad(r, "unknown field '%.*s' (%s)", (int)nlen, f, known);
+    if (*seen & (1u << k))
+        spec_bad(r, "field '%s' given twice", names[k]);
+    *seen |= 1u << k;
+    *v = eq + 1;
+    *vlen = flen - nlen - 1;
+    *p = comma != NULL ? comma + 1 : NULL;
+    return k;
 }
 
-static double
-psd_real(const struct app_spec_irreg *r, const char *name, const char *v, size_t vlen)
+double
+spec_real(const struct app_spec_irreg *r, const char *name, const char *v, size_t vlen)
 {
     char num[64];
     double x;
     if (vlen >= sizeof num || vlen == 0 ||
         (memcpy(num, v, vlen), num[vlen] = '\0', app_parse_real(num, &x) != 0))
-        bad_spec(r, "%s: not a number: '%.*s'", name, (int)vlen, v);
+        spec_bad(r, "%s: not a number: '%.*s'", name, (int)vlen, v);
     return x;
 }
 
@@ -69,21 +80,12 @@ parse_psd(struct app_spec_irreg *r, const char *p)
     r->kind = APP_SPEC_IRR_PSD;
     vtc_psd_spec_init(ps);
     if (*p == '\0')
-        bad_spec(r, "no fields after 'psd:'");
-    for (;;) {
-        const char *comma = strchr(p, ',');
-        size_t flen = comma != NULL ? (size_t)(comma - p) : strlen(p), nlen, vlen;
-        const char *v = field_value(r, p, flen, &nlen, &vlen);
+        spec_bad(r, "no fields after 'psd:'");
+    while (p != NULL) {
+        const char *v;
+        size_t vlen;
         char num[64];
-        int k;
-        for (k = 0; names[k] != NULL; k++)
-            if (strlen(names[k]) == nlen && strncmp(names[k], p, nlen) == 0)
-                break;
-        if (names[k] == NULL)
-            bad_spec(r, "unknown field '%.*s' (" PSD_FIELDS ")", (int)nlen, p);
-        if (seen & (1u << k))
-            bad_spec(r, "field '%s' given twice", names[k]);
-        seen |= 1u << k;
+        int k = spec_field(r, &p, names, PSD_FIELDS, &seen, &v, &vlen);
         switch (k) {
         case 0: /* spectrum */
             if (vlen == 10 && strncmp(v, "german-low", 10) == 0) {
@@ -95,70 +97,67 @@ parse_psd(struct app_spec_irreg *r, const char *p)
             } else if (vlen >= 4 && strncmp(v, "fra:", 4) == 0) {
                 ps->spectrum = VTC_PSD_FRA;
                 if (vlen != 5 || v[4] < '1' || v[4] > '6')
-                    bad_spec(r, "spectrum: FRA class must be 1..6, found '%.*s'", (int)vlen - 4,
+                    spec_bad(r, "spectrum: FRA class must be 1..6, found '%.*s'", (int)vlen - 4,
                              v + 4);
                 ps->fra_class = v[4] - '0';
             } else if (vlen >= 6 && strncmp(v, "table:", 6) == 0) {
                 ps->spectrum = VTC_PSD_TABLE;
                 if (vlen == 6)
-                    bad_spec(r, "spectrum: table needs a file name (table:FILE)");
+                    spec_bad(r, "spectrum: table needs a file name (table:FILE)");
                 r->path_buf = app_xrealloc(NULL, vlen - 5, 1);
                 memcpy(r->path_buf, v + 6, vlen - 6);
                 r->path_buf[vlen - 6] = '\0';
                 r->path = r->path_buf;
             } else {
-                bad_spec(r, "unknown spectrum '%.*s' (" PSD_SPECTRA ")", (int)vlen, v);
+                spec_bad(r, "unknown spectrum '%.*s' (" PSD_SPECTRA ")", (int)vlen, v);
             }
             break;
         case 1: { /* band=LMIN:LMAX */
             const char *c = memchr(v, ':', vlen);
             if (c == NULL)
-                bad_spec(r, "band: expected LMIN:LMAX (wavelengths in m), found '%.*s'", (int)vlen,
+                spec_bad(r, "band: expected LMIN:LMAX (wavelengths in m), found '%.*s'", (int)vlen,
                          v);
-            ps->lambda_min_m = psd_real(r, "band", v, (size_t)(c - v));
-            ps->lambda_max_m = psd_real(r, "band", c + 1, vlen - (size_t)(c - v) - 1);
+            ps->lambda_min_m = spec_real(r, "band", v, (size_t)(c - v));
+            ps->lambda_max_m = spec_real(r, "band", c + 1, vlen - (size_t)(c - v) - 1);
             if (!(ps->lambda_min_m > 0.0) || !(ps->lambda_min_m < ps->lambda_max_m))
-                bad_spec(r, "band: need 0 < LMIN < LMAX, found '%.*s'", (int)vlen, v);
+                spec_bad(r, "band: need 0 < LMIN < LMAX, found '%.*s'", (int)vlen, v);
             break;
         }
         case 2: /* seed */
             if (vlen >= sizeof num || vlen == 0 ||
                 (memcpy(num, v, vlen), num[vlen] = '\0', app_parse_u64(num, &ps->seed) != 0))
-                bad_spec(r, "seed: not an unsigned integer: '%.*s'", (int)vlen, v);
+                spec_bad(r, "seed: not an unsigned integer: '%.*s'", (int)vlen, v);
             break;
         case 3:
-            ps->from_m = psd_real(r, "from", v, vlen);
+            ps->from_m = spec_real(r, "from", v, vlen);
             break;
         case 4:
-            ps->to_m = psd_real(r, "to", v, vlen);
+            ps->to_m = spec_real(r, "to", v, vlen);
             break;
         case 5:
-            ps->rms_m = psd_real(r, "rms", v, vlen);
+            ps->rms_m = spec_real(r, "rms", v, vlen);
             if (!(ps->rms_m > 0.0))
-                bad_spec(r, "rms must be > 0");
+                spec_bad(r, "rms must be > 0");
             break;
         case 6:
-            ps->taper_m = psd_real(r, "taper", v, vlen);
+            ps->taper_m = spec_real(r, "taper", v, vlen);
             if (!(ps->taper_m >= 0.0))
-                bad_spec(r, "taper must be >= 0");
+                spec_bad(r, "taper must be >= 0");
             break;
         default: {
             uint32_t nw;
             if (vlen >= sizeof num || vlen == 0 ||
                 (memcpy(num, v, vlen), num[vlen] = '\0', app_parse_u32(num, 16, 65536, &nw) != 0))
-                bad_spec(r, "waves: not an integer in 16..65536: '%.*s'", (int)vlen, v);
+                spec_bad(r, "waves: not an integer in 16..65536: '%.*s'", (int)vlen, v);
             ps->n_waves = (int32_t)nw;
             break;
         }
         }
-        if (comma == NULL)
-            break;
-        p = comma + 1;
     }
     if (!(seen & 1u))
-        bad_spec(r, "missing spectrum=NAME (" PSD_SPECTRA ")");
+        spec_bad(r, "missing spectrum=NAME (" PSD_SPECTRA ")");
     if (!(ps->from_m < ps->to_m))
-        bad_spec(r, "from must be below to");
+        spec_bad(r, "from must be below to");
     r->from = ps->from_m;
     r->to = ps->to_m;
 }
@@ -178,7 +177,7 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
     memset(r, 0, sizeof *r);
     r->spec = spec;
     if (colon == NULL)
-        bad_spec(
+        spec_bad(
             r,
             "expected KIND:FIELDS, KIND one of harmonic, cosine, profile, psd, flat, void, fastener");
     klen = (size_t)(colon - spec);
@@ -190,7 +189,7 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
         r->kind = APP_SPEC_IRR_PROFILE;
         r->path = colon + 1;
         if (*r->path == '\0')
-            bad_spec(r, "profile needs a file name (profile:FILE)");
+            spec_bad(r, "profile needs a file name (profile:FILE)");
         return;
     }
     if (klen == 4 && strncmp(spec, "flat", 4) == 0) {
@@ -212,53 +211,32 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
         r->kind = APP_SPEC_IRR_COSINE;
         names = cfields;
     } else {
-        bad_spec(r, "unknown kind '%.*s' (harmonic, cosine, profile, psd, flat, void, fastener)",
+        spec_bad(r, "unknown kind '%.*s' (harmonic, cosine, profile, psd, flat, void, fastener)",
                  (int)klen, spec);
     }
     p = colon + 1;
     if (*p == '\0')
-        bad_spec(r, "no fields after '%.*s:'", (int)klen, spec);
-    for (;;) {
-        const char *comma = strchr(p, ',');
-        size_t flen = comma != NULL ? (size_t)(comma - p) : strlen(p);
-        const char *eq = memchr(p, '=', flen);
-        char num[64];
-        size_t nlen, vlen;
-        int k;
-        if (flen == 0)
-            bad_spec(r, "empty field");
-        if (eq == NULL)
-            bad_spec(r, "expected NAME=VALUE, found '%.*s'", (int)flen, p);
-        nlen = (size_t)(eq - p);
-        for (k = 0; names[k] != NULL; k++)
-            if (strlen(names[k]) == nlen && strncmp(names[k], p, nlen) == 0)
-                break;
-        if (names[k] == NULL)
-            bad_spec(r, "unknown field '%.*s' (%s)", (int)nlen, p,
-                     r->kind == APP_SPEC_IRR_HARMONIC ? "wavelength, depth, from, to, phase"
-                                                      : "wavelength, depth, at");
-        if (seen & (1u << k))
-            bad_spec(r, "field '%s' given twice", names[k]);
-        seen |= 1u << k;
-        vlen = flen - nlen - 1;
-        if (vlen >= sizeof num || vlen == 0 ||
-            (memcpy(num, eq + 1, vlen), num[vlen] = '\0', app_parse_real(num, &val[k]) != 0))
-            bad_spec(r, "%s: not a number: '%.*s'", names[k], (int)vlen, eq + 1);
-        if (comma == NULL)
-            break;
-        p = comma + 1;
+        spec_bad(r, "no fields after '%.*s:'", (int)klen, spec);
+    while (p != NULL) {
+        const char *v;
+        size_t vlen;
+        int k = spec_field(r, &p, names,
+                           r->kind == APP_SPEC_IRR_HARMONIC ? "wavelength, depth, from, to, phase"
+                                                            : "wavelength, depth, at",
+                           &seen, &v, &vlen);
+        val[k] = spec_real(r, names[k], v, vlen);
     }
     if (!(seen & 1u))
-        bad_spec(r, "missing wavelength=L");
+        spec_bad(r, "missing wavelength=L");
     if (!(seen & 2u))
-        bad_spec(r, "missing depth=A");
+        spec_bad(r, "missing depth=A");
     r->wavelength = val[0];
     r->depth = val[1];
     if (!(r->wavelength > 0.0))
-        bad_spec(r, "wavelength must be > 0");
+        spec_bad(r, "wavelength must be > 0");
     if (r->kind == APP_SPEC_IRR_COSINE) {
         if (!(seen & 4u))
-            bad_spec(r, "missing at=X");
+            spec_bad(r, "missing at=X");
         r->at = val[2];
         return;
     }
@@ -266,7 +244,7 @@ spec_parse_irreg(struct app_spec_irreg *r, const char *spec)
     r->to = (seen & 8u) ? val[3] : HUGE_VAL;
     r->phase = (seen & 16u) ? val[4] : 0.0;
     if (!(r->from < r->to))
-        bad_spec(r, "from must be below to");
+        spec_bad(r, "from must be below to");
 }
 
 static APP_NORETURN void
@@ -284,34 +262,32 @@ die_profile(app_spec *sp, const char *path, int rc)
     }
 }
 
+/* The rows of a two-column table opened as sp->csv (columns ix, iy, named
+ * xname, yname in messages) into r->x, r->z: x increasing, with positive > 0
+ * both values > 0; at least 2 rows; then the input closed. */
 static void
-load_profile(app_spec *sp, struct app_spec_irreg *r)
+read_xy(app_spec *sp, struct app_spec_irreg *r, const char *name, size_t ix, size_t iy,
+        const char *xname, const char *yname, int positive)
 {
-    const char *name;
-    size_t ix, iz, cap = 0;
+    size_t cap = 0;
     int rc;
-
-    sp->pf = app_open_input(r->path, 1, &name);
-    app_csv_init(&sp->csv, sp->pf, name);
-    sp->have_csv = 1;
-    if ((rc = app_csv_read_header(&sp->csv)) != APP_CSV_OK)
-        die_profile(sp, name, rc);
-    if ((rc = app_csv_find_column(&sp->csv, "x_m", &ix)) != APP_CSV_OK ||
-        (rc = app_csv_find_column(&sp->csv, "z_m", &iz)) != APP_CSV_OK)
-        die_profile(sp, name, rc);
     for (;;) {
-        double x, z;
+        double x, y;
         rc = app_csv_read_row(&sp->csv);
         if (rc == APP_CSV_EOF)
             break;
         if (rc != APP_CSV_OK)
             die_profile(sp, name, rc);
         if ((rc = app_csv_number(&sp->csv, ix, &x)) != APP_CSV_OK ||
-            (rc = app_csv_number(&sp->csv, iz, &z)) != APP_CSV_OK)
+            (rc = app_csv_number(&sp->csv, iy, &y)) != APP_CSV_OK)
             die_profile(sp, name, rc);
+        if (positive && (!(x > 0.0) || !(y > 0.0))) {
+            app_csv_fail(&sp->csv, 0, "%s must be > 0", !(x > 0.0) ? xname : yname);
+            die_profile(sp, name, APP_CSV_EDATA);
+        }
         if (r->n > 0 && !(x > r->x[r->n - 1])) {
             char a[32], b[32];
-            app_csv_fail(&sp->csv, 0, "x_m not increasing (%s after %s)", app_fmt_real(a, x),
+            app_csv_fail(&sp->csv, 0, "%s not increasing (%s after %s)", xname, app_fmt_real(a, x),
                          app_fmt_real(b, r->x[r->n - 1]));
             die_profile(sp, name, APP_CSV_EDATA);
         }
@@ -321,7 +297,7 @@ load_profile(app_spec *sp, struct app_spec_irreg *r)
             r->z = app_grow(r->z, &cap, r->n, sizeof *r->z);
         }
         r->x[r->n] = x;
-        r->z[r->n] = z;
+        r->z[r->n] = y;
         r->n++;
     }
     if (r->n < 2) {
@@ -334,13 +310,31 @@ load_profile(app_spec *sp, struct app_spec_irreg *r)
     app_close_input(&sp->pf);
 }
 
+static void
+load_profile(app_spec *sp, struct app_spec_irreg *r)
+{
+    const char *name;
+    size_t ix, iz;
+    int rc;
+
+    sp->pf = app_open_input(r->path, 1, &name);
+    app_csv_init(&sp->csv, sp->pf, name);
+    sp->have_csv = 1;
+    if ((rc = app_csv_read_header(&sp->csv)) != APP_CSV_OK)
+        die_profile(sp, name, rc);
+    if ((rc = app_csv_find_column(&sp->csv, "x_m", &ix)) != APP_CSV_OK ||
+        (rc = app_csv_find_column(&sp->csv, "z_m", &iz)) != APP_CSV_OK)
+        die_profile(sp, name, rc);
+    read_xy(sp, r, name, ix, iz, "x_m", "z_m", 0);
+}
+
 /* A PSD table: columns f_1_m and S_m2_1_m (cycles per metre), or
  * omega_rad_m and S_m2_rad_m; frequencies increasing, PSD > 0. */
 static void
 load_psd_table(app_spec *sp, struct app_spec_irreg *r)
 {
     const char *name;
-    size_t iff, iS, cap = 0;
+    size_t iff, iS;
     int rc, cyc = 1;
 
     sp->pf = app_open_input(r->path, 1, &name);
@@ -358,46 +352,8 @@ load_psd_table(app_spec *sp, struct app_spec_irreg *r)
     if ((rc = app_csv_find_column(&sp->csv, cyc ? "S_m2_1_m" : "S_m2_rad_m", &iS)) != APP_CSV_OK)
         die_profile(sp, name, rc);
     r->psd.table_unit = cyc ? VTC_PSD_CYCLES_M : VTC_PSD_RAD_M;
-    for (;;) {
-        double f, S;
-        rc = app_csv_read_row(&sp->csv);
-        if (rc == APP_CSV_EOF)
-            break;
-        if (rc != APP_CSV_OK)
-            die_profile(sp, name, rc);
-        if ((rc = app_csv_number(&sp->csv, iff, &f)) != APP_CSV_OK ||
-            (rc = app_csv_number(&sp->csv, iS, &S)) != APP_CSV_OK)
-            die_profile(sp, name, rc);
-        if (!(f > 0.0) || !(S > 0.0)) {
-            app_csv_fail(&sp->csv, 0, "%s must be > 0",
-                         !(f > 0.0) ? (cyc ? "f_1_m" : "omega_rad_m")
-                                    : (cyc ? "S_m2_1_m" : "S_m2_rad_m"));
-            die_profile(sp, name, APP_CSV_EDATA);
-        }
-        if (r->n > 0 && !(f > r->x[r->n - 1])) {
-            char a[32], b[32];
-            app_csv_fail(&sp->csv, 0, "%s not increasing (%s after %s)",
-                         cyc ? "f_1_m" : "omega_rad_m", app_fmt_real(a, f),
-                         app_fmt_real(b, r->x[r->n - 1]));
-            die_profile(sp, name, APP_CSV_EDATA);
-        }
-        if (r->n == cap) {
-            size_t c2 = cap;
-            r->x = app_grow(r->x, &c2, r->n, sizeof *r->x);
-            r->z = app_grow(r->z, &cap, r->n, sizeof *r->z);
-        }
-        r->x[r->n] = f;
-        r->z[r->n] = S;
-        r->n++;
-    }
-    if (r->n < 2) {
-        app_csv_fail(&sp->csv, sp->csv.line + 1, "%zu data row%s, at least 2 needed", r->n,
-                     r->n == 1 ? "" : "s");
-        die_profile(sp, name, APP_CSV_EDATA);
-    }
-    app_csv_free(&sp->csv);
-    sp->have_csv = 0;
-    app_close_input(&sp->pf);
+    read_xy(sp, r, name, iff, iS, cyc ? "f_1_m" : "omega_rad_m", cyc ? "S_m2_1_m" : "S_m2_rad_m",
+            1);
     r->psd.table_freq = r->x;
     r->psd.table_psd = r->z;
     r->psd.table_n = r->n;
@@ -416,7 +372,7 @@ check_psd(const struct app_spec_irreg *r)
         rc = vtc_psd_profile_create(&p, ps);
         vtc_psd_profile_free(p);
         if (rc == VTC_ERANGE)
-            bad_spec(r, "the window from..to is shorter than its two tapers (taper=T)");
+            spec_bad(r, "the window from..to is shorter than its two tapers (taper=T)");
     }
     if (rc == VTC_OK)
         return;
@@ -426,9 +382,9 @@ check_psd(const struct app_spec_irreg *r)
         double c = ps->table_unit == VTC_PSD_CYCLES_M ? 1.0 : 6.283185307179586476925286766559;
         snprintf(a, sizeof a, "%.6g", c / ps->table_freq[ps->table_n - 1]);
         snprintf(b, sizeof b, "%.6g", c / ps->table_freq[0]);
-        bad_spec(r, "band outside the table's wavelengths %s:%s m", a, b);
+        spec_bad(r, "band outside the table's wavelengths %s:%s m", a, b);
     }
-    bad_spec(r, "band: wavelengths from 0.01 m to 100 km with LMIN < LMAX (the default band "
+    spec_bad(r, "band: wavelengths from 0.01 m to 100 km with LMIN < LMAX (the default band "
                 "of this spectrum and the one given)");
 }
 

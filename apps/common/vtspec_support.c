@@ -8,24 +8,10 @@
 #include "vtspec_impl.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "util.h"
-
-static APP_NORETURN void bad_support(const struct app_spec_irreg *r, const char *fmt, ...)
-    APP_PRINTF(2, 3);
-static void
-bad_support(const struct app_spec_irreg *r, const char *fmt, ...)
-{
-    char msg[320];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    app_die_usage("-i '%s': %s", r->spec, msg);
-}
 
 void
 spec_parse_support(struct app_spec_irreg *r, int kind, const char *fields)
@@ -40,57 +26,36 @@ spec_parse_support(struct app_spec_irreg *r, int kind, const char *fields)
 
     r->kind = kind;
     if (*p == '\0')
-        bad_support(r, "no fields after '%s:'", kname);
-    for (;;) {
-        const char *comma = strchr(p, ',');
-        size_t flen = comma != NULL ? (size_t)(comma - p) : strlen(p);
-        const char *eq = memchr(p, '=', flen);
-        char num[64];
-        size_t nlen, vlen;
-        int k;
-        if (flen == 0)
-            bad_support(r, "empty field");
-        if (eq == NULL)
-            bad_support(r, "expected NAME=VALUE, found '%.*s'", (int)flen, p);
-        nlen = (size_t)(eq - p);
-        for (k = 0; names[k] != NULL; k++)
-            if (strlen(names[k]) == nlen && strncmp(names[k], p, nlen) == 0)
-                break;
-        if (names[k] == NULL)
-            bad_support(r, "unknown field '%.*s' (%s)", (int)nlen, p,
-                        kind == APP_SPEC_IRR_VOID ? "at, sleepers, gap" : "at, scale");
-        if (seen & (1u << k))
-            bad_support(r, "field '%s' given twice", names[k]);
-        seen |= 1u << k;
-        vlen = flen - nlen - 1;
-        if (vlen >= sizeof num || vlen == 0 ||
-            (memcpy(num, eq + 1, vlen), num[vlen] = '\0', app_parse_real(num, &val[k]) != 0))
-            bad_support(r, "%s: not a number: '%.*s'", names[k], (int)vlen, eq + 1);
-        if (comma == NULL)
-            break;
-        p = comma + 1;
+        spec_bad(r, "no fields after '%s:'", kname);
+    while (p != NULL) {
+        const char *v;
+        size_t vlen;
+        int k =
+            spec_field(r, &p, names, kind == APP_SPEC_IRR_VOID ? "at, sleepers, gap" : "at, scale",
+                       &seen, &v, &vlen);
+        val[k] = spec_real(r, names[k], v, vlen);
     }
     if (!(seen & 1u))
-        bad_support(r, "missing at=X");
+        spec_bad(r, "missing at=X");
     r->at = val[0];
     if (kind == APP_SPEC_IRR_FASTENER) {
         if (!(seen & 2u))
-            bad_support(r, "missing scale=F");
+            spec_bad(r, "missing scale=F");
         r->scale = val[1];
         if (!(r->scale >= 0.0))
-            bad_support(r, "scale must be >= 0 (0: the fastener missing)");
+            spec_bad(r, "scale must be >= 0 (0: the fastener missing)");
         return;
     }
     r->sleepers = 1;
     if (seen & 2u) {
         if (!(val[1] >= 1.0 && val[1] <= 100000.0 && val[1] == floor(val[1])))
-            bad_support(r, "sleepers must be a whole number from 1 to 100000");
+            spec_bad(r, "sleepers must be a whole number from 1 to 100000");
         r->sleepers = (int)val[1];
     }
     r->gap = -1.0; /* the ballast support lost */
     if (seen & 4u) {
         if (!(val[2] >= 0.0))
-            bad_support(r, "gap must be >= 0 (leave it out for no support at all)");
+            spec_bad(r, "gap must be >= 0 (leave it out for no support at all)");
         r->gap = val[2];
     }
 }
