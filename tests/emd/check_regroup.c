@@ -339,6 +339,75 @@ START_TEST(test_bad_options_and_arguments)
 }
 END_TEST
 
+/* The leak transfer on rows built by hand (ground truth by construction): a
+ * fast tone carrying a slow bump b and a slow tone carrying -b, as sifting
+ * leaves them next to an onset.  emd_regroup hands the fast row's slow part
+ * to the slow row, where the two bumps cancel; a row that is a train of
+ * short one-signed pulses keeps its mean (the burst rule).  Measured: 6.5e-6
+ * of the bump's energy left in each row (1 without the transfer); the pulse
+ * train's row bit for bit (0.26 of its energy moved without the burst
+ * rule). */
+static double
+rel_err2(const double *a, const double *b, const double *ref, size_t n)
+{
+    double e = 0, r = 0;
+    for (size_t i = 0; i < n; i++) {
+        e += (a[i] - b[i]) * (a[i] - b[i]);
+        r += ref[i] * ref[i];
+    }
+    return e / r;
+}
+
+START_TEST(test_leak_transfer_by_construction)
+{
+    size_t n = 6000, nr = 3;
+    emd_opts o = defaults();
+    size_t sz = emd_workspace_size_f64(n, &o);
+    void *ws = aligned_alloc(EMD_ALIGN, (sz + EMD_ALIGN - 1) / EMD_ALIGN * EMD_ALIGN);
+    double *rows = calloc(3 * n, sizeof *rows), *fast = malloc(n * sizeof *fast),
+           *slow = malloc(n * sizeof *slow), *bump = malloc(n * sizeof *bump);
+    emd_f64 *st = NULL;
+    ck_assert_int_eq(emd_init_f64(&st, ws, sz, n, &o), EMD_OK);
+    for (size_t i = 0; i < n; i++) {
+        double u = ((double)i - 2500.0) / 300.0;
+        fast[i] = sin(2 * M_PI * (double)i / 40.0);
+        slow[i] = 2.0 * sin(2 * M_PI * (double)i / 800.0);
+        bump[i] = 0.3 * exp(-u * u);
+        rows[i] = fast[i] + bump[i];
+        rows[n + i] = slow[i] - bump[i];
+    }
+    ck_assert_int_eq(emd_regroup_f64(st, rows, n, &nr, NULL), EMD_OK);
+    ck_assert_uint_eq(nr, 3);
+    double ef = rel_err2(rows, fast, bump, n), es = rel_err2(rows + n, slow, bump, n);
+    fprintf(stderr, "leak transfer: bump left in the fast row %.2e, in the slow row %.2e\n", ef,
+            es);
+    ck_assert_double_lt(ef, 0.05); /* without the transfer: 1 */
+    ck_assert_double_lt(es, 0.05);
+    /* a train of one-signed pulses (5 samples every 300, on a faint tone of
+     * period 10 that gives the row its zero crossings between them) beside a
+     * slow tone: the pulses' row keeps its mean, bit for bit */
+    for (size_t i = 0; i < n; i++) {
+        size_t q = i % 300;
+        fast[i] = (q < 5 ? sin(M_PI * ((double)q + 0.5) / 5.0) : 0.0) +
+                  1e-3 * sin(2 * M_PI * ((double)i + 0.5) / 10.0);
+        rows[i] = fast[i];
+        rows[n + i] = slow[i];
+        rows[2 * n + i] = 0.0;
+    }
+    nr = 3;
+    ck_assert_int_eq(emd_regroup_f64(st, rows, n, &nr, NULL), EMD_OK);
+    ck_assert_uint_eq(nr, 3);
+    double ep = rel_err2(rows, fast, fast, n);
+    fprintf(stderr, "leak transfer: pulse train changed by %.2e of its energy\n", ep);
+    ck_assert_double_le(ep, 1e-28);
+    free(rows);
+    free(fast);
+    free(slow);
+    free(bump);
+    free(ws);
+}
+END_TEST
+
 static Suite *
 suite(void)
 {
@@ -352,6 +421,7 @@ suite(void)
     tcase_add_test(tc, test_step_api_then_regroup_equals_decompose);
     tcase_add_test(tc, test_f32_agrees_with_f64);
     tcase_add_test(tc, test_bad_options_and_arguments);
+    tcase_add_test(tc, test_leak_transfer_by_construction);
     suite_add_tcase(s, tc);
     return s;
 }
