@@ -2,9 +2,13 @@
  * 25 m on) at 350 km/h over LENGTH metres with the default (converged)
  * model; one process per measurement.  Prints one CSV row:
  *   length_m,rail,dt_s,steps,sim_s,cpu_s,wall_s,rtf,ns_per_step,maxrss_kib
- * usage: bench_vtc LENGTH_M [psd] [KEY=VALUE ...]
+ * usage: bench_vtc LENGTH_M [psd | defects | flat] [KEY=VALUE ...]
  * psd: a German low-interference random profile (vtc_model_add_psd,
- * defaults: 1-80 m, 256 cosines, whole track) instead of the harmonic. */
+ * defaults: 1-80 m, 256 cosines, whole track) instead of the harmonic;
+ * defects: the harmonic with 20 hanging sleepers (one sleeper each, no gap)
+ * at 50 + 95 k m and 20 fasteners at scale 0.3 at 97.5 + 95 k m, k = 0..19
+ * (those within LENGTH are reached); flat: the harmonic with a fresh 50 mm
+ * flat on wheelset 1 (on top at t = 0). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -33,11 +37,19 @@ main(int argc, char **argv)
     vtc_params_init(&p);
     p.speed_m_s = 350.0 / 3.6;
     p.run_length_m = length;
-    int psd = 0;
+    int psd = 0, defects = 0, flat = 0;
     for (int i = 2; i < argc; i++) {
         char key[64];
         if (strcmp(argv[i], "psd") == 0) {
             psd = 1;
+            continue;
+        }
+        if (strcmp(argv[i], "defects") == 0) {
+            defects = 1;
+            continue;
+        }
+        if (strcmp(argv[i], "flat") == 0) {
+            flat = 1;
             continue;
         }
         double v;
@@ -52,7 +64,17 @@ main(int argc, char **argv)
     vtc_psd_spec_init(&ps);
     if (vtc_model_create(&m, &p) ||
         (psd ? vtc_model_add_psd(m, &ps)
-             : vtc_model_add_harmonic(m, 10.0, 0.005, 25.0, HUGE_VAL, 0.0)) ||
+             : vtc_model_add_harmonic(m, 10.0, 0.005, 25.0, HUGE_VAL, 0.0))) {
+        fprintf(stderr, "bench_vtc: set-up failed\n");
+        return 1;
+    }
+    for (int k = 0; defects && k < 20; k++)
+        if (vtc_model_add_void(m, 50.0 + 95.0 * k, 1, -1.0) ||
+            vtc_model_add_fastener(m, 97.5 + 95.0 * k, 0.3)) {
+            fprintf(stderr, "bench_vtc: set-up failed\n");
+            return 1;
+        }
+    if ((flat && vtc_model_add_flat(m, 1, 0.05, 0.0, VTC_FLAT_FRESH, 3.14159265358979323846)) ||
         vtc_sim_create(&s, m)) {
         fprintf(stderr, "bench_vtc: set-up failed\n");
         return 1;

@@ -1,6 +1,8 @@
 #!/bin/sh
 # libvtc benchmark: the seed's case at 350 km/h over 200 m and
-# 2 km, default (converged) model, Zhai's method; each measurement is a
+# 2 km, default (converged) model, Zhai's method, beside the same run over a
+# German-low random profile (200 m, 2 km), with support defects and with a
+# wheel flat (2 km), interleaved per run; each measurement is a
 # separate process (peak RSS = ru_maxrss of that process); RUNS interleaved
 # runs, medians.  Writes the section after "<!-- libvtc -->" of OUT.
 #   run_vtc.sh --bench BIN --out docs/benchmarks.md [--runs 5] [--flags TEXT]
@@ -27,6 +29,8 @@ while [ "$i" -lt "$runs" ]; do
         printf 'psd,' >> "$res"
         "$bench" "$len" psd >> "$res"
     done
+    printf 'defects,' >> "$res"; "$bench" 2000 defects >> "$res"
+    printf 'flat,' >> "$res"; "$bench" 2000 flat >> "$res"
     printf 'modal,' >> "$res"; "$bench" 200 rail_model=1 rail_length_m=0 dt_s=1e-4 >> "$res"
     i=$((i + 1))
 done
@@ -43,7 +47,9 @@ for line in open(res):
     f = line.strip().split(',')
     tag, length, rail, dt, steps, sim, c, w, rtf, nsps, rss = f
     key = ('modal, fixed rail (auto length)' if tag == 'modal' else
-           'element section, German-low random profile (PSD)' if tag == 'psd' else rail + ' section', float(length))
+           'element section, German-low random profile (PSD)' if tag == 'psd' else
+           'element section, harmonic + support defects' if tag == 'defects' else
+           'element section, harmonic + wheel flat' if tag == 'flat' else rail + ' section', float(length))
     rows.setdefault(key, []).append(dict(dt=float(dt), sim=float(sim), cpu=float(c), wall=float(w), rtf=float(rtf), ns=float(nsps), rss=int(rss)))
 def med(k, f): return st.median(r[f] for r in rows[k])
 print('<!-- libvtc -->')
@@ -63,10 +69,15 @@ print('Case: the seed\'s single harmonic (10 m, 5 mm) continuous from x = 25 m, 
       'CPU = `CLOCK_PROCESS_CPUTIME_ID` of the integration loop; real-time factor = simulated seconds / CPU seconds; '
       'peak RSS = `ru_maxrss` of the whole process.\n')
 print('The random-profile rows run the same model over a German low-interference profile (`vtc_model_add_psd` with its defaults: '
-      '1–80 m, 256 cosines, seed 1, whole track) instead of the harmonic.\n')
+      '1–80 m, 256 cosines, seed 1, whole track) instead of the harmonic. '
+      'The support-defect row adds to the harmonic 20 hanging sleepers (one sleeper each, ballast support lost, `vtc_model_add_void(m, 50 + 95 k, 1, -1)`) '
+      'and 20 degraded fasteners (`vtc_model_add_fastener(m, 97.5 + 95 k, 0.3)`), k = 0…19, over the 2 km; the wheel-flat row adds a fresh 50 mm flat on wheelset 1 '
+      '(`vtc_model_add_flat(m, 1, 0.05, 0, VTC_FLAT_FRESH, π)`, one impact per 2.87 m of travel).\n')
 print('| rail | run | dt s | steps | simulated s | CPU s (median) | **real-time factor** | ns per step | peak RSS MiB |')
 print('|---|---|---|---|---|---|---|---|---|')
-for k in sorted(rows, key=lambda k: (k[0] != 'element section', k[0].startswith('modal'), k[1])):
+order = ['element section', 'element section, German-low random profile (PSD)',
+         'element section, harmonic + support defects', 'element section, harmonic + wheel flat']
+for k in sorted(rows, key=lambda k: (order.index(k[0]) if k[0] in order else len(order), k[1])):
     print('| %s | %g m | %g | %d | %.3f | %.3f | **%.1f×** | %.0f | %.1f |' % (k[0], k[1], med(k, 'dt'), round(med(k, 'sim') / med(k, 'dt')), med(k, 'sim'), med(k, 'cpu'), med(k, 'rtf'), med(k, 'ns'), med(k, 'rss') / 1024))
 a, b = ('element section', 200.0), ('element section', 2000.0)
 if a in rows and b in rows:
@@ -79,6 +90,17 @@ if pa in rows and pb in rows and a in rows and b in rows:
     ph = [rp['cpu'] / rh['cpu'] for rp, rh in zip(rows[pb], rows[b])]
     print()
     print('Random profile: 2 km / 200 m CPU ratio median **%.2f**, peak RSS %.1f / %.1f MiB; per metre against the harmonic (2 km, side by side per run): **%.2f×** (%.0f against %.0f ns per step).' % (st.median(pr), med(pb, 'rss') / 1024, med(pa, 'rss') / 1024, st.median(ph), med(pb, 'ns'), med(b, 'ns')))
+side = [(t, ('element section, ' + t, 2000.0)) for t in ('German-low random profile (PSD)', 'harmonic + support defects', 'harmonic + wheel flat')]
+if b in rows and any(k in rows for _, k in side):
+    print()
+    print('Cost per metre against the harmonic run (2 km, 350 km/h; CPU ratio to the harmonic run of the same round, median over the rounds; the target for support defects is ≤ 1.5×):\n')
+    print('| run | ns per metre (median) | against the harmonic |')
+    print('|---|---|---|')
+    print('| harmonic | %.0f | 1 |' % (1e9 * med(b, 'cpu') / 2000.0))
+    for t, k in side:
+        if k in rows:
+            r = [rk['cpu'] / rh['cpu'] for rk, rh in zip(rows[k], rows[b])]
+            print('| %s | %.0f | **%.2f×** |' % (t, 1e9 * med(k, 'cpu') / 2000.0, st.median(r)))
 PY
 python3 "$(dirname "$0")/section.py" "$out" libvtc < "$res.md"
 rm -f "$res.md"
