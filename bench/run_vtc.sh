@@ -94,13 +94,13 @@ side = [(t, ('element section, ' + t, 2000.0)) for t in ('German-low random prof
 if b in rows and any(k in rows for _, k in side):
     print()
     print('Cost per metre against the harmonic run (2 km, 350 km/h; CPU ratio to the harmonic run of the same round, median over the rounds; the target for support defects is ≤ 1.5×):\n')
-    print('| run | ns per metre (median) | against the harmonic |')
+    print('| run | CPU µs per metre (median) | against the harmonic |')
     print('|---|---|---|')
-    print('| harmonic | %.0f | 1 |' % (1e9 * med(b, 'cpu') / 2000.0))
+    print('| harmonic | %.0f | 1 |' % (1e6 * med(b, 'cpu') / 2000.0))
     for t, k in side:
         if k in rows:
             r = [rk['cpu'] / rh['cpu'] for rk, rh in zip(rows[k], rows[b])]
-            print('| %s | %.0f | **%.2f×** |' % (t, 1e9 * med(k, 'cpu') / 2000.0, st.median(r)))
+            print('| %s | %.0f | **%.2f×** |' % (t, 1e6 * med(k, 'cpu') / 2000.0, st.median(r)))
 PY
 python3 "$(dirname "$0")/section.py" "$out" libvtc < "$res.md"
 rm -f "$res.md"
