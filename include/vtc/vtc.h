@@ -331,6 +331,33 @@ VTC_API int vtc_sim_stats_get(const vtc_sim *s, vtc_sim_stats *out);
 /** Track position of the section's first node / the modal rail's start. */
 VTC_API double vtc_sim_track_origin(const vtc_sim *s);
 
+/* ---- variable speed ---- */
+/** Speed along the track (copied; not while a sim exists): wheelset 1 has
+ *  the speed v_m_s[i] at track position x_m[i]; between rows v^2 is linear
+ *  in x (a constant acceleration), outside them the end speeds hold.  x
+ *  strictly increasing, v >= 0, n >= 2, and v > 0 at x_start_m; the vehicle
+ *  rests at the first row ahead with v = 0 (vtc_model_stop_distance()).
+ *  Replaces the constant params.speed_m_s; a sim then has the extra probe
+ *  "v_m_s".  A constant table gives the constant-speed run bit for bit.
+ *  x, v NULL and n = 0 remove the table.  VTC_EINVAL (n < 2),
+ *  VTC_ENONFINITE, VTC_ERANGE (the message names the row). */
+VTC_API int vtc_model_set_speed_profile(vtc_model *m, const double *x_m, const double *v_m_s,
+                                        size_t n);
+/** Constant acceleration a (m/s^2, < 0 brakes) from params.speed_m_s at
+ *  x_start_m: the table {x_start, v0}, {x_start + run_length_m, v(run
+ *  end)}, or for braking that ends sooner {x_start + v0^2/(2|a|), 0} (the
+ *  vehicle rests there). */
+VTC_API int vtc_model_set_acceleration(vtc_model *m, double a_m_s2);
+/** Distance from the start at which the vehicle comes to rest, HUGE_VAL if
+ *  never. */
+VTC_API double vtc_model_stop_distance(const vtc_model *m);
+/** Time at which wheelset 1 has travelled dist_m from the start (HUGE_VAL
+ *  if the vehicle rests before, NaN for bad arguments). */
+VTC_API double vtc_model_travel_time(const vtc_model *m, double dist_m);
+/** Speed (m/s) at time t_s, and the distance travelled into *dist_m (may be
+ *  NULL); NaN for bad arguments. */
+VTC_API double vtc_model_speed_at(const vtc_model *m, double t_s, double *dist_m);
+
 #if defined(__cplusplus) && !defined(VTC_FFI_CDEF)
 }
 #endif

@@ -6,8 +6,9 @@ find_path(VTC_KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(VTC_KLU_LIBRARY klu REQUIRED)
 
 # bottom to top (tests/vtc/check_layers.sh holds the order and checks it)
-set(VTC_SOURCES errors.c params.c csc.c irreg.c contact.c zhai_coef.c rail.c assemble.c
-  stability.c statics.c model.c dynamics.c integ_zhai.c integ_sundials.c sim.c)
+set(VTC_SOURCES errors.c params.c csc.c irreg.c contact.c zhai_coef.c speed.c rail.c
+  assemble.c stability.c statics.c model.c dynamics.c integ_zhai.c integ_sundials.c start.c
+  sim.c)
 
 # SUNDIALS (CVODE, ARKODE, KLU): AUTO = when found (docs/conventions.md §8)
 set(VTC_WITH_SUNDIALS AUTO CACHE STRING "Build the SUNDIALS integrators: AUTO, ON, OFF")

@@ -17,11 +17,18 @@
 #include "vtci_params.h"
 #include "vtci_rail.h"
 #include "vtci_sim.h"
+#include "vtci_speed.h"
 
 double
 vtci_wheel_x(const vtc_sim *s, int j, double t)
 {
-    return s->m->p.x_start_m + s->m->woff[j] + s->speed * t;
+    const vtc_model *m = s->m;
+    if (!m->spd.n)
+        return m->p.x_start_m + m->woff[j] + s->speed * t;
+    /* (x_start + woff) + v t for a constant table: the same operations */
+    double d;
+    vtci_speed_eval(&m->spd, t, &d, NULL, NULL);
+    return m->p.x_start_m + m->woff[j] + d;
 }
 
 /* a = M^-1 (F(t, x) - C v - K x); records P, z_r, z0 under the wheels */
@@ -129,8 +136,8 @@ vtci_next_shift_time(const vtc_sim *s)
     if (m->rail != VTC_RAIL_ELEMENT)
         return HUGE_VAL;
     /* x_w4(t) - origin = margin + l_s */
-    return (s->origin + m->margin + m->p.sleeper_spacing_m - m->p.x_start_m - m->woff[3]) /
-           s->speed;
+    double d = s->origin + m->margin + m->p.sleeper_spacing_m - m->p.x_start_m - m->woff[3];
+    return m->spd.n ? vtci_speed_time(&m->spd, d) : d / s->speed;
 }
 
 /* ---- the contact Jacobian ---- */

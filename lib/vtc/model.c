@@ -225,6 +225,7 @@ vtc_model_free(vtc_model *m)
     free(m->mband.l);
     free(m->fg);
     vtci_irregs_free(&m->irr);
+    vtci_speed_free(&m->spd);
     if (m->dof_names)
         for (size_t i = 0; i < m->n; i++)
             free(m->dof_names[i]);
@@ -403,6 +404,11 @@ vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
     memcpy(f, m->fg, m->n * sizeof *f);
     for (int j = 0; j < 4; j++) {
         double xw = m->p.x_start_m + m->woff[j] + m->p.speed_m_s * t, z0 = 0.0;
+        if (m->spd.n) {
+            double d;
+            vtci_speed_eval(&m->spd, t, &d, NULL, NULL);
+            xw = m->p.x_start_m + m->woff[j] + d;
+        }
         double zr = vtci_rail_point(m, xw - m->origin0, x, 0.0, NULL);
         int rc = vtci_irregs_eval(&m->irr, xw, NULL, &z0);
         if (rc)
@@ -413,4 +419,90 @@ vtc_model_force(const vtc_model *m, double t, const double *x, double *f)
         f[m->iv + 6 + (size_t)j] -= 2.0 * P;
     }
     return VTC_OK;
+}
+
+/* ---- variable speed ---- */
+
+int
+vtc_model_set_speed_profile(vtc_model *m, const double *x, const double *v, size_t n)
+{
+    if (!m)
+        return VTC_EINVAL;
+    if (m->nsims)
+        return VTC_ESTATE;
+    if (n == 0 && !x && !v) {
+        vtci_speed_free(&m->spd);
+        return VTC_OK;
+    }
+    size_t bad = 0;
+    int rc = vtci_speed_build(&m->spd, x, v, n, m->p.x_start_m, &bad);
+    if (rc == VTC_EINVAL)
+        vtci_model_msg(m, "speed profile: %s", n < 2 ? "fewer than 2 rows" : "NULL array");
+    else if (rc == VTC_ENONFINITE)
+        vtci_model_msg(m, "speed profile: row %zu is not finite", bad + 1);
+    else if (rc == VTC_ERANGE && bad == n)
+        vtci_model_msg(m, "speed profile: the speed at the start (x_start_m = %.6g m) is 0",
+                       m->p.x_start_m);
+    else if (rc == VTC_ERANGE && v[bad] < 0.0)
+        vtci_model_msg(m, "speed profile: row %zu: negative speed %.6g m/s", bad + 1, v[bad]);
+    else if (rc == VTC_ERANGE)
+        vtci_model_msg(m, "speed profile: row %zu: x = %.6g m does not increase", bad + 1, x[bad]);
+    return rc;
+}
+
+int
+vtc_model_set_acceleration(vtc_model *m, double a)
+{
+    if (!m)
+        return VTC_EINVAL;
+    if (!isfinite(a))
+        return VTC_ENONFINITE;
+    double v0 = m->p.speed_m_s, x0 = m->p.x_start_m, d = m->p.run_length_m;
+    double x[2] = {x0, x0}, v[2] = {v0, v0};
+    if (a < 0.0 && v0 * v0 / (-2.0 * a) <= d) {
+        /* to rest */
+        x[1] = x0 + v0 * v0 / (-2.0 * a);
+        v[1] = 0.0;
+    } else {
+        x[1] = x0 + d;
+        v[1] = sqrt(v0 * v0 + 2.0 * a * d);
+    }
+    if (!(x[1] > x[0])) {
+        vtci_model_msg(m, "acceleration %.6g m/s^2: the run has no length", a);
+        return VTC_ERANGE;
+    }
+    return vtc_model_set_speed_profile(m, x, v, 2);
+}
+
+double
+vtc_model_stop_distance(const vtc_model *m)
+{
+    return m && m->spd.n ? m->spd.stop_s : HUGE_VAL;
+}
+
+double
+vtc_model_travel_time(const vtc_model *m, double dist_m)
+{
+    if (!m || !(dist_m >= 0.0))
+        return NAN;
+    if (!m->spd.n)
+        return dist_m / m->p.speed_m_s;
+    return vtci_speed_time(&m->spd, dist_m);
+}
+
+double
+vtc_model_speed_at(const vtc_model *m, double t_s, double *dist_m)
+{
+    if (!m || !(t_s >= 0.0))
+        return NAN;
+    double d, v;
+    if (!m->spd.n) {
+        d = m->p.speed_m_s * t_s;
+        v = m->p.speed_m_s;
+    } else {
+        vtci_speed_eval(&m->spd, t_s, &d, &v, NULL);
+    }
+    if (dist_m)
+        *dist_m = d;
+    return v;
 }

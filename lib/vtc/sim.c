@@ -12,6 +12,8 @@
 #include "vtci_model.h"
 #include "vtci_params.h"
 #include "vtci_sim.h"
+#include "vtci_speed.h"
+#include "vtci_start.h"
 #include "vtci_stability.h"
 #include "vtci_statics.h"
 
@@ -71,6 +73,13 @@ vtc_sim_create(vtc_sim **out, vtc_model *m)
     }
     if (!rc)
         rc = vtci_sim_accel(s, 0.0, s->x, s->v, s->a);
+    if (!rc) {
+        rc = vtci_sim_start(s);
+        if (rc == VTC_ECALLBACK)
+            vtci_model_msg(m, "start state: the irregularity callback failed");
+        else if (rc)
+            vtci_model_msg(m, "start state on the irregular track: %s", s->msg);
+    }
     if (!rc && method != VTC_METHOD_ZHAI) {
         rc = vtci_sun_create(s);
         if (rc)
@@ -144,14 +153,15 @@ vtc_sim_errmsg(const vtc_sim *s)
 size_t
 vtc_sim_probe_count(const vtc_sim *s)
 {
-    (void)s;
-    return NPROBE;
+    /* "v_m_s" with a speed table */
+    return NPROBE + (s && s->m->spd.n ? 1 : 0);
 }
 
 const char *
 vtc_sim_probe_name(const vtc_sim *s, size_t i)
 {
-    (void)s;
+    if (i == NPROBE && s && s->m->spd.n)
+        return "v_m_s";
     return i < NPROBE ? probe_names[i] : NULL;
 }
 
@@ -160,7 +170,7 @@ vtc_sim_probes(const vtc_sim *s, double *row, size_t n)
 {
     if (!s || !row)
         return VTC_EINVAL;
-    if (n < NPROBE)
+    if (n < vtc_sim_probe_count(s))
         return VTC_ESPACE;
     const vtc_model *m = s->m;
     const double *x = s->x, *a = s->a;
@@ -185,6 +195,8 @@ vtc_sim_probes(const vtc_sim *s, double *row, size_t n)
         row[k++] = s->zr[j];
     for (int j = 0; j < 4; j++)
         row[k++] = s->z0[j];
+    if (m->spd.n)
+        vtci_speed_eval(&m->spd, s->t, NULL, &row[k++], NULL);
     return VTC_OK;
 }
 

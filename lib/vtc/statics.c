@@ -11,8 +11,8 @@
 #include "vtci_rail.h"
 #include "vtci_statics.h"
 
-static int
-solve_dense(double *a, double *b, int n)
+int
+vtci_solve_dense(double *a, double *b, int n)
 {
     for (int c = 0; c < n; c++) {
         int piv = c;
@@ -47,8 +47,74 @@ solve_dense(double *a, double *b, int n)
     return VTC_OK;
 }
 
+/* The six free vehicle DOFs of y from its wheelset entries through the
+ * vehicle block of K: with gravity (positions) or without (rates). */
+static int
+vehicle_solve(const vtc_model *m, double *y, int gravity)
+{
+    const vtc_csc *K = &m->K;
+    size_t iv = m->iv, n = m->n;
+    double a[36], b[6];
+    memset(a, 0, sizeof a);
+    for (int i = 0; i < 6; i++)
+        b[i] = gravity ? m->fg[iv + (size_t)i] : 0.0;
+    for (size_t c = iv; c < n; c++)
+        for (int64_t q = K->colptr[c]; q < K->colptr[c + 1]; q++) {
+            size_t r = (size_t)K->rowind[q];
+            if (r < iv || r >= iv + 6)
+                continue;
+            if (c < iv + 6)
+                a[(r - iv) * 6 + (c - iv)] = K->val[q];
+            else
+                b[r - iv] -= K->val[q] * y[c];
+        }
+    int rc = vtci_solve_dense(a, b, 6);
+    if (!rc)
+        for (int i = 0; i < 6; i++)
+            y[iv + (size_t)i] = b[i];
+    return rc;
+}
+
+int
+vtci_model_vehicle_rates(const vtc_model *m, const double *vw, double *v)
+{
+    for (int j = 0; j < 4; j++)
+        v[m->iv + 6 + (size_t)j] = vw[j];
+    return vehicle_solve(m, v, 0);
+}
+
+int
+vtci_model_vehicle_static(const vtc_model *m, const double *zw, double *y)
+{
+    for (int j = 0; j < 4; j++)
+        y[m->iv + 6 + (size_t)j] = zw[j];
+    return vehicle_solve(m, y, 1);
+}
+
 int
 vtci_model_static(const vtc_model *m, double *x)
+{
+    return vtci_model_static_loads(m, NULL, NULL, x);
+}
+
+static int static_core(const vtc_model *m, const double *P, const double *delta, double shift,
+                       int track_only, double *x);
+
+int
+vtci_model_static_loads(const vtc_model *m, const double *P, const double *delta, double *x)
+{
+    return static_core(m, P, delta, 0.0, 0, x);
+}
+
+int
+vtci_model_track_static(const vtc_model *m, const double *P, double shift, double *x)
+{
+    return static_core(m, P, NULL, shift, 1, x);
+}
+
+static int
+static_core(const vtc_model *m, const double *P, const double *delta, double shift, int track_only,
+            double *x)
 {
     size_t n = m->n, nt = m->iv, cap = m->nr > 4 ? m->nr : 4;
     memset(x, 0, n * sizeof *x);
@@ -74,10 +140,10 @@ vtci_model_static(const vtc_model *m, double *x)
             cp[c + 1] = q2;
         }
         for (int j = 0; j < 4; j++) {
-            double xi = m->p.x_start_m + m->woff[j] - m->origin0;
+            double xi = m->p.x_start_m + m->woff[j] + shift - m->origin0;
             size_t c = vtci_rail_shape(m, xi, ix, w, NULL);
             for (size_t q = 0; q < c; q++)
-                x[ix[q]] += m->P0 * w[q];
+                x[ix[q]] += (P ? P[j] : m->P0) * w[q];
         }
         klu_l_common common;
         klu_l_defaults(&common);
@@ -91,7 +157,7 @@ vtci_model_static(const vtc_model *m, double *x)
         if (sym)
             klu_l_free_symbolic(&sym, &common);
     }
-    if (!rc) {
+    if (!rc && !track_only) {
         /* wheelsets on the rail with the static Hertz compression, then the
          * six free vehicle DOFs from the vehicle block of K */
         size_t iv = m->iv;
@@ -104,28 +170,10 @@ vtci_model_static(const vtc_model *m, double *x)
             rc = vtci_irregs_eval(&m->irr, xw, NULL, &z0);
             if (rc)
                 break;
-            x[iv + 6 + (size_t)j] = zr + z0 + m->delta0;
+            x[iv + 6 + (size_t)j] = zr + z0 + (delta ? delta[j] : m->delta0);
         }
-        if (!rc) {
-            double a[36], b[6];
-            memset(a, 0, sizeof a);
-            for (int i = 0; i < 6; i++)
-                b[i] = m->fg[iv + (size_t)i];
-            for (size_t c = iv; c < n; c++)
-                for (int64_t q = K->colptr[c]; q < K->colptr[c + 1]; q++) {
-                    size_t r = (size_t)K->rowind[q];
-                    if (r < iv || r >= iv + 6)
-                        continue;
-                    if (c < iv + 6)
-                        a[(r - iv) * 6 + (c - iv)] = K->val[q];
-                    else
-                        b[r - iv] -= K->val[q] * x[c];
-                }
-            rc = solve_dense(a, b, 6);
-            if (!rc)
-                for (int i = 0; i < 6; i++)
-                    x[iv + (size_t)i] = b[i];
-        }
+        if (!rc)
+            rc = vehicle_solve(m, x, 1);
     }
     free(cp);
     free(ri);

@@ -11,6 +11,7 @@
 #include "vtci_csc.h"
 #include "vtci_irreg.h"
 #include "vtci_params.h"
+#include "vtci_speed.h"
 
 enum { VTCI_NV = 10 }; /* zc, bc, zt1, bt1, zt2, bt2, zw1..zw4 */
 
@@ -45,6 +46,7 @@ struct vtc_model {
     int structured;   /* element rail: interior rail rows, sleepers, ballast by stencil */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
+    vtci_speed spd; /* speed table (n = 0: the constant params.speed_m_s) */
     int32_t nsims;
     char **dof_names;
     char msg[VTCI_MSG];

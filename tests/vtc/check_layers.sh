@@ -27,6 +27,7 @@ LAYERS='
 2 irreg: irreg.c vtci_irreg.h
 2 contact: contact.c vtci_contact.h
 2 zhai_coef: zhai_coef.c vtci_zhai_coef.h
+2 speed: speed.c vtci_speed.h
 3 model_data: vtci_model.h
 4 rail: rail.c vtci_rail.h
 5 assemble: assemble.c vtci_assemble.h
@@ -37,6 +38,7 @@ LAYERS='
 9 dynamics: dynamics.c vtci_dynamics.h
 10 integ_zhai: integ_zhai.c vtci_integ_zhai.h
 10 integ_sundials: integ_sundials.c vtci_integ_sundials.h sun_compat.h
+10 start: start.c vtci_start.h
 11 sim: sim.c
 '
 set -u
