@@ -5,8 +5,9 @@
  *
  * Order of work: options; parameter files (-p), then -s, --speed, --dt,
  * --integrator, --rtol, --atol, --max-step; irregularity profiles; run
- * length; the model (Zhai: step chosen or checked; SUNDIALS: no step); the
- * simulation from static equilibrium; then the rows, written as they are
+ * length; the speed profile (--speed-profile, --accel); the model (Zhai:
+ * step chosen or checked; SUNDIALS: no step); the simulation from static
+ * equilibrium; then the rows, written as they are
  * computed.  Nothing is written before the run can start, so a usage
  * or data error leaves the output untouched.
  */
@@ -38,7 +39,8 @@
 static const char usage_line[] =
     "usage: vtsim [-hV] [-i spec]... [-o file] [-p file]... [-s key=value]... "
     "[--atol a] [--channels list] [--dt s] [--dx m | --fs hz] [--integrator name] "
-    "[--length m] [--list-channels] [--list-params] [--max-step s] [--rtol r] [--speed kmh]";
+    "[--length m] [--list-channels] [--list-params] [--max-step s] [--rtol r] [--speed kmh] "
+    "[--speed-profile file | --accel a]";
 
 static const char help_text[] =
     "\n"
@@ -52,6 +54,12 @@ static const char help_text[] =
     "  -p, --params FILE     'key = value' lines, '#' comments; repeatable\n"
     "  -s, --set KEY=VALUE   set one parameter (key or alias); repeatable\n"
     "      --speed KMH       vehicle speed in km/h (default 300)\n"
+    "      --speed-profile FILE  speed along the track: CSV with x_m (track\n"
+    "                        position of wheelset 1, increasing) and v_m_s (>= 0);\n"
+    "                        v^2 linear in x between rows, end speeds held; the\n"
+    "                        run ends where the vehicle comes to rest (- = stdin)\n"
+    "      --accel A         constant acceleration in m/s^2 from the --speed\n"
+    "                        speed (A < 0 brakes; the run ends at rest)\n"
     "      --dt S            Zhai time step in s (default: automatic)\n"
     "      --integrator NAME zhai (default), cvode (BDF + KLU), arkode (explicit\n"
     "                        Runge-Kutta) or arkode-dirk (implicit DIRK + KLU)\n"
@@ -89,18 +97,29 @@ static const char help_text[] =
 /* ---------------------------------------------------------------------- */
 /* configuration */
 
-enum { OPT_DX = APP_SPEC_OPT_END, OPT_FS, OPT_CHANNELS, OPT_LIST_PARAMS, OPT_LIST_CHANNELS };
+enum {
+    OPT_DX = APP_SPEC_OPT_END,
+    OPT_FS,
+    OPT_CHANNELS,
+    OPT_LIST_PARAMS,
+    OPT_LIST_CHANNELS,
+    OPT_SPEED_PROFILE,
+    OPT_ACCEL
+};
 
-static const struct option long_opts[] = {APP_SPEC_LONG_OPTIONS,
-                                          {"output", required_argument, NULL, 'o'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {"version", no_argument, NULL, 'V'},
-                                          {"dx", required_argument, NULL, OPT_DX},
-                                          {"fs", required_argument, NULL, OPT_FS},
-                                          {"channels", required_argument, NULL, OPT_CHANNELS},
-                                          {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
-                                          {"list-channels", no_argument, NULL, OPT_LIST_CHANNELS},
-                                          {NULL, 0, NULL, 0}};
+static const struct option long_opts[] = {
+    APP_SPEC_LONG_OPTIONS,
+    {"output", required_argument, NULL, 'o'},
+    {"help", no_argument, NULL, 'h'},
+    {"version", no_argument, NULL, 'V'},
+    {"dx", required_argument, NULL, OPT_DX},
+    {"fs", required_argument, NULL, OPT_FS},
+    {"channels", required_argument, NULL, OPT_CHANNELS},
+    {"list-params", no_argument, NULL, OPT_LIST_PARAMS},
+    {"list-channels", no_argument, NULL, OPT_LIST_CHANNELS},
+    {"speed-profile", required_argument, NULL, OPT_SPEED_PROFILE},
+    {"accel", required_argument, NULL, OPT_ACCEL},
+    {NULL, 0, NULL, 0}};
 
 struct config {
     app_spec spec; /* -p, -s, -i, --speed, --length, --dt, ... */
@@ -109,6 +128,9 @@ struct config {
     const char *channels; /* --channels */
     const char *output;   /* -o */
     int list_params, list_channels;
+    const char *speed_profile; /* --speed-profile */
+    const char *accel_arg;     /* --accel */
+    double accel;
 };
 
 /* ---------------------------------------------------------------------- */
@@ -124,6 +146,17 @@ static struct {
     size_t nsel;
     double *row;
     char *chan_copy;
+    /* the speed profile (--speed-profile) and its reading state */
+    double *sp_x, *sp_v;
+    size_t sp_n;
+    const char *sp_name;
+    FILE *sp_f;
+    app_csv sp_csv;
+    int sp_have_csv;
+    int variable;        /* a speed profile or --accel is set */
+    int constant_speed;  /* ... and the speed never changes */
+    double v_start;      /* speed at the start */
+    double *rowa, *row2; /* Zhai with --dx: the rows of two steps */
 } G;
 
 static void
@@ -141,6 +174,18 @@ cleanup(void)
     G.row = NULL;
     free(G.chan_copy);
     G.chan_copy = NULL;
+    if (G.sp_have_csv)
+        app_csv_free(&G.sp_csv);
+    G.sp_have_csv = 0;
+    app_close_input(&G.sp_f);
+    free(G.sp_x);
+    G.sp_x = NULL;
+    free(G.sp_v);
+    G.sp_v = NULL;
+    free(G.row2);
+    G.row2 = NULL;
+    free(G.rowa);
+    G.rowa = NULL;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -200,6 +245,16 @@ parse_args(int argc, char **argv, struct config *cfg)
         case OPT_LIST_CHANNELS:
             cfg->list_channels = 1;
             break;
+        case OPT_SPEED_PROFILE:
+            if (*optarg == '\0')
+                app_die_usage("--speed-profile: empty file name");
+            cfg->speed_profile = optarg;
+            break;
+        case OPT_ACCEL:
+            if (app_parse_real(optarg, &cfg->accel) != 0)
+                app_die_usage("--accel: bad acceleration '%s' (want a number in m/s^2)", optarg);
+            cfg->accel_arg = optarg;
+            break;
         case ':':
         default:
             app_die_getopt(ch, argv);
@@ -210,6 +265,144 @@ parse_args(int argc, char **argv, struct config *cfg)
                       argv[optind]);
     if (cfg->dx_arg != NULL && cfg->fs_arg != NULL)
         app_die_usage("--dx and --fs exclude each other");
+    if (cfg->speed_profile != NULL && cfg->accel_arg != NULL)
+        app_die_usage("--speed-profile and --accel exclude each other");
+    if (cfg->speed_profile != NULL && cfg->spec.speed_arg != NULL)
+        app_die_usage("--speed and --speed-profile exclude each other (the profile gives the "
+                      "speed)");
+}
+
+/* ---------------------------------------------------------------------- */
+/* the speed profile */
+
+static APP_NORETURN void
+die_speed_csv(int rc)
+{
+    switch (rc) {
+    case APP_CSV_ENOMEM:
+        app_die_nomem();
+    case APP_CSV_EIO:
+        app_diag_at(G.sp_name, G.sp_csv.line + 1, "read error: %s", strerror(G.sp_csv.sys_errno));
+        app_die(EX_IOERR);
+    default:
+        app_diag_at(G.sp_name, G.sp_csv.err_line, "%s", G.sp_csv.msg);
+        app_die(EX_DATAERR);
+    }
+}
+
+/* --speed-profile FILE: x_m increasing, v_m_s >= 0, at least 2 rows */
+static void
+load_speed_profile(const char *path)
+{
+    size_t ix, iv, cap = 0;
+    int rc;
+
+    G.sp_f = app_open_input(path, 1, &G.sp_name);
+    app_csv_init(&G.sp_csv, G.sp_f, G.sp_name);
+    G.sp_have_csv = 1;
+    if ((rc = app_csv_read_header(&G.sp_csv)) != APP_CSV_OK)
+        die_speed_csv(rc);
+    if ((rc = app_csv_find_column(&G.sp_csv, "x_m", &ix)) != APP_CSV_OK ||
+        (rc = app_csv_find_column(&G.sp_csv, "v_m_s", &iv)) != APP_CSV_OK)
+        die_speed_csv(rc);
+    for (;;) {
+        double x, v;
+        char a[32], b[32];
+        rc = app_csv_read_row(&G.sp_csv);
+        if (rc == APP_CSV_EOF)
+            break;
+        if (rc != APP_CSV_OK)
+            die_speed_csv(rc);
+        if ((rc = app_csv_number(&G.sp_csv, ix, &x)) != APP_CSV_OK ||
+            (rc = app_csv_number(&G.sp_csv, iv, &v)) != APP_CSV_OK)
+            die_speed_csv(rc);
+        if (G.sp_n > 0 && !(x > G.sp_x[G.sp_n - 1])) {
+            app_csv_fail(&G.sp_csv, 0, "x_m not increasing (%s after %s)", app_fmt_real(a, x),
+                         app_fmt_real(b, G.sp_x[G.sp_n - 1]));
+            die_speed_csv(APP_CSV_EDATA);
+        }
+        if (v < 0.0) {
+            app_csv_fail(&G.sp_csv, 0, "v_m_s negative (%s)", app_fmt_real(a, v));
+            die_speed_csv(APP_CSV_EDATA);
+        }
+        if (G.sp_n == cap) {
+            size_t c2 = cap;
+            G.sp_x = app_grow(G.sp_x, &c2, G.sp_n, sizeof *G.sp_x);
+            G.sp_v = app_grow(G.sp_v, &cap, G.sp_n, sizeof *G.sp_v);
+        }
+        G.sp_x[G.sp_n] = x;
+        G.sp_v[G.sp_n] = v;
+        G.sp_n++;
+    }
+    if (G.sp_n < 2) {
+        app_csv_fail(&G.sp_csv, G.sp_csv.line + 1, "%zu data row%s, at least 2 needed", G.sp_n,
+                     G.sp_n == 1 ? "" : "s");
+        die_speed_csv(APP_CSV_EDATA);
+    }
+    app_csv_free(&G.sp_csv);
+    G.sp_have_csv = 0;
+    app_close_input(&G.sp_f);
+}
+
+/* The speed at the start and whether it ever changes (before the model:
+ * the output interval of --dx follows from it). */
+static void
+speed_setup(void)
+{
+    const double x0 = G.run.p.x_start_m;
+    size_t i;
+    if (G.cfg.speed_profile == NULL && G.cfg.accel_arg == NULL)
+        return;
+    G.variable = 1;
+    if (G.cfg.accel_arg != NULL) {
+        G.v_start = G.run.p.speed_m_s;
+        G.constant_speed = G.cfg.accel == 0.0;
+        return;
+    }
+    load_speed_profile(G.cfg.speed_profile);
+    /* as libvtc: v^2 linear in x, the end values held */
+    if (x0 <= G.sp_x[0]) {
+        G.v_start = G.sp_v[0];
+    } else if (x0 >= G.sp_x[G.sp_n - 1]) {
+        G.v_start = G.sp_v[G.sp_n - 1];
+    } else {
+        double f, q;
+        for (i = 0; G.sp_x[i + 1] <= x0; i++)
+            ;
+        f = (x0 - G.sp_x[i]) / (G.sp_x[i + 1] - G.sp_x[i]);
+        q = G.sp_v[i] * G.sp_v[i] + f * (G.sp_v[i + 1] * G.sp_v[i + 1] - G.sp_v[i] * G.sp_v[i]);
+        G.v_start = sqrt(q > 0.0 ? q : 0.0);
+    }
+    if (!(G.v_start > 0.0)) {
+        app_diag("%s: the speed at the start (x_start_m = %.6g m) is 0", G.sp_name, x0);
+        app_die(EX_DATAERR);
+    }
+    G.constant_speed = 1;
+    for (i = 0; i < G.sp_n; i++)
+        if (G.sp_v[i] != G.v_start)
+            G.constant_speed = 0;
+}
+
+/* The table on the model (after app_spec_model). */
+static void
+speed_apply(void)
+{
+    int rc;
+    char msg[512];
+    if (!G.variable)
+        return;
+    if (G.cfg.accel_arg != NULL)
+        rc = vtc_model_set_acceleration(G.m, G.cfg.accel);
+    else
+        rc = vtc_model_set_speed_profile(G.m, G.sp_x, G.sp_v, G.sp_n);
+    if (rc == VTC_OK)
+        return;
+    app_spec_model_error(G.m, rc, "vtc_model_set_speed_profile", msg, sizeof msg);
+    if (G.cfg.accel_arg != NULL)
+        app_diag("--accel %s: %s", G.cfg.accel_arg, msg);
+    else
+        app_diag("%s: %s", G.sp_name, msg);
+    app_die(G.cfg.accel_arg != NULL ? EX_USAGE : EX_DATAERR);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -236,7 +429,7 @@ run_setup(void)
     if (G.cfg.fs_arg != NULL)
         g_delta = 1.0 / G.cfg.fs;
     else if (G.cfg.dx_arg != NULL)
-        g_delta = G.cfg.dx / G.run.p.speed_m_s;
+        g_delta = G.cfg.dx / (G.variable ? G.v_start : G.run.p.speed_m_s);
     else
         g_delta = 1e-4;
     if (!(g_delta > 0.0) || !isfinite(g_delta))
@@ -244,6 +437,7 @@ run_setup(void)
     code = app_spec_model(&G.cfg.spec, &G.run, g_delta, &G.m, msg, sizeof msg);
     if (code != 0)
         app_spec_die(code, msg);
+    speed_apply();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -503,27 +697,111 @@ run_failed(int rc)
     app_die(app_spec_lib_exit(rc) == EX_USAGE ? EX_SOFTWARE : app_spec_lib_exit(rc));
 }
 
+/* The time of row k.  A constant speed (also a constant profile) has the
+ * rows k delta apart, as --speed; otherwise --fs rows are k delta apart and
+ * --dx rows at the times wheelset 1 has travelled k dx. */
+static double
+row_time(double k)
+{
+    if (!G.variable || G.constant_speed || G.cfg.dx_arg == NULL)
+        return k * g_delta;
+    return vtc_model_travel_time(G.m, k * G.cfg.dx);
+}
+
+/* The last row: the run length travelled, or the rest before it. */
+static double
+last_row(void)
+{
+    double v = G.variable ? G.v_start : G.run.p.speed_m_s, L = G.run.length_m, stop;
+    if (!G.variable || G.constant_speed)
+        return app_spec_ceil_tol(L / (v * g_delta));
+    stop = vtc_model_stop_distance(G.m);
+    if (G.cfg.dx_arg != NULL)
+        return stop < L ? floor(stop / G.cfg.dx * (1.0 + 1e-9)) : app_spec_ceil_tol(L / G.cfg.dx);
+    return app_spec_ceil_tol(vtc_model_travel_time(G.m, stop < L ? stop : L) / g_delta);
+}
+
+/* Zhai's steps with rows between them (--dx at a changing speed): the
+ * rows of the step at or before t (G.rowa) and of the one after (G.row2),
+ * linearly interpolated in time into G.row. */
+static int
+advance_interpolated(double t, size_t np)
+{
+    static double ta = -1.0;
+    double dt = vtc_sim_dt(G.s), tb, w;
+    size_t j;
+    int rc;
+    if (ta < 0.0) {
+        /* the row at t = 0, then the step after it */
+        if ((rc = vtc_sim_probes(G.s, G.rowa, np)) < 0)
+            return rc;
+        ta = 0.0;
+        if ((rc = vtc_sim_advance(G.s, dt)) < 0 || (rc = vtc_sim_probes(G.s, G.row2, np)) < 0)
+            return rc;
+    }
+    tb = vtc_sim_time(G.s);
+    while (tb < t - 1e-9 * dt) {
+        memcpy(G.rowa, G.row2, np * sizeof *G.rowa);
+        ta = tb;
+        if ((rc = vtc_sim_advance(G.s, tb + dt)) < 0 || (rc = vtc_sim_probes(G.s, G.row2, np)) < 0)
+            return rc;
+        tb = vtc_sim_time(G.s);
+    }
+    w = (t - ta) / (tb - ta);
+    for (j = 0; j < np; j++) {
+        const char *name = vtc_sim_probe_name(G.s, j);
+        double d;
+        if (w <= 1e-9)
+            G.row[j] = G.rowa[j];
+        else if (w >= 1.0 - 1e-9)
+            G.row[j] = G.row2[j];
+        else
+            G.row[j] = G.rowa[j] + w * (G.row2[j] - G.rowa[j]);
+        /* the motion itself is known at t */
+        if (strcmp(name, "t_s") == 0) {
+            G.row[j] = t;
+        } else if (strcmp(name, "v_m_s") == 0) {
+            G.row[j] = vtc_model_speed_at(G.m, t, &d);
+        } else if (strcmp(name, "x_m") == 0) {
+            vtc_model_speed_at(G.m, t, &d);
+            G.row[j] = G.run.p.x_start_m + d;
+        }
+    }
+    return VTC_OK;
+}
+
 static void
 run(void)
 {
     size_t np = vtc_sim_probe_count(G.s), j;
-    double k, kmax = app_spec_ceil_tol(G.run.length_m / (G.run.p.speed_m_s * g_delta));
+    double k, kmax = last_row();
     int rc;
+    int interp =
+        G.variable && !G.constant_speed && G.cfg.dx_arg != NULL && !app_spec_sundials(&G.run);
 
     G.row = malloc((np != 0 ? np : 1) * sizeof *G.row);
-    if (G.row == NULL)
+    G.row2 = malloc((np != 0 ? np : 1) * sizeof *G.row2);
+    G.rowa = malloc((np != 0 ? np : 1) * sizeof *G.rowa);
+    if (G.row == NULL || G.row2 == NULL || G.rowa == NULL)
         app_die_nomem();
     app_out_open(&G.out, G.cfg.output, APP_OUT_STREAM);
     for (j = 0; j < G.nsel; j++)
         PUT(app_csv_put_text(G.out.fp, vtc_sim_probe_name(G.s, G.sel[j]), j == 0));
     PUT(app_csv_end_row(G.out.fp));
     for (k = 0.0; k <= kmax; k += 1.0) {
-        rc = vtc_sim_advance(G.s, k * g_delta);
-        if (rc < 0)
-            run_failed(rc);
-        rc = vtc_sim_probes(G.s, G.row, np);
-        if (rc < 0)
-            run_failed(rc);
+        double t = row_time(k);
+        if (interp) {
+            rc = advance_interpolated(t, np);
+            if (rc < 0)
+                run_failed(rc);
+        } else {
+            rc = vtc_sim_advance(G.s, t);
+            if (rc < 0)
+                run_failed(rc);
+            rc = vtc_sim_probes(G.s, G.row, np);
+            if (rc < 0)
+                run_failed(rc);
+        }
         for (j = 0; j < G.nsel; j++) {
             if (!isfinite(G.row[G.sel[j]])) {
                 app_out_flush(&G.out);
@@ -552,6 +830,7 @@ main(int argc, char **argv)
     parse_args(argc, argv, &G.cfg);
     app_spec_apply(&G.cfg.spec, &G.run);
     app_spec_irregularities(&G.cfg.spec);
+    speed_setup();
     run_setup();
 
     if (G.cfg.list_params) {

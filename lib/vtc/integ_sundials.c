@@ -15,6 +15,7 @@
  * and the sample is interpolated within the step (its dense output).
  * SUNDIALS' own error printing is replaced by a handler that writes into
  * the sim's message (6.x: *SetErrHandlerFn); nothing reaches stderr. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -49,7 +50,8 @@ struct vtci_sun {
     SUNLinearSolver LS;
     void *mem;
     int32_t method;
-    size_t n; /* mechanical DOFs; y has 2n */
+    int stop_set; /* a stop time was given (kept by ReInit) */
+    size_t n;     /* mechanical DOFs; y has 2n */
     /* Jacobian pattern (CSC, 2n x 2n) */
     sunindextype nnz;
     sunindextype *colptr, *rowind;
@@ -504,6 +506,15 @@ evolve(vtc_sim *s, double tout, double tstop, double *tret)
 {
     struct vtci_sun *u = s->sun;
     int stop = isfinite(tstop);
+    if (stop)
+        u->stop_set = 1;
+    else if (u->stop_set) {
+        /* no shift ahead any more (a vehicle at rest): the last stop time
+         * must not hold */
+        tstop = DBL_MAX;
+        stop = 1;
+        u->stop_set = 0;
+    }
     if (u->method == VTC_METHOD_CVODE_BDF) {
         if (stop && CVodeSetStopTime(u->mem, tstop))
             return CV_ILL_INPUT;
@@ -539,6 +550,16 @@ vtci_sun_advance(vtc_sim *s, double t_out)
     double tol = 1e-12 * fmax(1.0, fabs(t_out));
     while (u->t < t_out - tol) {
         double tshift = vtci_next_shift_time(s), tret = u->t;
+        if (tshift <= u->t) {
+            /* reached already (a vehicle coming to rest: the time of a
+             * distance is ill-conditioned there) */
+            vtci_shift_array(m, Y);
+            vtci_shift_array(m, Y + n);
+            s->origin += m->p.sleeper_spacing_m;
+            if (reinit(s, u->t))
+                return VTC_ESOLVER;
+            continue;
+        }
         int f = evolve(s, fmin(t_out, tshift), tshift, &tret);
         if (f < 0) {
             vtci_sim_msg(s, "%s: %s at t=%.6g s, x=%.6g m (%s)", method_name(u->method),
