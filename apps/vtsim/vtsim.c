@@ -39,8 +39,7 @@
 static const char usage_line[] =
     "usage: vtsim [-hV] [-i spec]... [-o file] [-p file]... [-s key=value]... "
     "[--atol a] [--channels list] [--dt s] [--dx m | --fs hz] [--integrator name] "
-    "[--length m] [--list-channels] [--list-params] [--max-step s] [--rtol r] [--speed kmh] "
-    "[--speed-profile file | --accel a]";
+    "[--length m] [--list-channels] [--list-params] [--max-step s] [--rtol r] [--speed kmh]";
 
 static const char help_text[] =
     "\n"

@@ -98,24 +98,29 @@ enum {
     OPT_TO,
     OPT_FIT,
     OPT_FIT_OUTPUT,
-    OPT_JOBS
+    OPT_JOBS,
+    OPT_SPEED_PROFILE, /* vtsim's, refused */
+    OPT_ACCEL
 };
 
-static const struct option long_opts[] = {APP_SPEC_LONG_OPTIONS,
-                                          {"output", required_argument, NULL, 'o'},
-                                          {"help", no_argument, NULL, 'h'},
-                                          {"version", no_argument, NULL, 'V'},
-                                          {"axis", required_argument, NULL, 'x'},
-                                          {"column", required_argument, NULL, 'c'},
-                                          {"speeds", required_argument, NULL, OPT_SPEEDS},
-                                          {"param", required_argument, NULL, OPT_PARAM},
-                                          {"channels", required_argument, NULL, OPT_CHANNELS},
-                                          {"from", required_argument, NULL, OPT_FROM},
-                                          {"to", required_argument, NULL, OPT_TO},
-                                          {"fit", required_argument, NULL, OPT_FIT},
-                                          {"fit-output", required_argument, NULL, OPT_FIT_OUTPUT},
-                                          {"jobs", required_argument, NULL, OPT_JOBS},
-                                          {NULL, 0, NULL, 0}};
+static const struct option long_opts[] = {
+    APP_SPEC_LONG_OPTIONS,
+    {"output", required_argument, NULL, 'o'},
+    {"help", no_argument, NULL, 'h'},
+    {"version", no_argument, NULL, 'V'},
+    {"axis", required_argument, NULL, 'x'},
+    {"column", required_argument, NULL, 'c'},
+    {"speeds", required_argument, NULL, OPT_SPEEDS},
+    {"param", required_argument, NULL, OPT_PARAM},
+    {"channels", required_argument, NULL, OPT_CHANNELS},
+    {"from", required_argument, NULL, OPT_FROM},
+    {"to", required_argument, NULL, OPT_TO},
+    {"fit", required_argument, NULL, OPT_FIT},
+    {"fit-output", required_argument, NULL, OPT_FIT_OUTPUT},
+    {"jobs", required_argument, NULL, OPT_JOBS},
+    {"speed-profile", required_argument, NULL, OPT_SPEED_PROFILE},
+    {"accel", required_argument, NULL, OPT_ACCEL},
+    {NULL, 0, NULL, 0}};
 
 struct sweep_state G;
 
@@ -232,6 +237,11 @@ parse_args(int argc, char **argv)
         case OPT_SPEEDS:
             G.speeds = optarg;
             break;
+        case OPT_SPEED_PROFILE:
+        case OPT_ACCEL:
+            app_die_usage("%s: vtsweep runs each case at a constant speed (run vtsim for a "
+                          "speed profile or an acceleration)",
+                          ch == OPT_ACCEL ? "--accel" : "--speed-profile");
         case OPT_PARAM:
             G.param = optarg;
             break;
