@@ -36,7 +36,9 @@ set(LIBVTC_MAN_LINKS
   vtc_model_set_irreg_fn vtc_model_irreg
   vtc_sim_create vtc_sim_free vtc_sim_errmsg vtc_sim_advance vtc_sim_time vtc_sim_dt
   vtc_sim_probe_count vtc_sim_probe_name vtc_sim_probes vtc_sim_state
-  vtc_sim_track_origin vtc_sim_stats_get vtc_sundials_version_string vtc_method_available)
+  vtc_sim_track_origin vtc_sim_stats_get vtc_sundials_version_string vtc_method_available
+  vtc_model_set_speed_profile vtc_model_set_acceleration vtc_model_stop_distance
+  vtc_model_travel_time vtc_model_speed_at)
 set(LIBVTC_MAN_LINKS ${LIBVTC_MAN_LINKS} PARENT_SCOPE)
 
 foreach(page ${VTC_MAN_PAGES})

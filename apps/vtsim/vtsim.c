@@ -574,6 +574,7 @@ static const struct {
     {"F_wr#_N", "wheel-rail contact force of one wheel of wheelset # (0: loss of contact)"},
     {"z_r#_m", "rail displacement under wheel #"},
     {"z0_w#_m", "irregularity under wheel # (positive: a dip)"},
+    {"v_m_s", "vehicle speed (with --speed-profile or --accel)"},
     {NULL, NULL}};
 
 static int

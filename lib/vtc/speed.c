@@ -1,4 +1,4 @@
-/* libvtc: the vehicle's speed along the track (docs/vtc-model.md §6.5):
+/* libvtc: the vehicle's speed along the track (docs/vtc-model.md §6.3):
  * a table of (x, v) with v^2 linear in x between rows, as the motion of
  * wheelset 1 in time, piece by piece of constant acceleration. */
 #include <math.h>

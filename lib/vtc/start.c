@@ -1,4 +1,4 @@
-/* libvtc: the start on an irregular track (docs/vtc-model.md §6.4).
+/* libvtc: the start on an irregular track (docs/vtc-model.md §6.2).
  *
  * A vehicle that has been running over a profile z0(x) at speed v has, at
  * t = 0, wheelsets that move with v z0'(x_w) plus the track's and the
