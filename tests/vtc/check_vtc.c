@@ -507,6 +507,97 @@ START_TEST(static_vs_prototype)
 END_TEST
 
 /* ---- irregularities ---- */
+/* a speed table: errors, the motion, a constant table = the constant speed
+ * bit for bit (Zhai, element rail, the state after 2000 steps) */
+START_TEST(speed_table)
+{
+    vtc_params p = defaults();
+    vtc_model *m, *m2;
+    ck_assert_int_eq(vtc_model_create(&m, &p), VTC_OK);
+    double x[3] = {-10.0, 50.0, 100.0}, v[3] = {20.0, 30.0, 0.0};
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, x, v, 1), VTC_EINVAL);
+    double xb[2] = {0.0, 0.0}, vb[2] = {20.0, 20.0};
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, xb, vb, 2), VTC_ERANGE);
+    xb[1] = 1.0;
+    vb[1] = -1.0;
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, xb, vb, 2), VTC_ERANGE);
+    vb[1] = NAN;
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, xb, vb, 2), VTC_ENONFINITE);
+    vb[0] = 0.0;
+    vb[1] = 10.0;
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, xb, vb, 2), VTC_ERANGE); /* 0 at the start */
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, x, v, 3), VTC_OK);
+    /* at x = 0: v^2 = 400 + (10/60) 500; to rest at x = 100 */
+    double d, s0 = vtc_model_speed_at(m, 0.0, &d);
+    ck_assert(fabs(s0 - sqrt(400.0 + 500.0 / 6.0)) < 1e-12 && d == 0.0);
+    ck_assert(fabs(vtc_model_stop_distance(m) - 100.0) < 1e-12);
+    double t50 = vtc_model_travel_time(m, 50.0), a1 = 500.0 / 120.0;
+    ck_assert(fabs(t50 - (30.0 - s0) / a1) < 1e-12);
+    ck_assert(fabs(vtc_model_speed_at(m, t50, &d) - 30.0) < 1e-9 && fabs(d - 50.0) < 1e-9);
+    double tstop = vtc_model_travel_time(m, 100.0);
+    ck_assert(fabs(tstop - (t50 + 30.0 / (900.0 / 100.0))) < 1e-9);
+    ck_assert(vtc_model_travel_time(m, 100.5) == HUGE_VAL);
+    ck_assert(vtc_model_speed_at(m, tstop + 5.0, &d) == 0.0 && fabs(d - 100.0) < 1e-12);
+    /* a constant table */
+    double xc[2] = {-5.0, 500.0}, vc[2] = {p.speed_m_s, p.speed_m_s};
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, xc, vc, 2), VTC_OK);
+    ck_assert_int_eq(vtc_model_create(&m2, &p), VTC_OK);
+    ck_assert_int_eq(vtc_model_add_harmonic(m, 10.0, 0.005, 1.0, 60.0, 0.0), VTC_OK);
+    ck_assert_int_eq(vtc_model_add_harmonic(m2, 10.0, 0.005, 1.0, 60.0, 0.0), VTC_OK);
+    vtc_sim *s, *s2;
+    ck_assert_int_eq(vtc_sim_create(&s, m), VTC_OK);
+    ck_assert_int_eq(vtc_sim_create(&s2, m2), VTC_OK);
+    ck_assert_int_eq(vtc_model_set_speed_profile(m, xc, vc, 2), VTC_ESTATE);
+    ck_assert_uint_eq(vtc_sim_probe_count(s), vtc_sim_probe_count(s2) + 1);
+    ck_assert_str_eq(vtc_sim_probe_name(s, vtc_sim_probe_count(s2)), "v_m_s");
+    double t = 2000 * vtc_sim_dt(s);
+    ck_assert_int_eq(vtc_sim_advance(s, t), VTC_OK);
+    ck_assert_int_eq(vtc_sim_advance(s2, t), VTC_OK);
+    size_t n = vtc_model_ndof(m);
+    double *a = malloc(3 * n * sizeof *a), *b = malloc(3 * n * sizeof *b);
+    ck_assert_int_eq(vtc_sim_state(s, a, a + n, a + 2 * n, n), VTC_OK);
+    ck_assert_int_eq(vtc_sim_state(s2, b, b + n, b + 2 * n, n), VTC_OK);
+    ck_assert(memcmp(a, b, 3 * n * sizeof *a) == 0);
+    ck_assert(vtc_sim_track_origin(s) == vtc_sim_track_origin(s2));
+    free(a);
+    free(b);
+    vtc_sim_free(s);
+    vtc_sim_free(s2);
+    vtc_model_free(m2);
+    vtc_model_free(m);
+}
+END_TEST
+
+/* the start on a whole-track harmonic: the wheelset accelerations at
+ * t = 0 are the kinematic v^2 z0'' (to the difference formula's 1e-5),
+ * the wheelset velocities v z0' plus the track's and contact's share (4 %
+ * of the amplitude v k A / 2 here; within 5 %) */
+START_TEST(start_irregular)
+{
+    vtc_params p = defaults();
+    vtc_model *m;
+    ck_assert_int_eq(vtc_model_create(&m, &p), VTC_OK);
+    double L = 20.0, A = 0.006, k = 2.0 * M_PI / L, v0 = p.speed_m_s;
+    ck_assert_int_eq(vtc_model_add_harmonic(m, L, A, -HUGE_VAL, HUGE_VAL, 0.7), VTC_OK);
+    vtc_sim *s;
+    ck_assert_int_eq(vtc_sim_create(&s, m), VTC_OK);
+    size_t n = vtc_model_ndof(m), iv = n - 10;
+    double *x = malloc(3 * n * sizeof *x);
+    ck_assert_int_eq(vtc_sim_state(s, x, x + n, x + 2 * n, n), VTC_OK);
+    double woff[4] = {0.0, -2.0 * p.half_wheelbase_m, -2.0 * p.half_bogie_spacing_m,
+                      -2.0 * (p.half_bogie_spacing_m + p.half_wheelbase_m)};
+    for (int j = 0; j < 4; j++) {
+        double ph = k * (p.x_start_m + woff[j]) + 0.7;
+        double acc = v0 * v0 * k * k * A / 2.0 * cos(ph), vel = v0 * k * A / 2.0 * sin(ph);
+        ck_assert(fabs(x[2 * n + iv + 6 + (size_t)j] - acc) < 1e-5 * v0 * v0 * k * k * A);
+        ck_assert(fabs(x[n + iv + 6 + (size_t)j] - vel) < 0.05 * v0 * k * A / 2.0);
+    }
+    free(x);
+    vtc_sim_free(s);
+    vtc_model_free(m);
+}
+END_TEST
+
 START_TEST(irregularities)
 {
     vtc_params p = defaults();
@@ -771,6 +862,8 @@ suite(void)
     tcase_add_test(t, force_matches_matrices);
     tcase_add_test(t, static_vs_prototype);
     tcase_add_test(t, irregularities);
+    tcase_add_test(t, speed_table);
+    tcase_add_test(t, start_irregular);
     tcase_add_test(t, sim_errors);
     tcase_add_test(t, travelling_section);
     tcase_add_test(t, contact_loss);
