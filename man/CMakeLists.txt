@@ -41,6 +41,9 @@ set(LIBVTC_MAN_LINKS
 # random profiles (PSD)
 list(APPEND LIBVTC_MAN_LINKS vtc_psd_spec_init vtc_psd_eval vtc_psd_band
   vtc_psd_profile_create vtc_psd_profile_free vtc_psd_profile_eval vtc_model_add_psd)
+# variable speed
+list(APPEND LIBVTC_MAN_LINKS vtc_model_set_speed_profile vtc_model_set_acceleration
+  vtc_model_stop_distance vtc_model_travel_time vtc_model_speed_at)
 set(LIBVTC_MAN_LINKS ${LIBVTC_MAN_LINKS} PARENT_SCOPE)
 
 foreach(page ${VTC_MAN_PAGES})

@@ -258,9 +258,17 @@ app_finish_stdout(void)
 void
 app_help_exit(const char *usage_line, const char *help_text)
 {
+    app_help_exit2(usage_line, help_text, NULL);
+}
+
+void
+app_help_exit2(const char *usage_line, const char *help_text, const char *more)
+{
     fputs(usage_line, stdout);
     fputs("\n", stdout);
     fputs(help_text, stdout);
+    if (more != NULL)
+        fputs(more, stdout);
     app_finish_stdout();
     app_die(EX_OK);
 }

@@ -65,5 +65,8 @@ void app_finish_stdout(void);
 /** --help: the usage line, a blank line and the help text on standard
  *  output, then app_finish_stdout() and exit 0. */
 APP_NORETURN void app_help_exit(const char *usage_line, const char *help_text);
+/** The same with the help text in two parts (C99 guarantees string literals
+ *  of 4095 characters only); more may be NULL. */
+APP_NORETURN void app_help_exit2(const char *usage_line, const char *help_text, const char *more);
 
 #endif /* APP_OUTFILE_H */

@@ -12,6 +12,7 @@
 #include "vtci_flat.h"
 #include "vtci_irreg.h"
 #include "vtci_params.h"
+#include "vtci_speed.h"
 
 enum { VTCI_NV = 10 }; /* zc, bc, zt1, bt1, zt2, bt2, zw1..zw4 */
 
@@ -58,6 +59,7 @@ struct vtc_model {
     vtci_flats flats; /* wheel flats (flat.c) */
     vtci_sdef *sdef;  /* support defects (support.c), sorted by k, one per sleeper */
     size_t nsdef, capsdef;
+    vtci_speed spd; /* speed table (n = 0: the constant params.speed_m_s) */
     int32_t nsims;
     char **dof_names;
     char msg[VTCI_MSG];
