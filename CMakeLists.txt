@@ -32,6 +32,7 @@ set(VTC_VERSION "${VTC_VERSION_MAJOR}.${VTC_VERSION_MINOR}.${VTC_VERSION_PATCH}"
 
 include(cmake/warnings.cmake)
 include(cmake/sanitize.cmake)   # VTC_SANITIZE=address,undefined (CI sanitizer job)
+include(cmake/fuzz.cmake)       # VTC_FUZZ=ON: the libFuzzer targets of tests/fuzz
 
 if(VTC_BUILD_TESTS AND NOT EMD_ONLY)
   # Interpreter for the Python tests (ctypes smoke test, PyEMD cross-check).
