@@ -68,8 +68,10 @@ app_spec_option(app_spec *sp, int ch, const char *arg)
         return 1;
     case 'i':
         sp->irr = app_grow(sp->irr, &sp->cap_irr, sp->nirr, sizeof *sp->irr);
-        spec_parse_irreg(&sp->irr[sp->nirr], arg);
+        /* counted before the parse (which zeroes it first): what a spec
+         * that fails half-way allocated is freed by app_spec_free() */
         sp->nirr++;
+        spec_parse_irreg(&sp->irr[sp->nirr - 1], arg);
         return 1;
     case APP_SPEC_OPT_SPEED:
         sp->speed_kmh = app_spec_positive_arg("--speed", arg, "speed");
