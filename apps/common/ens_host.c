@@ -5,6 +5,7 @@
 
 #include <pthread.h>
 #include <stdint.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -332,6 +333,15 @@ decompose(int f32, const void *x, size_t n, const emd_opts *o, const emd_ens_opt
         free(r);
     }
 
+    /* as emd_ens_decompose_*: a row that overflowed (|x| near the largest
+     * value of the type, summed over the members) is refused */
+    for (k = 0; rc == EMD_OK && k < m; k++)
+        for (t = 0; t < n; t++)
+            if (f32 ? !isfinite(((const float *)rows)[k * ld + t])
+                    : !isfinite(((const double *)rows)[k * ld + t])) {
+                rc = EMD_ENONFINITE;
+                break;
+            }
     pthread_cond_destroy(&p.cv);
     pthread_mutex_destroy(&p.mu);
     free_workers(w, nw);

@@ -314,7 +314,9 @@ EMD_API int emd_ens_init_f64(emd_ens_f64 **st, void *mem, size_t bytes, size_t n
 /** The whole ensemble decomposition of x[n] into rows[M][ld] (IMF 1 ... IMF
  *  M-1, residue last; IMF rows that a decomposition did not reach are 0),
  *  members added in member order.  *n_rows: in the capacity (>= M), out M.
- *  EMD_OK, EMD_EINVAL, EMD_ENONFINITE, EMD_ESPACE, EMD_ESTATE. */
+ *  EMD_OK, EMD_EINVAL, EMD_ENONFINITE (NaN or infinity in x, or a row that
+ *  overflowed: |x| near the largest value of the type), EMD_ESPACE,
+ *  EMD_ESTATE. */
 EMD_API int emd_ens_decompose_f32(emd_ens_f32 *st, const float *x, float *rows, size_t ld,
                                   size_t *n_rows);
 EMD_API int emd_ens_decompose_f64(emd_ens_f64 *st, const double *x, double *rows, size_t ld,

@@ -597,6 +597,11 @@ FN(emd_ens_decompose)(EST *st, const R *x, R *rows, size_t ld, size_t *n_rows)
         for (; k + 1 < M; k++)
             memset(rows + k * ld, 0, n * sizeof(R));
     }
+    /* the sum of the members overflows when |x| is near the largest R
+     * (members times it): refused, never returned as rows */
+    for (size_t k = 0; k < M; k++)
+        if (!ens_finite(rows + k * ld, n))
+            return EMD_ENONFINITE;
     *n_rows = M;
     return EMD_OK;
 }
