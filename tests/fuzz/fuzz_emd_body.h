@@ -43,7 +43,7 @@ F(run)(const struct fz *z, const double *xd)
     void *mem = NULL;
     F(emd) *st = NULL;
     emd_opts o = z->o;
-    int rc, chk;
+    int rc, chk, lean;
 
     x = xmalloc(n * sizeof *x);
     for (i = 0; i < n; i++)
@@ -210,6 +210,9 @@ F(run)(const struct fz *z, const double *xd)
         goto out;
     }
 
+    /* the lean flag counts only inside the caller's size (append-only
+     * options: the fields beyond it take their defaults) */
+    lean = (o.flags & EMD_F_LEAN) && o.size >= offsetof(emd_opts, flags) + sizeof o.flags;
     if (z->entry == ENTRY_LEAN)
         rc = F(emd_decompose_lean)(st, x, rows, ld, &nr, NULL);
     else
@@ -219,8 +222,7 @@ F(run)(const struct fz *z, const double *xd)
             fuzz_fail("decompose: %d with %zu rows", rc, nr);
         F(check_sum)(z->entry == ENTRY_LEAN ? "decompose_lean" : "decompose", x, rows, nr, ld, n);
     } else if (rc != EMD_ENONFINITE && rc != EMD_EMAXSIFT &&
-               !(rc == EMD_ESTATE && (o.flags & EMD_F_LEAN) && z->entry != ENTRY_LEAN) &&
-               !(rc == EMD_ESTATE && !(o.flags & EMD_F_LEAN) && z->entry == ENTRY_LEAN)) {
+               !(rc == EMD_ESTATE && lean != (z->entry == ENTRY_LEAN))) {
         fuzz_fail("decompose: status %d", rc);
     }
 

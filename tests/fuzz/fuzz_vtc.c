@@ -16,6 +16,8 @@
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <vtc/vtc.h>
@@ -81,9 +83,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     vtc_params p;
     size_t np = vtc_param_count(), i = 0, pos = 0, bad = (size_t)-1;
     char why[256];
-    int direct = 0, rc, rc2;
+    int direct = 0, rc, rc2, verbose;
 
     fuzz_setup("fuzz_vtc");
+    verbose = getenv("VTC_FUZZ_VERBOSE") != NULL;
     vtc_params_init(&p);
     if (size > 0 && (data[0] & 0x80)) {
         size_t k = sizeof p - sizeof p.size;
@@ -99,6 +102,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         v = pick(&d, data + pos, size - pos, &used);
         pos += used;
         rc = vtc_params_set(&p, d.key, v);
+        if (verbose)
+            fprintf(stderr, "fuzz_vtc: set %s = %.17g: %d\n", d.key, v, rc);
         if (!documented(rc))
             fuzz_fail("set %s = %g: status %d", d.key, v, rc);
         if (rc == VTC_OK) {
