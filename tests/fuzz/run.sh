@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The fuzz targets of tests/fuzz under libFuzzer (docs/fuzzing.md).
 #
-#   tests/fuzz/run.sh [--build DIR] [--time S] [--long S] [--jobs N] [TARGET...]
+#   tests/fuzz/run.sh [--build DIR] [--time S] [--long S] [--runs N] [--jobs N] [TARGET...]
 #
 # Configures and builds DIR (default build-fuzz/: clang, Debug, ASan +
 # UBSan, VTC_FUZZ=ON; only the fuzz binaries), then for each TARGET (default:
 # all of csv params irreg profile emd vtc) replays its corpus
 # (tests/fuzz/corpus/TARGET) and fuzzes for S seconds (--time, default 10),
-# new inputs going to DIR/fuzz-work/TARGET (the committed corpus is not
-# touched; to keep new inputs, merge them: see docs/fuzzing.md).
-# --long S is a campaign: S seconds per target (e.g. 3600), same output.
+# new inputs going to DIR/fuzz-work/TARGET, emptied first (the committed
+# corpus is not touched; to keep new inputs, merge them: docs/fuzzing.md).
+# --long S is a campaign: S seconds per target (e.g. 3600); its work
+# directory is kept from one campaign to the next.  --runs N: at most N
+# executions per target as well.
 # One line per target: runs, runs/s, coverage (cov: edges, ft: features),
 # corpus size, findings.  A finding (crash, leak, timeout, out-of-memory,
 # an invariant: "FUZZ FINDING") leaves its input in DIR/fuzz-work/TARGET/
@@ -19,15 +21,18 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build=$root/build-fuzz
 secs=10
+long=0
+runs_cap=
 jobs=${VTC_JOBS:-2}
 targets=()
 while [ $# -gt 0 ]; do
     case $1 in
     --build) build=$2; shift 2 ;;
     --time) secs=$2; shift 2 ;;
-    --long) secs=$2; shift 2 ;;
+    --long) secs=$2; long=1; shift 2 ;;
+    --runs) runs_cap=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h | --help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     -*) echo "run.sh: unknown option '$1'" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
     esac
@@ -77,10 +82,12 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 bad=0
 for t in "${targets[@]}"; do
     work=$build/fuzz-work/$t
+    [ $long = 1 ] || rm -rf "$work"
     mkdir -p "$work"
     bin=$build/tests/fuzz/fuzz_$t
     opts=(-max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len=4096
           -print_final_stats=1 -artifact_prefix="$work/")
+    [ -n "$runs_cap" ] && opts+=(-runs="$runs_cap")
     [ -f "$root/tests/fuzz/dict/$t.dict" ] && opts+=(-dict="$root/tests/fuzz/dict/$t.dict")
     log=$work/run.log
     rc=0
