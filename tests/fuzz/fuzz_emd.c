@@ -48,20 +48,24 @@ xmalloc(size_t n)
     return p;
 }
 
-#define REAL     float
-#define SUF      f32
-#define REAL_EPS FLT_EPSILON
+#define REAL          float
+#define SUF           f32
+#define REAL_EPS      FLT_EPSILON
+#define REAL_TRUE_MIN 1.40129846432481707092e-45L /* 2^-149 */
 #include "fuzz_emd_body.h"
 #undef REAL
 #undef SUF
 #undef REAL_EPS
-#define REAL     double
-#define SUF      f64
-#define REAL_EPS DBL_EPSILON
+#undef REAL_TRUE_MIN
+#define REAL          double
+#define SUF           f64
+#define REAL_EPS      DBL_EPSILON
+#define REAL_TRUE_MIN 4.94065645841246544177e-324L /* 2^-1074 */
 #include "fuzz_emd_body.h"
 #undef REAL
 #undef SUF
 #undef REAL_EPS
+#undef REAL_TRUE_MIN
 
 static const double dvals[] = {0.0,  -1.0,  0.5,      1.0,       1.5,       1.8,     2.5,
                                3.0,  1e-10, 1e-300,   1e300,     0.05,      0.2,     100.0,

@@ -1,6 +1,7 @@
 /*
  * fuzz_emd_body -- one precision of fuzz_emd.c, included twice with
- * REAL (float, double), SUF (f32, f64) and REAL_MAX/REAL_TRUE_MIN/REAL_EPS.
+ * REAL (float, double), SUF (f32, f64), REAL_EPS and REAL_TRUE_MIN (the
+ * smallest subnormal).
  */
 #define CAT2(a, b) a##_##b
 #define CAT(a, b)  CAT2(a, b)
@@ -29,7 +30,9 @@ F(check_sum)(const char *what, const REAL *x, const REAL *rows, size_t nr, size_
         for (k = 0; k < nr; k++)
             s += rows[k * ld + j];
         err = fabsl(s - (long double)x[j]);
-        if (err > (long double)(4 * (nr + 1)) * REAL_EPS * big)
+        /* relative to the largest value, and at least a few of the
+         * smallest subnormals (the block API's cross-fade rounds there) */
+        if (err > (long double)(4 * (nr + 1)) * (REAL_EPS * big + REAL_TRUE_MIN))
             fuzz_fail("%s " STR(SUF) ": rows (%zu) do not add up to x at %zu: %Lg vs %g (max %Lg)",
                       what, nr, j, s, (double)x[j], big);
     }

@@ -11,7 +11,9 @@
  * Invariants: every call returns a documented status; set refuses a value
  * outside the described range; check names a valid index and explain a
  * non-empty reason; a set that check accepts gives a model (or
- * VTC_ENOMEM / a named error with a message), never a crash.
+ * VTC_ENOMEM / a named error with a message), never a crash.  Models of
+ * more than 20000 rail elements or 2000 modes are not built (accepted
+ * sets at the ends of the ranges: a 1000 km rail takes seconds).
  */
 #include <float.h>
 #include <math.h>
@@ -77,6 +79,24 @@ pick(const vtc_param_desc *d, const uint8_t *b, size_t avail, size_t *used)
     }
 }
 
+/* a model too large to build per input: supports (rail or run length over
+ * the sleeper spacing) or modes beyond a few thousand */
+static int
+huge(const vtc_params *p)
+{
+    double L = 0.0, run = 0.0, margin = 0.0, ls = 1.0, modes = 0.0, per_bay = 0.0;
+    vtc_params_get(p, "rail_length_m", &L);
+    vtc_params_get(p, "run_length_m", &run);
+    vtc_params_get(p, "rail_margin_m", &margin);
+    vtc_params_get(p, "sleeper_spacing_m", &ls);
+    vtc_params_get(p, "rail_modes", &modes);
+    vtc_params_get(p, "rail_elements_per_bay", &per_bay);
+    if (!(ls > 0.0))
+        return 1;
+    return (L + run + 2.0 * margin) / ls * (per_bay > 1.0 ? per_bay : 1.0) > 20000.0 ||
+           modes > 2000.0;
+}
+
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -123,6 +143,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != VTC_OK) {
         if (bad >= np)
             fuzz_fail("check %d names parameter %zu of %zu", rc, bad, np);
+    } else if (huge(&p)) {
+        /* accepted, but a model of that size takes seconds to build (a
+         * 1000 km rail, 1e5 modes): not a finding, and no time for others */
     } else {
         vtc_model *m = NULL;
         rc = vtc_model_create(&m, &p);

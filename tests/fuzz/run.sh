@@ -91,8 +91,10 @@ for t in "${targets[@]}"; do
     [ -f "$root/tests/fuzz/dict/$t.dict" ] && opts+=(-dict="$root/tests/fuzz/dict/$t.dict")
     log=$work/run.log
     rc=0
+    t1=$SECONDS
     # the work directory first: libFuzzer adds its new inputs there
     "$bin" "${opts[@]}" "$work" "$root/tests/fuzz/corpus/$t" > "$log" 2>&1 || rc=$?
+    el=$((SECONDS - t1))
     runs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+).*/\1/p' "$log" | tail -n 1)
     rate=$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+).*/\1/p' "$log" | tail -n 1)
     last=$(grep -E '^#[0-9]+' "$log" | tail -n 1 || true)
@@ -109,7 +111,7 @@ for t in "${targets[@]}"; do
         bad=1
     fi
     printf 'fuzz_%s: %s runs in %s s (%s/s), cov %s, ft %s, corpus %s (%s committed), %s\n' \
-        "$t" "${runs:-?}" "$secs" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$seeds" "$status"
+        "$t" "${runs:-?}" "$el" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$seeds" "$status"
 done
 echo "run.sh: total $((SECONDS - t0)) s"
 exit $bad
