@@ -1,13 +1,14 @@
 /*
  * fuzz_vtc -- libvtc's parameters: random parameter sets through
  * vtc_params_set, vtc_params_check / vtc_params_explain and
- * vtc_model_create.  Input: per parameter (in vtc_param_describe order)
- * one byte choosing the value (default, the ends of the range and just
- * beyond, 0, -1, NaN, +-inf, huge, tiny, a point inside the range from the
- * next two bytes), until the input ends; the rest keep their defaults.
- * A first byte with bit 7 set: the rest of the input is copied over the
- * struct after its size field (any bits a C caller may leave there), so
- * that vtc_params_check sees what vtc_params_set refuses.
+ * vtc_model_create.  Input: one byte of mode (bit 6: build the model
+ * of an accepted set; bit 7: the rest of the input is copied over the
+ * struct after its size field, any bits a C caller may leave there, so
+ * that vtc_params_check sees what vtc_params_set refuses), then per
+ * parameter (in vtc_param_describe order) one byte choosing the value
+ * (default, the ends of the range and just beyond, 0, -1, NaN, +-inf,
+ * huge, tiny, a point inside the range from the next two bytes), until the
+ * input ends; the rest keep their defaults.
  * Invariants: every call returns a documented status; set refuses a value
  * outside the described range; check names a valid index and explain a
  * non-empty reason; a set that check accepts gives a model (or
@@ -103,12 +104,16 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     vtc_params p;
     size_t np = vtc_param_count(), i = 0, pos = 0, bad = (size_t)-1;
     char why[256];
-    int direct = 0, rc, rc2, verbose;
+    int direct = 0, build, rc, rc2, verbose;
 
     fuzz_setup("fuzz_vtc");
     verbose = getenv("VTC_FUZZ_VERBOSE") != NULL;
     vtc_params_init(&p);
-    if (size > 0 && (data[0] & 0x80)) {
+    if (size < 1)
+        return 0;
+    build = (data[0] & 0x40) != 0;
+    pos = 1;
+    if (data[0] & 0x80) {
         size_t k = sizeof p - sizeof p.size;
         direct = 1;
         memcpy((unsigned char *)&p + sizeof p.size, data + 1, size - 1 < k ? size - 1 : k);
@@ -143,6 +148,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != VTC_OK) {
         if (bad >= np)
             fuzz_fail("check %d names parameter %zu of %zu", rc, bad, np);
+    } else if (!build) {
+        /* the set alone (building a model costs 10 ms .. 10 s under ASan) */
     } else if (huge(&p)) {
         /* accepted, but a model of that size takes seconds to build (a
          * 1000 km rail, 1e5 modes): not a finding, and no time for others */

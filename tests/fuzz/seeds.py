@@ -113,10 +113,11 @@ def main():
         h = bytes([0, preset, 7, 100, 0, 0, 0, 3, 4, 7, 1, 24, 5, 14, 9])
         put("emd", "opts-p%d" % preset, h + bytes(range(0, 200, 3)))
     put("emd", "short", bytes([0, 5, 0, 3] + [0] * 11) + b"\x01\x02\x03\x04\x05\x06")
-    # vtc: per parameter one choice byte; bit 7 of the first: raw struct bytes
-    put("vtc", "defaults", b"\x00" * 8)
-    put("vtc", "ends", bytes([1, 2, 12, 2, 1, 12, 2, 1, 14, 9, 9, 15, 200, 200]))
-    put("vtc", "raw", b"\x80" + struct.pack("<iiii", 1, 0, 4, 0) + struct.pack("<d", 40000.0))
+    # vtc: a mode byte (0x40: build the model, 0x80: raw struct bytes), then
+    # per parameter one choice byte
+    put("vtc", "defaults", b"\x40" + b"\x00" * 8)
+    put("vtc", "ends", bytes([0x40, 1, 2, 12, 2, 1, 12, 2, 1, 14, 9, 9, 15, 200, 200]))
+    put("vtc", "raw", b"\xc0" + struct.pack("<iiii", 1, 0, 4, 0) + struct.pack("<d", 40000.0))
 
 
 if __name__ == "__main__":
