@@ -1,6 +1,7 @@
 #!/bin/sh
 # a constant speed profile (and --accel 0) gives the --speed run bit for bit,
 # with the extra channel v_m_s; Zhai with --dx, CVODE with --fs
+vtsim -V | grep -q 'SUNDIALS none' && exit 77 # needs the SUNDIALS integrators
 printf 'x_m,v_m_s\n-50,83.33333333333333\n500,83.33333333333333\n' > const.csv
 cols=$(vtsim --speed 300 --list-channels | awk '{ printf "%s%s", s, $1; s = "," }')
 vtsim --speed 300 --length 12 --dx 0.25 > a.csv

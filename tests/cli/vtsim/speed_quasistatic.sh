@@ -7,6 +7,7 @@
 # quasi-static phase (sin part below 3 % of it).  Zhai: 20 m, 20 mm, 60 to
 # 107 km/h over 300 m; ARKODE (explicit, 1.6 s of run): 10 m, 10 mm, 60 to
 # 83 km/h over 32 m.
+vtsim -V | grep -q 'SUNDIALS none' && exit 77 # needs the SUNDIALS integrators
 for c in "zhai 20 0.02 1 300" "arkode 10 0.01 4 32"; do
     set -- $c
     vtsim -i harmonic:wavelength=$2,depth=$3 --speed 60 --accel $4 --length $5 \
