@@ -50,7 +50,7 @@ enum emd_status {
     EMD_EINVAL = -1,     /* NULL pointer, bad option value, ld < n, ... */
     EMD_ESPACE = -2,     /* workspace or output buffer too small */
     EMD_EALIGN = -3,     /* workspace not EMD_ALIGN-aligned */
-    EMD_ENONFINITE = -4, /* NaN or infinity in the input */
+    EMD_ENONFINITE = -4, /* NaN or infinity in the input, or a row overflowed */
     EMD_EMAXSIFT = -5,   /* EMD_F_STRICT: an IMF reached max_sifts */
     EMD_ESTATE = -6,     /* workspace not initialised, corrupt, or call out of order */
     EMD_ESHORT = -7      /* fewer than EMD_MIN_SAMPLES samples */
