@@ -63,6 +63,29 @@ target_include_directories(emd PUBLIC ${EMD_INCLUDE})
 add_library(emd_f32 STATIC $<TARGET_OBJECTS:emd_fw_common> $<TARGET_OBJECTS:emd_fw_f32>)
 target_include_directories(emd_f32 PUBLIC ${EMD_INCLUDE})
 
+# the logger library: libemd_f32.a again (in build-fw/logger/), built with
+# the compile-time options of EMD_LOGGER_OFF at 0 (emd_internal.h: the
+# extremum-field mean, the IEMD segmentation and merge, the SD and S-number
+# stops, the Wu-Huang / end-point / no-knot ends, PyEMD's plateau and
+# spline conventions): what a float logger running the default method
+# (EMD_PRESET_IEMD) and classic EMD links; the rest returns EMD_ENOTBUILT
+set(EMD_LOGGER_OFF "EFM;SEGMENTS;COUNT_STOPS;SIMPLE_ENDS;PYEMD" CACHE STRING
+    "EMD_WITH_* options left out of the logger library (build-fw/logger/libemd_f32.a)")
+set(EMD_LOGGER_DEFS)
+foreach(opt IN LISTS EMD_LOGGER_OFF)
+  list(APPEND EMD_LOGGER_DEFS EMD_WITH_${opt}=0)
+endforeach()
+emd_fw_objects(emd_fw_logger_common ${EMD_DIR}/emd_common.c ${EMD_DIR}/ens_common.c
+               ${EMD_DIR}/hht_common.c)
+emd_fw_objects(emd_fw_logger_f32 ${EMD_DIR}/emd_f32.c)
+target_compile_definitions(emd_fw_logger_common PRIVATE ${EMD_LOGGER_DEFS})
+target_compile_definitions(emd_fw_logger_f32 PRIVATE ${EMD_LOGGER_DEFS})
+add_library(emd_logger_f32 STATIC $<TARGET_OBJECTS:emd_fw_logger_common>
+            $<TARGET_OBJECTS:emd_fw_logger_f32>)
+set_target_properties(emd_logger_f32 PROPERTIES OUTPUT_NAME emd_f32
+  ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/logger)
+target_include_directories(emd_logger_f32 PUBLIC ${EMD_INCLUDE})
+
 # bare-metal images: own start-up (startup_m4f.c), the mps2-an386 memory map,
 # newlib + rdimon semihosting (printf, exit status)
 set(FW_LINK --specs=rdimon.specs -nostartfiles -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
@@ -74,6 +97,14 @@ set_target_properties(footprint_f32 PROPERTIES SUFFIX .elf
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
 target_link_libraries(footprint_f32 PRIVATE emd_f32)
 target_link_options(footprint_f32 PRIVATE ${FW_LINK} -Wl,-Map=$<TARGET_FILE:footprint_f32>.map)
+
+# footprint of the logger library (the same calls as footprint_f32: every
+# EMD/IEMD entry point): the default method and classic EMD
+add_executable(footprint_logger footprint.c startup_m4f.c)
+set_target_properties(footprint_logger PROPERTIES SUFFIX .elf
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+target_link_libraries(footprint_logger PRIVATE emd_logger_f32)
+target_link_options(footprint_logger PRIVATE ${FW_LINK} -Wl,-Map=$<TARGET_FILE:footprint_logger>.map)
 
 # footprint of the lean path alone (emd_decompose_lean_f32, EMD_F_LEAN):
 # what a float logger that only runs classic EMD in the lean workspace pays
@@ -124,6 +155,18 @@ target_compile_options(test_vectors PRIVATE -Wall -Wextra -Wno-double-promotion)
 target_link_libraries(test_vectors PRIVATE emd)
 target_link_options(test_vectors PRIVATE ${FW_LINK})
 
+# the same vectors against the logger library (f32; the presets it left out
+# must be refused with EMD_ENOTBUILT)
+add_executable(test_vectors_logger test_vectors.c startup_m4f.c
+               ${PROJECT_BINARY_DIR}/gen/emd_vectors.h)
+set_target_properties(test_vectors_logger PROPERTIES SUFFIX .elf
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
+target_include_directories(test_vectors_logger PRIVATE ${PROJECT_BINARY_DIR}/gen)
+target_compile_definitions(test_vectors_logger PRIVATE FW_LOGGER=1 ${EMD_LOGGER_DEFS})
+target_compile_options(test_vectors_logger PRIVATE -Wall -Wextra -Wno-double-promotion)
+target_link_libraries(test_vectors_logger PRIVATE emd_logger_f32)
+target_link_options(test_vectors_logger PRIVATE ${FW_LINK})
+
 # the example firmware: static workspace and rows sized at compile time with
 # emd/emd_static.h, float API only (libemd_f32.a), checks its own results
 add_executable(example example_main.c startup_m4f.c)
@@ -167,6 +210,10 @@ set(TEXT_BUDGET_F32 17664 CACHE STRING "largest .text of the f32 EMD + IEMD code
 set(TEXT_BUDGET_DECOMPOSE 17408 CACHE STRING
     "largest .text of the f32 code an emd_decompose_f32-only image keeps, bytes")
 set(TEXT_BUDGET_LEAN 9344 CACHE STRING "largest .text of the f32 lean EMD code, bytes")
+# the logger library (EMD_LOGGER_OFF) in footprint_logger.elf, every EMD/IEMD
+# entry point: 12 KB; measured 12 072 B (the budget is that + 216 B)
+set(TEXT_BUDGET_LOGGER 12288 CACHE STRING
+    "largest .text of the f32 logger library (EMD_LOGGER_OFF) in footprint_logger.elf, bytes")
 set(CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_lib.sh)
 separate_arguments(_mcu UNIX_COMMAND "${CMAKE_C_FLAGS}")
 execute_process(COMMAND ${CMAKE_C_COMPILER} ${_mcu} -print-libgcc-file-name
@@ -175,14 +222,21 @@ set(CHECK_ENV VTC_NM=${VTC_ARM_NM} VTC_SIZE=${VTC_ARM_SIZE} VTC_OBJDUMP=${VTC_AR
     VTC_LIBGCC=${VTC_LIBGCC})
 function(fw_check name what sbudget tbudget)
   set(_img footprint_f32)
+  set(_lib emd)
+  set(_lib32 emd_f32)
   if(name STREQUAL "text_lean")
     set(_img footprint_lean_f32)
   elseif(name STREQUAL "text_decompose")
     set(_img footprint_decompose_f32)
+  elseif(name MATCHES "_logger$")
+    # the logger library (float only) in both library places
+    set(_img footprint_logger)
+    set(_lib emd_logger_f32)
+    set(_lib32 emd_logger_f32)
   endif()
   add_test(NAME fw/${name}
     COMMAND ${CMAKE_COMMAND} -E env ${CHECK_ENV} ${ARGN} sh ${CHECK} ${what}
-            $<TARGET_FILE:emd> $<TARGET_FILE:emd_f32> ${PROJECT_BINARY_DIR}
+            $<TARGET_FILE:${_lib}> $<TARGET_FILE:${_lib32}> ${PROJECT_BINARY_DIR}
             $<TARGET_FILE:${_img}>.map ${sbudget} ${tbudget})
   set_tests_properties(fw/${name} PROPERTIES LABELS firmware TIMEOUT 60)
 endfunction()
@@ -196,12 +250,24 @@ fw_check(text text 0 ${TEXT_BUDGET_F32})
 fw_check(text_lean text 0 ${TEXT_BUDGET_LEAN})
 # a typical logger: emd_decompose_f32 alone (footprint_decompose_f32.elf)
 fw_check(text_decompose text 0 ${TEXT_BUDGET_DECOMPOSE})
+# the logger library (EMD_LOGGER_OFF): every EMD/IEMD entry point
+# (footprint_logger.elf), its symbols, soft-double use and frames
+fw_check(text_logger text 0 ${TEXT_BUDGET_LOGGER})
+fw_check(undefined_logger undefined 0 0)
+fw_check(double_logger double 0 0)
+fw_check(stack_logger stack ${STACK_BUDGET_F32} 0 "VTC_STACK_OBJS=emd_fw_logger_"
+         "VTC_CHAIN_BUDGET=${CHAIN_BUDGET_F32}")
 
 # QEMU: skip (77) when it is missing; the exit status comes through semihosting
 find_program(VTC_QEMU_ARM qemu-system-arm)
 add_test(NAME fw/qemu_test_vectors
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.sh "${VTC_QEMU_ARM}" $<TARGET_FILE:test_vectors>)
 set_tests_properties(fw/qemu_test_vectors PROPERTIES LABELS "firmware;qemu" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
+add_test(NAME fw/qemu_test_vectors_logger
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.sh "${VTC_QEMU_ARM}"
+          $<TARGET_FILE:test_vectors_logger>)
+set_tests_properties(fw/qemu_test_vectors_logger PROPERTIES LABELS "firmware;qemu" TIMEOUT 300
   SKIP_RETURN_CODE 77)
 add_test(NAME fw/qemu_example
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.sh "${VTC_QEMU_ARM}" $<TARGET_FILE:example>)

@@ -53,7 +53,9 @@ enum emd_status {
     EMD_ENONFINITE = -4, /* NaN or infinity in the input, or a row overflowed */
     EMD_EMAXSIFT = -5,   /* EMD_F_STRICT: an IMF reached max_sifts */
     EMD_ESTATE = -6,     /* workspace not initialised, corrupt, or call out of order */
-    EMD_ESHORT = -7      /* fewer than EMD_MIN_SAMPLES samples */
+    EMD_ESHORT = -7,     /* fewer than EMD_MIN_SAMPLES samples */
+    EMD_ENOTBUILT = -8   /* valid options that need a method or rule left out of this
+                            build of libemd (compile-time EMD_WITH_*: firmware) */
 };
 
 /** opts.method */
@@ -185,9 +187,12 @@ typedef struct emd_f64 emd_f64;
 
 /** Defaults (EMD_PRESET_IEMD).  Never fails. */
 EMD_API void emd_opts_init(emd_opts *o);
-/** Fill *o with a profile (enum emd_preset).  EMD_OK or EMD_EINVAL. */
+/** Fill *o with a profile (enum emd_preset).  EMD_OK, EMD_EINVAL, or
+ *  EMD_ENOTBUILT (*o filled all the same) for a preset that this build left
+ *  out (a firmware build with EMD_WITH_* = 0; libemd(3)). */
 EMD_API int emd_opts_preset(emd_opts *o, int32_t preset);
-/** Validate options.  EMD_OK or EMD_EINVAL. */
+/** Validate options.  EMD_OK, EMD_EINVAL or EMD_ENOTBUILT (valid options
+ *  that need a method or rule this build left out). */
 EMD_API int emd_opts_check(const emd_opts *o);
 
 /** Workspace bytes for n samples: 0 = invalid options, n < EMD_MIN_SAMPLES,
@@ -201,7 +206,7 @@ EMD_API size_t emd_workspace_size_f64(size_t n, const emd_opts *o);
 EMD_API size_t emd_max_rows(size_t n, const emd_opts *o);
 
 /** Set up a workspace in mem[bytes] for signals of n samples; *st = handle.
- *  EMD_OK, EMD_EINVAL, EMD_ESHORT, EMD_ESPACE, EMD_EALIGN.  Nothing is written
+ *  EMD_OK, EMD_EINVAL, EMD_ENOTBUILT, EMD_ESHORT, EMD_ESPACE, EMD_EALIGN.  Nothing is written
  *  to mem unless the call succeeds. */
 EMD_API int emd_init_f32(emd_f32 **st, void *mem, size_t bytes, size_t n, const emd_opts *o);
 EMD_API int emd_init_f64(emd_f64 **st, void *mem, size_t bytes, size_t n, const emd_opts *o);

@@ -32,8 +32,9 @@ FN(emd_init)(ST **out, void *mem, size_t bytes, size_t n, const emd_opts *o)
     if (out == NULL || mem == NULL || o == NULL)
         return EMD_EINVAL;
     emd_opts c;
-    if (emdi_opts_load(&c, o) != EMD_OK)
-        return EMD_EINVAL;
+    int rc = emdi_opts_load(&c, o);
+    if (rc != EMD_OK)
+        return rc; /* EMD_EINVAL or EMD_ENOTBUILT */
     if (n < EMD_MIN_SAMPLES)
         return EMD_ESHORT;
     if (((uintptr_t)mem & (uintptr_t)(EMD_ALIGN - 1)) != 0)
@@ -167,7 +168,7 @@ extract(ctx *c, ST *st, uint32_t *sifts, uint32_t *nseg, uint32_t *maxhit, R *sc
         return 0;
     segment(c, st->h.n_extract == 0);
     int got = sift(c, sifts, maxhit);
-    if (!got && !is_full_segment(c)) {
+    if (EMD_WITH_SEGMENTS && !got && !is_full_segment(c)) {
         /* the generalized candidate vanished (every segment too poor for a
          * mean): extract this one as a classic IMF; the residue oscillates */
         c->nseg = 1;
@@ -177,7 +178,7 @@ extract(ctx *c, ST *st, uint32_t *sifts, uint32_t *nseg, uint32_t *maxhit, R *sc
     }
     *nseg = (uint32_t)c->nseg;
     *scale = (R)0;
-    if (got && c->o->method == EMD_METHOD_IEMD)
+    if (EMD_WITH_SEGMENTS && got && c->o->method == EMD_METHOD_IEMD)
         *scale = imf_scale(c);
     return got;
 }
@@ -290,7 +291,7 @@ FN(emd_next)(ST *st, R *imf, emd_imf_info *info)
     st->h.n_extract++;
     uint32_t merged = 0;
     R cur_scale = scale;
-    if (o->method == EMD_METHOD_IEMD && o->merge && st->h.n_imfs + 1u < cap) {
+    if (EMD_WITH_SEGMENTS && o->method == EMD_METHOD_IEMD && o->merge && st->h.n_imfs + 1u < cap) {
         while (merged < 8u) {
             uint32_t s2, g2, mh2;
             R sc2;

@@ -224,6 +224,22 @@ emdi_f2d_scaled(float f, int e)
     return dfrom(f2d_bits(b, e));
 }
 
+/* EMD_OK, or EMD_ENOTBUILT for valid options that need what this build
+ * left out (EMD_WITH_*, emd_internal.h) */
+int
+emdi_opts_built(const emd_opts *o)
+{
+    if ((!EMD_WITH_SEGMENTS && o->method == EMD_METHOD_IEMD) ||
+        (!EMD_WITH_EFM && o->mean == EMD_MEAN_EFM) ||
+        (!EMD_WITH_COUNT_STOPS && (o->stop == EMD_STOP_SD || o->stop == EMD_STOP_SNUMBER)) ||
+        (!EMD_WITH_SIMPLE_ENDS && o->ends != EMD_ENDS_MIRROR && o->ends != EMD_ENDS_MIRROR_TREND) ||
+        (!EMD_WITH_PYEMD &&
+         (o->plateau != EMD_PLATEAU_CENTER || o->spline != EMD_SPLINE_NOT_A_KNOT ||
+          (o->flags & EMD_F_SMALL_NATURAL))))
+        return EMD_ENOTBUILT;
+    return EMD_OK;
+}
+
 EMD_API int
 emd_opts_preset(emd_opts *o, int32_t preset)
 {
@@ -236,21 +252,21 @@ emd_opts_preset(emd_opts *o, int32_t preset)
     }
     switch (preset) {
     case EMD_PRESET_IEMD:
-        return EMD_OK;
+        break;
     case EMD_PRESET_IEMD_EFM:
         o->method = EMD_METHOD_IEMD;
         o->mean = EMD_MEAN_EFM;
         o->merge = 1;
-        return EMD_OK;
+        break;
     case EMD_PRESET_IEMD_ENV:
         o->method = EMD_METHOD_IEMD;
         o->merge = 1;
-        return EMD_OK;
+        break;
     case EMD_PRESET_EMD:
         o->method = EMD_METHOD_EMD;
         o->mean = EMD_MEAN_ENV;
         o->merge = 0;
-        return EMD_OK;
+        break;
     case EMD_PRESET_PYEMD:
         o->method = EMD_METHOD_EMD;
         o->mean = EMD_MEAN_ENV;
@@ -260,17 +276,18 @@ emd_opts_preset(emd_opts *o, int32_t preset)
         o->stop = EMD_STOP_FIXED;
         o->fixed_sifts = 10;
         o->flags = EMD_F_SMALL_NATURAL;
-        return EMD_OK;
+        break;
     case EMD_PRESET_EEMD:
         o->method = EMD_METHOD_EMD;
         o->mean = EMD_MEAN_ENV;
         o->merge = 0;
         o->stop = EMD_STOP_FIXED;
         o->fixed_sifts = 10;
-        return EMD_OK;
+        break;
     default:
         return EMD_EINVAL;
     }
+    return emdi_opts_built(o);
 }
 
 /* 0 < v <= DBL_MAX; the option checks compare on the bit patterns
@@ -294,9 +311,7 @@ emd_opts_check(const emd_opts *o)
     if (o == NULL || o->size < sizeof(uint32_t))
         return EMD_EINVAL;
     emd_opts c;
-    if (emdi_opts_load(&c, o) != EMD_OK)
-        return EMD_EINVAL;
-    return EMD_OK;
+    return emdi_opts_load(&c, o);
 }
 
 int
@@ -346,7 +361,7 @@ emdi_opts_load(emd_opts *dst, const emd_opts *src)
         return EMD_EINVAL;
     if (!(emdi_dle(0.0, o->residue_tol) && emdi_dlt(o->residue_tol, 1.0)))
         return EMD_EINVAL;
-    return EMD_OK;
+    return emdi_opts_built(o);
 }
 
 size_t

@@ -70,6 +70,41 @@ int emdi_cpu_avx2(void);
 #define EMDI_HOT  EMDI_NOINLINE
 #endif
 
+/* Compile-time options: the methods and rules a build of libemd carries
+ * (docs/libemd.md "Firmware (Cortex-M4F)").  1 (the default, the host
+ * library and the full firmware library) = built in; 0 = left out, and the
+ * options that need it are refused with EMD_ENOTBUILT by emd_opts_check,
+ * emd_opts_preset, emd_workspace_size (0) and emd_init (emdi_opts_load).
+ * Set with -DEMD_WITH_...=0 for every libemd source.  What always stays:
+ * classic envelope-mean sifting with the mirror and mirror-trend end rules,
+ * the Rilling and fixed-sift stops, the regrouping into generalized IMFs
+ * (the default EMD_PRESET_IEMD), EMD_PRESET_EMD and EMD_PRESET_EEMD.
+ *   EMD_WITH_EFM          the extremum-field mean (EMD_MEAN_EFM)
+ *   EMD_WITH_SEGMENTS     EMD_METHOD_IEMD: the segmentation into mode
+ *                         segments, the segmented sift, the IMF scale and
+ *                         the scale-consistency merge
+ *   EMD_WITH_COUNT_STOPS  the SD and S-number stop rules
+ *   EMD_WITH_SIMPLE_ENDS  the Wu-Huang, end-point and no-knot end rules
+ *   EMD_WITH_PYEMD        PyEMD's conventions: rounded plateaus
+ *                         (EMD_PLATEAU_ROUND), dropped plateaus
+ *                         (EMD_PLATEAU_DROP), the natural spline and the
+ *                         3-knot natural spline (EMD_F_SMALL_NATURAL) */
+#ifndef EMD_WITH_EFM
+#define EMD_WITH_EFM 1
+#endif
+#ifndef EMD_WITH_SEGMENTS
+#define EMD_WITH_SEGMENTS 1
+#endif
+#ifndef EMD_WITH_COUNT_STOPS
+#define EMD_WITH_COUNT_STOPS 1
+#endif
+#ifndef EMD_WITH_SIMPLE_ENDS
+#define EMD_WITH_SIMPLE_ENDS 1
+#endif
+#ifndef EMD_WITH_PYEMD
+#define EMD_WITH_PYEMD 1
+#endif
+
 /* Memory-section hook for firmware (CMSIS ARM_DSP_ATTRIBUTE idea). */
 #ifndef EMD_ATTR
 #define EMD_ATTR
@@ -161,7 +196,11 @@ size_t emdi_layout(size_t n, const emd_opts *o, size_t elem, emdi_hdr *h);
 size_t emdi_layout_check(const emdi_hdr *h);
 /* Fill the f_* option fields of *h from h->o (float rounding of each). */
 void emdi_hdr_round(emdi_hdr *h);
-/* Copy user options over the defaults honouring o->size; validate. */
+/* Copy user options over the defaults honouring o->size; validate.
+ * EMD_OK, EMD_EINVAL, or EMD_ENOTBUILT (emdi_opts_built). */
 int emdi_opts_load(emd_opts *dst, const emd_opts *src);
+/* EMD_OK, or EMD_ENOTBUILT when valid options o need a method or rule that
+ * this build left out (EMD_WITH_* = 0) */
+int emdi_opts_built(const emd_opts *o);
 
 #endif

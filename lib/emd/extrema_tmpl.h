@@ -12,7 +12,7 @@ typedef struct scanres {
 static R
 plateau_pos(size_t a, size_t b, int plat)
 {
-    if (plat == EMD_PLATEAU_ROUND) {
+    if (EMD_WITH_PYEMD && plat == EMD_PLATEAU_ROUND) {
         size_t q = a + b, f = q / 2; /* round q/2 half to even */
         if ((q & 1u) && (f & 1u))
             f++;
@@ -220,7 +220,7 @@ scan_p1(const R *x, size_t L, int plat, R *s1, size_t *first_up_out, int avx2)
         if (b + 1 >= L)
             break; /* touches the end */
         size_t up2 = (size_t)(x[b + 1] > x[b]);
-        if (up != up2 && plat == EMD_PLATEAU_DROP) {
+        if (up != up2 && EMD_WITH_PYEMD && plat == EMD_PLATEAU_DROP) {
             s1[ne++] = (R)-1;
         } else if (up != up2) {
             s1[ne++] = plateau_pos(a, b, plat);

@@ -27,7 +27,7 @@ env_knots(ctx *c, const R *x, size_t L, int endL, int endR, R *tA, R *zA, size_t
         int e = left ? endL : endR;
         size_t iA = left ? lo_A - 1 : hi_A, iB = left ? lo_B - 1 : hi_B;
         ptrdiff_t st = left ? -1 : 1;
-        if (e == EMD_ENDS_MIRROR || e == EMD_ENDS_MIRROR_TREND) {
+        if (!EMD_WITH_SIMPLE_ENDS || e == EMD_ENDS_MIRROR || e == EMD_ENDS_MIRROR_TREND) {
             mirror_side(&s, x, L, c->o->mirror_n, tA + iA, zA + iA, &cA, tB + iB, zB + iB, &cB, st,
                         e == EMD_ENDS_MIRROR_TREND);
         } else {
@@ -76,7 +76,7 @@ env_eval(const spl *u, const spl *l, R *x, size_t L, int mode, R *ms, R *as, sum
             e = cu.next;
         if (cl.next < e)
             e = cl.next;
-        if (mode == MODE_SUBSUM) {
+        if (EMD_WITH_COUNT_STOPS && mode == MODE_SUBSUM) {
             for (; i < e; i++) {
                 R mv = (R)0.5 * (cur_val(&cu, i) + cur_val(&cl, i));
                 R hv = x[i];
@@ -108,8 +108,8 @@ mean_env(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mode
     R *MA = c->k[2], *MB = c->k[2] + c->half, *wA = c->k[3], *wB = c->k[3] + c->half;
     size_t sA, kA, sB, kB;
     env_knots(c, x, L, endL, endR, tA, zA, sr->nM, tB, zB, sr->nm, pad, &sA, &kA, &sB, &kB);
-    int nat = c->o->spline == EMD_SPLINE_NATURAL;
-    int snat = (c->o->flags & EMD_F_SMALL_NATURAL) != 0;
+    int nat = EMD_WITH_PYEMD && c->o->spline == EMD_SPLINE_NATURAL;
+    int snat = EMD_WITH_PYEMD && (c->o->flags & EMD_F_SMALL_NATURAL) != 0;
     SPLINE_SOLVE2(c, tA + sA, zA + sA, MA + sA, wA, kA, tB + sB, zB + sB, MB + sB, wB, kB, nat,
                   snat);
     if (mode == MODE_SUB) { /* h - u/2 - l/2: two single-cursor passes */
@@ -316,7 +316,7 @@ local_mean(ctx *c, R *x, size_t L, const scanres *sr, int endL, int endR, int mo
 {
     if (sr->nM == 0 || sr->nm == 0 || sr->nM + sr->nm < 3)
         return 0;
-    if (c->o->mean == EMD_MEAN_EFM)
+    if (EMD_WITH_EFM && c->o->mean == EMD_MEAN_EFM)
         return mean_efm(c, x, L, sr, endL, endR, mode, ms, as, sm);
     mean_env(c, x, L, sr, endL, endR, mode, ms, as, sm);
     return 1;

@@ -51,7 +51,7 @@ segment(ctx *c, int first)
     c->nseg = 1;
     c->seg[0] = 0;
     c->seg[1] = (uint32_t)(n - 1);
-    if (o->method != EMD_METHOD_IEMD)
+    if (!EMD_WITH_SEGMENTS || o->method != EMD_METHOD_IEMD)
         return;
     scanres sr;
     scan_into(c, c->r, n, 0, &sr);

@@ -60,7 +60,7 @@ static int
 count_stop(const ctx *c, cstop *q, uint32_t it, size_t E, size_t Z, int cnt_ok, R sd_last)
 {
     const emd_opts *o = c->o;
-    if (o->stop == EMD_STOP_SNUMBER) {
+    if (EMD_WITH_COUNT_STOPS && o->stop == EMD_STOP_SNUMBER) {
         if (it > 0 && E == q->prevE && Z == q->prevZ && cnt_ok) {
             if (++q->s_cnt >= o->s_number)
                 return 1;
@@ -70,7 +70,8 @@ count_stop(const ctx *c, cstop *q, uint32_t it, size_t E, size_t Z, int cnt_ok, 
         q->prevE = E;
         q->prevZ = Z;
     }
-    return o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) && cnt_ok;
+    return EMD_WITH_COUNT_STOPS && o->stop == EMD_STOP_SD && it > 0 && sd_last < ROPT(c, sd_tol) &&
+           cnt_ok;
 }
 
 /* A candidate at the rounding level is not an IMF: the residue is a fixed
@@ -101,7 +102,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
     uint32_t it = 0;
     cstop cs = {0, SIZE_MAX, SIZE_MAX};
     R sd_last = (R)0;
-    int segmented = !is_full_segment(c);
+    int segmented = EMD_WITH_SEGMENTS && !is_full_segment(c);
     int want_zc = o->stop != EMD_STOP_FIXED;
     *maxhit = 0;
     for (;;) {
@@ -136,7 +137,7 @@ sift(ctx *c, uint32_t *n_sift, uint32_t *maxhit)
                 for (size_t i = 0; i < n; i++)
                     h[i] -= c->m[i];
             } else {
-                int mode = o->stop == EMD_STOP_SD ? MODE_SUBSUM : MODE_SUB;
+                int mode = EMD_WITH_COUNT_STOPS && o->stop == EMD_STOP_SD ? MODE_SUBSUM : MODE_SUB;
                 if (!local_mean(c, h, n, &sr, o->ends, o->ends, mode, NULL, NULL, &sm)) {
                     *n_sift = it;
                     return 0;

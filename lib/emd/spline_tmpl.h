@@ -18,6 +18,8 @@ recip_steps(const R *t, R *w, size_t k)
 static void
 spline_solve(const R *t, const R *z, R *M, R *w, size_t k, int natural, int small_natural)
 {
+    natural = EMD_WITH_PYEMD && natural; /* left out of the build: not-a-knot only */
+    small_natural = EMD_WITH_PYEMD && small_natural;
     if (k <= 2) {
         for (size_t i = 0; i < k; i++)
             M[i] = (R)0;
