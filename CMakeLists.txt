@@ -16,6 +16,14 @@ option(VTC_WERROR "Treat warnings as errors (CI)" OFF)
 option(EMD_ONLY "Build only libemd (firmware builds)" OFF)
 option(EMD_WITH_F32 "Build the float API of libemd" ON)
 option(EMD_WITH_F64 "Build the double API of libemd" ON)
+# libemd's compile-time options left out (EMD_WITH_<name>=0, emd_internal.h):
+# any of EFM;SEGMENTS;COUNT_STOPS;SIMPLE_ENDS;PYEMD, a logger's library
+# (docs/libemd.md "Firmware (Cortex-M4F)"); only with EMD_ONLY, since the
+# apps and the tests need the whole library
+set(EMD_LEAVE_OUT "" CACHE STRING "libemd EMD_WITH_* options left out (with EMD_ONLY)")
+if(EMD_LEAVE_OUT AND NOT EMD_ONLY)
+  message(FATAL_ERROR "EMD_LEAVE_OUT=${EMD_LEAVE_OUT} needs EMD_ONLY=ON")
+endif()
 option(VTC_BUILD_TESTS "Build the test suite" ON)
 
 # libemd version (MAJOR = ABI; SONAME libemd.so.MAJOR)

@@ -7,6 +7,10 @@
 # (git archive) and of the working tree, each as the host code and with
 # -DEMDI_HOST_FAST=0 (the firmware's small code), runs them and compares:
 # exit 0 and "same" when every line of every build equals REV's host code.
+# Then the firmware logger library's configuration (-DEMDI_HOST_FAST=0 and
+# the EMD_WITH_* options of the logger at 0, LOGGER_DEFS): bits_sweep skips
+# the option sets it refuses (EMD_ENOTBUILT), and every line it prints must
+# be a line of REV's host code ("subset").
 #   sh bench/bits_sweep.sh HEAD~8
 set -eu
 rev=$1
@@ -32,6 +36,9 @@ build() { # SRCROOT NAME FLAGS
 build "$w/base" base ""
 build "$root" new ""
 build "$root" new-small "-DEMDI_HOST_FAST=0"
+logger=${LOGGER_DEFS:-"-DEMD_WITH_EFM=0 -DEMD_WITH_SEGMENTS=0 -DEMD_WITH_COUNT_STOPS=0
+ -DEMD_WITH_SIMPLE_ENDS=0 -DEMD_WITH_PYEMD=0"}
+build "$root" logger "-DEMDI_HOST_FAST=0 $(echo $logger)"
 rc=0
 for v in new new-small; do
     for p in bits_sweep fast_bits; do
@@ -42,5 +49,18 @@ for v in new new-small; do
             rc=1
         fi
     done
+done
+for p in bits_sweep fast_bits; do
+    sort "$w/base.$p.txt" > "$w/base.$p.sorted"
+    # the decompositions the logger refused (status EMD_ENOTBUILT, -8) aside
+    grep -v ' rc=-8 ' "$w/logger.$p.txt" | sort > "$w/logger.$p.sorted" || true
+    refused=$(grep -c ' rc=-8 ' "$w/logger.$p.txt" || true)
+    extra=$(comm -23 "$w/logger.$p.sorted" "$w/base.$p.sorted" | wc -l)
+    if [ "$extra" -eq 0 ] && [ -s "$w/logger.$p.sorted" ]; then
+        echo "subset: logger $p ($(wc -l < "$w/logger.$p.sorted") of $(wc -l < "$w/base.$p.txt") lines; $refused refused with EMD_ENOTBUILT)"
+    else
+        echo "DIFFERENT: logger $p: $extra lines not in $rev's output (comm -23 $w/logger.$p.sorted $w/base.$p.sorted)"
+        rc=1
+    fi
 done
 exit $rc

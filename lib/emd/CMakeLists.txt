@@ -15,6 +15,12 @@ target_include_directories(emd_obj PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
 target_compile_definitions(emd_obj PRIVATE EMD_BUILDING
   $<$<BOOL:${EMD_WITH_F32}>:EMD_HAVE_F32> $<$<BOOL:${EMD_WITH_F64}>:EMD_HAVE_F64>)
+foreach(opt IN LISTS EMD_LEAVE_OUT)
+  if(NOT opt MATCHES "^(EFM|SEGMENTS|COUNT_STOPS|SIMPLE_ENDS|PYEMD)$")
+    message(FATAL_ERROR "EMD_LEAVE_OUT: unknown option ${opt}")
+  endif()
+  target_compile_definitions(emd_obj PRIVATE EMD_WITH_${opt}=0)
+endforeach()
 target_compile_options(emd_obj PRIVATE ${VTC_WARNINGS} ${EMD_EXTRA_WARNINGS}
   -ffreestanding -fno-math-errno)
 set_target_properties(emd_obj PROPERTIES

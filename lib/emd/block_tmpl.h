@@ -86,11 +86,14 @@ FN(blk_layout)(size_t N, size_t M, size_t rows, const emd_opts *o, emdi_blk_off 
     return pos;
 }
 
-/* Options with max_imfs = rows - 1 (0 = invalid). */
+/* Options with max_imfs = rows - 1: EMD_OK, EMD_EINVAL, EMD_ENOTBUILT. */
 static int
 FN(blk_opts)(emd_opts *c, const emd_opts *o, size_t rows)
 {
-    if (emdi_opts_load(c, o) != EMD_OK || rows < 2 || rows > (size_t)UINT32_MAX)
+    int rc = emdi_opts_load(c, o);
+    if (rc != EMD_OK)
+        return rc;
+    if (rows < 2 || rows > (size_t)UINT32_MAX)
         return EMD_EINVAL;
     c->max_imfs = (uint32_t)(rows - 1u);
     if (!(emdi_dle(c->regroup, 0.0) && emdi_dle(0.0, c->regroup))) /* fixed rows */
@@ -131,8 +134,9 @@ FN(emd_block_init)(BST **out, void *mem, size_t bytes, size_t block, size_t over
     if (((uintptr_t)mem & (uintptr_t)(EMD_ALIGN - 1)) != 0)
         return EMD_EALIGN;
     emd_opts c;
-    if (FN(blk_opts)(&c, o, rows) != EMD_OK)
-        return EMD_EINVAL;
+    int rc = FN(blk_opts)(&c, o, rows);
+    if (rc != EMD_OK)
+        return rc; /* EMD_EINVAL or EMD_ENOTBUILT */
     if (block < EMD_MIN_SAMPLES)
         return EMD_ESHORT;
     size_t need = FN(blk_layout)(block, overlap, rows, &c, NULL);

@@ -324,7 +324,7 @@ FN(emd_ens_init)(EST **out, void *mem, size_t bytes, size_t n, const emd_opts *o
     emd_ens_opts eo;
     if (emdi_ens_opts_load(&eo, e) != EMD_OK || emdi_opts_load(&io, o) != EMD_OK ||
         (io.flags & EMD_F_LEAN) || !(emdi_dle(io.regroup, 0.0) && emdi_dle(0.0, io.regroup)))
-        return EMD_EINVAL;
+        return emd_opts_check(o) == EMD_ENOTBUILT ? EMD_ENOTBUILT : EMD_EINVAL;
     if (n < EMD_MIN_SAMPLES)
         return EMD_ESHORT;
     size_t M = emd_ens_rows(n, &eo); /* >= 2 */
