@@ -204,7 +204,8 @@ set(CHAIN_BUDGET_ALL 1536 CACHE STRING "deepest call chain of libemd, bytes")
 # emd_decompose_f32 alone (footprint_decompose_f32), the lean path alone
 # (footprint_lean_f32).  Measured 17 444 B, 17 154 B and 9 142 B (18 224,
 # 17 808 and 9 596 B before the size work of docs/libemd.md "Firmware
-# (Cortex-M4F)"); the budgets are those plus 220, 254 and 202 B.  Where the
+# (Cortex-M4F)"; 17 438, 17 156 and 9 144 B with the EMD_WITH_* options,
+# all on here); the budgets are those plus 220, 254 and 202 B.  Where the
 # bytes go: sh firmware/text_table.sh build-fw/footprint_f32.elf.map
 set(TEXT_BUDGET_F32 17664 CACHE STRING "largest .text of the f32 EMD + IEMD code, bytes")
 set(TEXT_BUDGET_DECOMPOSE 17408 CACHE STRING
