@@ -134,7 +134,9 @@ F(run)(const struct fz *z, const double *xd)
                 if (got + n_out != stream)
                     fuzz_fail("block: %zu samples out, %zu in", got + n_out, stream);
                 F(check_sum)("block_flush", sx + got, out, brows, block, n_out, merge, 0.0L);
-            } else if (rc != EMD_EMAXSIFT) {
+            } else if (rc != EMD_EMAXSIFT && rc != EMD_ENONFINITE) {
+                /* ENONFINITE: a row of the last block overflowed (push has
+                 * checked that the samples are finite), as in push */
                 fuzz_fail("block_flush: status %d", rc);
             }
         }
