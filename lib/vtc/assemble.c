@@ -89,7 +89,14 @@ assemble(vtc_model *m)
         }
         int64_t *ix = malloc(((size_t)m->nm + 1) * sizeof *ix);
         double *phi = malloc(((size_t)m->nm + 1) * sizeof *phi);
-        double *dk = calloc((size_t)m->nm * (size_t)m->nm, sizeof *dk);
+        /* Phi_s^T Phi_s (docs/vtc-model.md §8.4): with modes <= supports it is
+         * diagonal (the sines at the bays' midpoints are orthogonal, a DST-II
+         * basis), so only the diagonal is summed (ns nm operations, not ns nm^2:
+         * a 2 km rail's 3 400 supports took 30 s); more modes than supports
+         * alias, and the whole matrix is summed */
+        int diag = m->nm <= (int32_t)m->ns;
+        size_t ndk = diag ? (size_t)m->nm : (size_t)m->nm * (size_t)m->nm;
+        double *dk = calloc(ndk, sizeof *dk);
         if (!ix || !phi || !dk)
             rc = VTC_ENOMEM;
         for (size_t i = 0; i < m->ns && !rc; i++) {
@@ -97,9 +104,13 @@ assemble(vtc_model *m)
             vtci_rail_shape(m, xi, ix, phi, NULL);
             int64_t s = (int64_t)(m->is + i);
             size_t nm = (size_t)m->nm;
-            for (size_t a = 0; a < nm; a++)
-                for (size_t b = 0; b < nm; b++)
-                    dk[a * nm + b] += phi[a] * phi[b];
+            if (diag)
+                for (size_t a = 0; a < nm; a++)
+                    dk[a] += phi[a] * phi[a];
+            else
+                for (size_t a = 0; a < nm; a++)
+                    for (size_t b = 0; b < nm; b++)
+                        dk[a * nm + b] += phi[a] * phi[b];
             for (size_t a = 0; a < nm && !rc; a++) {
                 rc |= vtci_trip_add(&A.K, (int64_t)a, s, -p->pad_stiffness_N_m * phi[a]);
                 rc |= vtci_trip_add(&A.K, s, (int64_t)a, -p->pad_stiffness_N_m * phi[a]);
@@ -109,12 +120,12 @@ assemble(vtc_model *m)
             rc |= vtci_trip_add(&A.K, s, s, p->pad_stiffness_N_m);
             rc |= vtci_trip_add(&A.C, s, s, p->pad_damping_N_s_m);
         }
-        /* Phi_s^T Phi_s: diagonal when modes <= supports (docs/vtc-model.md §8.4); the
-         * rounding residue of the zero entries is dropped */
+        /* the dense sum's rounding residue in the zero entries is dropped (up to
+         * 1 500 supports it stays below 1.5e-13 of the scale) */
         double scale = c * c * (double)m->ns;
         for (size_t a = 0; a < (size_t)m->nm && !rc; a++)
-            for (size_t b = 0; b < (size_t)m->nm && !rc; b++) {
-                double v = dk[a * (size_t)m->nm + b];
+            for (size_t b = diag ? a : 0; b < (diag ? a + 1 : (size_t)m->nm) && !rc; b++) {
+                double v = dk[diag ? a : a * (size_t)m->nm + b];
                 if (fabs(v) <= 1e-12 * scale)
                     continue;
                 rc |= vtci_trip_add(&A.K, (int64_t)a, (int64_t)b, p->pad_stiffness_N_m * v);

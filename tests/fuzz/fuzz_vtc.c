@@ -85,17 +85,22 @@ pick(const vtc_param_desc *d, const uint8_t *b, size_t avail, size_t *used)
 static int
 huge(const vtc_params *p)
 {
-    double L = 0.0, run = 0.0, margin = 0.0, ls = 1.0, modes = 0.0, per_bay = 0.0;
+    double L = 0.0, run = 0.0, margin = 0.0, ls = 1.0, modes = 0.0, per_bay = 0.0, modal = 0.0;
     vtc_params_get(p, "rail_length_m", &L);
     vtc_params_get(p, "run_length_m", &run);
     vtc_params_get(p, "rail_margin_m", &margin);
     vtc_params_get(p, "sleeper_spacing_m", &ls);
     vtc_params_get(p, "rail_modes", &modes);
     vtc_params_get(p, "rail_elements_per_bay", &per_bay);
+    vtc_params_get(p, "rail_model", &modal);
     if (!(ls > 0.0))
         return 1;
-    return (L + run + 2.0 * margin) / ls * (per_bay > 1.0 ? per_bay : 1.0) > 20000.0 ||
-           modes > 2000.0;
+    double bays = (L + run + 2.0 * margin) / ls;
+    /* the modal rail couples every mode (as many as supports unless set) with
+     * every support: 3 500 of each take 8 s to build in the Release build */
+    if (modal == 1.0 && (modes > 0.0 ? modes : bays) * bays > 4e6)
+        return 1;
+    return bays * (per_bay > 1.0 ? per_bay : 1.0) > 20000.0 || modes > 2000.0;
 }
 
 int
