@@ -33,7 +33,7 @@ typedef struct ctx {
     R knot_tol;
     R tiny; /* residue_tol * max|x|: smaller residues and candidates are negligible */
 #if EMDI_SIMD
-    int avx2; /* the _avx2 twins of the hot loops (emd_internal.h) */
+    int avx2; /* the twins of the hot loops: 0 _base, 1 _avx2, 2 _avx512 (emd_internal.h) */
 #endif
 } ctx;
 

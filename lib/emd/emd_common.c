@@ -22,7 +22,15 @@ emdi_cpu_avx2(void)
         return 0;
     __asm__ __volatile__("cpuid" : "=a"(a), "=b"(b), "=c"(c), "=d"(d) : "a"(7u), "c"(0u));
     (void)d;
-    return (b & (1u << 5)) != 0; /* AVX2 */
+    if ((b & (1u << 5)) == 0) /* AVX2 */
+        return 0;
+#if EMDI_AVX512
+    /* AVX-512 F (bit 16), DQ (17), BW (30), VL (31), and the OS saves the
+     * opmask and the ZMM registers (XCR0 bits 5, 6, 7) */
+    if ((b & 0xc0030000u) == 0xc0030000u && (lo & 0xe0u) == 0xe0u)
+        return 2;
+#endif
+    return 1;
 }
 #endif
 

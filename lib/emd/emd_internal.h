@@ -55,19 +55,33 @@ void *memset(void *dst, int c, size_t n);
  * both twins do the same IEEE operations in the same order on every sample,
  * so the results are the same bits (emd_fast_bits compares them with
  * -DEMDI_SIMD_OFF and -DEMDI_HOST_FAST=0).  -DEMDI_SIMD_OFF builds the baseline twins alone;
- * the firmware (EMDI_HOST_FAST = 0) has none of it. */
+ * the firmware (EMDI_HOST_FAST = 0) has none of it.
+ * A third twin of the scan and the spline loops, `_avx512` (EMDI_AVX512:
+ * AVX-512 F, VL, BW and DQ, still without FMA: 512-bit vectors and mask
+ * registers, the same operations per sample), runs where the CPU and the OS
+ * support it; -DEMDI_AVX512_OFF leaves it out (the AVX2 twins then run on
+ * such a CPU too: emd_fast_bits tests both). */
 #if EMDI_HOST_FAST && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
     !defined(EMDI_SIMD_OFF)
 #define EMDI_SIMD 1
-/* 1 when the CPU and the OS support AVX2 (emd_common.c) */
+/* The twins the CPU and the OS support (emd_common.c): 0 the baseline, 1
+ * AVX2, 2 AVX-512 (never 2 with EMDI_AVX512_OFF) */
 int emdi_cpu_avx2(void);
 #define EMDI_TWIN_BASE __attribute__((noinline, flatten))
 #define EMDI_TWIN_AVX2 __attribute__((noinline, flatten, target("avx2")))
+#ifndef EMDI_AVX512_OFF
+#define EMDI_AVX512 1
+#define EMDI_TWIN_AVX512 \
+    __attribute__((noinline, flatten, target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma")))
+#else
+#define EMDI_AVX512 0
+#endif
 /* a hot function that its twins inline (the twins are out of line) */
 #define EMDI_HOT
 #else
-#define EMDI_SIMD 0
-#define EMDI_HOT  EMDI_NOINLINE
+#define EMDI_SIMD   0
+#define EMDI_AVX512 0
+#define EMDI_HOT    EMDI_NOINLINE
 #endif
 
 /* Memory-section hook for firmware (CMSIS ARM_DSP_ATTRIBUTE idea). */
@@ -145,9 +159,9 @@ typedef struct emdi_hdr {
     float f_rho, f_gap_factor, f_fixed_period, f_rho_merge, f_regroup;
     float f_xmax, f_pend_scale, f_prev_scale;
 #if EMDI_SIMD
-    /* emdi_cpu_avx2(), by emd_init, emd_attach and emd_begin (CPUID is slow
-     * in a virtual machine: not once per emd_next); in the tail padding,
-     * sizeof(emdi_hdr) is unchanged */
+    /* emdi_cpu_avx2() (0, 1 or 2: the twins to run), by emd_init, emd_attach
+     * and emd_begin (CPUID is slow in a virtual machine: not once per
+     * emd_next); in the tail padding, sizeof(emdi_hdr) is unchanged */
     uint32_t avx2;
 #endif
 } emdi_hdr;

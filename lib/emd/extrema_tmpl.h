@@ -88,6 +88,44 @@ scan_p1_avx2(const R *x, size_t L, size_t *pi, size_t *pup, size_t *pne, R *s1)
 }
 #endif
 
+#if EMDI_AVX512 && !EMD_R_IS_F32
+typedef double scan_v8d __attribute__((vector_size(64)));
+
+/* scan_p1_avx2 with AVX-512 (f64): eight steps at a time while none of them
+ * is flat; the masks of the compares (vcmppd into a mask register) give the
+ * turns as scan_p1_avx2's, and vcompresspd (register form) packs the
+ * positions i+q of the turning steps into the low lanes, eight lanes stored
+ * at s1 + ne (the capacity of s1 holds them: ne < i, i + 9 <= L).  The same
+ * positions, in the same order, as the scalar steps.  Returns at a block with
+ * a flat step or when fewer than 8 steps are left. */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
+scan_p1_avx512(const R *x, size_t L, size_t *pi, size_t *pup, size_t *pne, R *s1)
+{
+    size_t i = *pi, up = *pup, ne = *pne;
+    const scan_v8d lane = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0}, zero = {0.0};
+    while (i + 9 <= L) {
+        scan_v8d a, b;
+        __builtin_memcpy(&a, x + i, sizeof a);
+        __builtin_memcpy(&b, x + i + 1, sizeof b);
+        /* predicates 0: EQ_OQ, 0x1e: GT_OQ; 4: the current rounding */
+        unsigned eq = __builtin_ia32_cmppd512_mask(a, b, 0, (unsigned char)0xff, 4);
+        if (eq != 0)
+            break;
+        unsigned u = __builtin_ia32_cmppd512_mask(b, a, 0x1e, (unsigned char)0xff, 4);
+        unsigned turn = (u ^ ((u << 1) | (unsigned)up)) & 255u;
+        scan_v8d pos = ridx(i) + lane;
+        scan_v8d pk = __builtin_ia32_compressdf512_mask(pos, zero, (unsigned char)turn);
+        __builtin_memcpy(s1 + ne, &pk, sizeof pk);
+        ne += (size_t)__builtin_popcount(turn);
+        up = (u >> 7) & 1u;
+        i += 8;
+    }
+    *pi = i;
+    *pup = up;
+    *pne = ne;
+}
+#endif
+
 #if EMDI_SIMD && EMD_R_IS_F32
 typedef float scan_v8f __attribute__((vector_size(32)));
 typedef int32_t scan_v8i __attribute__((vector_size(32)));
@@ -174,7 +212,12 @@ scan_p1(const R *x, size_t L, int plat, R *s1, size_t *first_up_out, int avx2)
     while (i + 1 < L) {
 #if EMDI_SIMD
         if (avx2) {
-            scan_p1_avx2(x, L, &i, &up, &ne, s1);
+#if EMDI_AVX512 && !EMD_R_IS_F32
+            if (avx2 == 2)
+                scan_p1_avx512(x, L, &i, &up, &ne, s1);
+            else
+#endif
+                scan_p1_avx2(x, L, &i, &up, &ne, s1);
             if (i + 1 >= L)
                 break;
             xi = x[i];
@@ -240,7 +283,8 @@ scan_p1(const R *x, size_t L, int plat, R *s1, size_t *first_up_out, int avx2)
  * The strict-extremum loop is branch-free (stores are unconditional, the
  * counts advance by the predicate); plateaus take a slow path. */
 #if EMDI_SIMD
-/* avx2 = 1: the first pass in scan_p1_avx2 (only in scan_avx2, below) */
+/* avx2 = 1: the first pass in scan_p1_avx2 (only in scan_avx2, below); 2: in
+ * scan_p1_avx512 (f64; only in scan_avx512) */
 static inline __attribute__((always_inline)) void
 scan_x(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1,
        R *s2, scanres *res, int avx2)
@@ -457,8 +501,23 @@ scan_avx2(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R 
     scan_x(x, L, o, want_zc, pM, vM, pm, vm, s1, s2, res, 1);
 }
 
+#if EMDI_AVX512
+static EMDI_TWIN_AVX512 void
+scan_avx512(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1,
+            R *s2, scanres *res)
+{
+    scan_x(x, L, o, want_zc, pM, vM, pm, vm, s1, s2, res, 2);
+}
+
+/* scan() through the context's twin */
+#define SCAN(c, ...)                             \
+    ((c)->avx2 == 2   ? scan_avx512(__VA_ARGS__) \
+     : (c)->avx2 == 1 ? scan_avx2(__VA_ARGS__)   \
+                      : scan_base(__VA_ARGS__))
+#else
 /* scan() through the context's twin */
 #define SCAN(c, ...) ((c)->avx2 ? scan_avx2(__VA_ARGS__) : scan_base(__VA_ARGS__))
+#endif
 #else
 #define SCAN(c, ...) scan(__VA_ARGS__)
 #endif

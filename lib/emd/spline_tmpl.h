@@ -455,6 +455,36 @@ spline_sub_half_avx2(const R *t, const R *z, const R *M, const R *ih, size_t k, 
     spline_sub_half(t, z, M, ih, k, x, L);
 }
 
+#if EMDI_AVX512
+static EMDI_TWIN_AVX512 void
+spline_solve2_avx512(const R *tA, const R *zA, R *MA, R *wA, size_t kA, const R *tB, const R *zB,
+                     R *MB, R *wB, size_t kB, int natural, int small_natural)
+{
+    spline_solve2(tA, zA, MA, wA, kA, tB, zB, MB, wB, kB, natural, small_natural);
+}
+
+static EMDI_TWIN_AVX512 void
+spline_solve_avx512(const R *t, const R *z, R *M, R *w, size_t k, int natural, int small_natural)
+{
+    spline_solve(t, z, M, w, k, natural, small_natural);
+}
+
+static EMDI_TWIN_AVX512 void
+spline_sub_half_avx512(const R *t, const R *z, const R *M, const R *ih, size_t k, R *x, size_t L)
+{
+    spline_sub_half(t, z, M, ih, k, x, L);
+}
+
+/* spline_solve2(), spline_sub_half() and spline_solve() through the
+ * context's twin */
+#define EMDI_PICK3(c, f, ...)                   \
+    ((c)->avx2 == 2   ? f##_avx512(__VA_ARGS__) \
+     : (c)->avx2 == 1 ? f##_avx2(__VA_ARGS__)   \
+                      : f##_base(__VA_ARGS__))
+#define SPLINE_SOLVE2(c, ...)   EMDI_PICK3(c, spline_solve2, __VA_ARGS__)
+#define SPLINE_SUB_HALF(c, ...) EMDI_PICK3(c, spline_sub_half, __VA_ARGS__)
+#define SPLINE_SOLVE(c, ...)    EMDI_PICK3(c, spline_solve, __VA_ARGS__)
+#else
 /* spline_solve2() and spline_sub_half() through the context's twin */
 #define SPLINE_SOLVE2(c, ...) \
     ((c)->avx2 ? spline_solve2_avx2(__VA_ARGS__) : spline_solve2_base(__VA_ARGS__))
@@ -462,6 +492,7 @@ spline_sub_half_avx2(const R *t, const R *z, const R *M, const R *ih, size_t k, 
     ((c)->avx2 ? spline_sub_half_avx2(__VA_ARGS__) : spline_sub_half_base(__VA_ARGS__))
 #define SPLINE_SOLVE(c, ...) \
     ((c)->avx2 ? spline_solve_avx2(__VA_ARGS__) : spline_solve_base(__VA_ARGS__))
+#endif
 #else
 #define SPLINE_SOLVE(c, ...)    spline_solve(__VA_ARGS__)
 #define SPLINE_SOLVE2(c, ...)   spline_solve2(__VA_ARGS__)

@@ -70,14 +70,16 @@ target_link_libraries(check_regroup PRIVATE emd)
 
 # the host-only speed-ups keep every bit: fast_bits (hashes of EMD, lean,
 # EEMD and CEEMDAN rows for many signals and presets, f32 and f64) linked
-# against libemd as shipped (on an AVX2 machine: its AVX2 twins), against
-# libemd built with -DEMDI_SIMD_OFF (the host code's baseline twins alone)
-# and against libemd built with -DEMDI_HOST_FAST=0 (the firmware's small
-# code) print the same lines
+# against libemd as shipped (its AVX-512 twins on an AVX-512 machine, else
+# its AVX2 twins on an AVX2 one), against libemd built with
+# -DEMDI_AVX512_OFF (the AVX2 twins on either), against libemd built with
+# -DEMDI_SIMD_OFF (the host code's baseline twins alone) and against libemd
+# built with -DEMDI_HOST_FAST=0 (the firmware's small code) print the same
+# lines
 set(_emd_srcs ${PROJECT_SOURCE_DIR}/lib/emd/emd_common.c
   ${PROJECT_SOURCE_DIR}/lib/emd/ens_common.c ${PROJECT_SOURCE_DIR}/lib/emd/hht_common.c
   ${PROJECT_SOURCE_DIR}/lib/emd/emd_f32.c ${PROJECT_SOURCE_DIR}/lib/emd/emd_f64.c)
-foreach(v small nosimd)
+foreach(v small nosimd noavx512)
   add_library(emd_${v}_obj OBJECT ${_emd_srcs})
   target_include_directories(emd_${v}_obj PRIVATE ${PROJECT_SOURCE_DIR}/include
     ${PROJECT_BINARY_DIR}/include)
@@ -87,7 +89,8 @@ foreach(v small nosimd)
 endforeach()
 target_compile_definitions(emd_small_obj PRIVATE EMDI_HOST_FAST=0)
 target_compile_definitions(emd_nosimd_obj PRIVATE EMDI_SIMD_OFF)
-foreach(v fast small nosimd)
+target_compile_definitions(emd_noavx512_obj PRIVATE EMDI_AVX512_OFF)
+foreach(v fast small nosimd noavx512)
   add_executable(fast_bits_${v} fast_bits.c)
   target_compile_options(fast_bits_${v} PRIVATE ${VTC_WARNINGS} -Wno-missing-prototypes)
   target_compile_definitions(fast_bits_${v} PRIVATE _POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
@@ -99,11 +102,14 @@ target_sources(fast_bits_small PRIVATE $<TARGET_OBJECTS:emd_small_obj>)
 target_link_libraries(fast_bits_small PRIVATE m)
 target_sources(fast_bits_nosimd PRIVATE $<TARGET_OBJECTS:emd_nosimd_obj>)
 target_link_libraries(fast_bits_nosimd PRIVATE m)
+target_sources(fast_bits_noavx512 PRIVATE $<TARGET_OBJECTS:emd_noavx512_obj>)
+target_link_libraries(fast_bits_noavx512 PRIVATE m)
 add_test(NAME emd_fast_bits
-  COMMAND sh -c "\"$1\" > \"$4\" && \"$2\" > \"$5\" && \"$3\" > \"$6\" && test $(wc -l < \"$4\") -ge 200 && cmp \"$4\" \"$5\" && cmp \"$4\" \"$6\""
+  COMMAND sh -c "\"$1\" > \"$5\" && \"$2\" > \"$6\" && \"$3\" > \"$7\" && \"$4\" > \"$8\" && test $(wc -l < \"$5\") -ge 200 && cmp \"$5\" \"$6\" && cmp \"$5\" \"$7\" && cmp \"$5\" \"$8\""
           fast_bits $<TARGET_FILE:fast_bits_fast> $<TARGET_FILE:fast_bits_small>
-          $<TARGET_FILE:fast_bits_nosimd>
+          $<TARGET_FILE:fast_bits_nosimd> $<TARGET_FILE:fast_bits_noavx512>
           ${CMAKE_CURRENT_BINARY_DIR}/fast_bits_fast.txt
           ${CMAKE_CURRENT_BINARY_DIR}/fast_bits_small.txt
-          ${CMAKE_CURRENT_BINARY_DIR}/fast_bits_nosimd.txt)
+          ${CMAKE_CURRENT_BINARY_DIR}/fast_bits_nosimd.txt
+          ${CMAKE_CURRENT_BINARY_DIR}/fast_bits_noavx512.txt)
 set_tests_properties(emd_fast_bits PROPERTIES LABELS "unit;emd" TIMEOUT 120)
