@@ -126,6 +126,53 @@ scan_p1_avx512(const R *x, size_t L, size_t *pi, size_t *pup, size_t *pne, R *s1
 }
 #endif
 
+#if EMDI_AVX512 && !EMD_R_IS_F32
+typedef long long scan_v8l __attribute__((vector_size(64))); /* as the builtins' */
+
+/* where m, a, else b (m: lanes of all ones or zeros) */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline scan_v8d
+scan_sel8(scan_v8l m, scan_v8d a, scan_v8d b)
+{
+    return (scan_v8d)(((scan_v8l)a & m) | ((scan_v8l)b & ~m));
+}
+
+/* scan()'s parabolic refinement of the extrema (pp, vv)[0..cnt) with
+ * AVX-512 (f64), eight at a time: the three samples by gathers, then
+ * scan()'s operations lane by lane (the same tests, the quotient num/den,
+ * the same position and value where num != 0); *pj: the first extremum not
+ * done (fewer than eight left).  Every position lies in [1, L-2]. */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
+scan_refine_avx512(const R *x, R *pp, R *vv, size_t cnt, size_t *pj)
+{
+    const scan_v8d zero = {0.0}, half = zero + 0.5, one = zero + 1.0, two = zero + 2.0;
+    const scan_v8l lz = {0}, mag = lz + 0x7fffffffffffffffLL, l1 = lz + 1;
+    size_t j = 0;
+    for (; j + 8 <= cnt; j += 8) {
+        scan_v8d p, v;
+        __builtin_memcpy(&p, pp + j, sizeof p);
+        __builtin_memcpy(&v, vv + j, sizeof v);
+        /* 4: the current rounding; 8: the scale of the gathers */
+        scan_v8l q = __builtin_ia32_cvttpd2qq512_mask(p, lz, -1, 4);
+        scan_v8d pq = __builtin_ia32_cvtqq2pd512_mask(q, zero, -1, 4);
+        scan_v8d xm = __builtin_ia32_gatherdiv8df(zero, x, q - l1, -1, 8);
+        scan_v8d x0 = __builtin_ia32_gatherdiv8df(zero, x, q, -1, 8);
+        scan_v8d xp = __builtin_ia32_gatherdiv8df(zero, x, q + l1, -1, 8);
+        scan_v8d n1 = half * (xm - xp);
+        scan_v8d d1 = xm - two * x0 + xp;
+        scan_v8d an = (scan_v8d)((scan_v8l)n1 & mag), ad = (scan_v8d)((scan_v8l)d1 & mag);
+        scan_v8l ok = (pq == p) & (xm != x0) & (xp != x0) & (d1 != zero) & (an < half * ad);
+        scan_v8d num = scan_sel8(ok, n1, zero), den = scan_sel8(ok, d1, one);
+        scan_v8d quot = num / den;
+        scan_v8l on = num != zero;
+        p = scan_sel8(on, pq + quot, p);
+        v = scan_sel8(on, x0 - half * num * quot, v);
+        __builtin_memcpy(pp + j, &p, sizeof p);
+        __builtin_memcpy(vv + j, &v, sizeof v);
+    }
+    *pj = j;
+}
+#endif
+
 #if EMDI_SIMD && EMD_R_IS_F32
 typedef float scan_v8f __attribute__((vector_size(32)));
 typedef int32_t scan_v8i __attribute__((vector_size(32)));
@@ -335,8 +382,12 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
          * scratch arrays s1 (num) and s2 (den; 1 where not refined). */
         for (int kind = 0; kind < 2; kind++) {
             R *pp = kind ? pm : pM, *vv = kind ? vm : vM;
-            size_t cnt = kind ? nm : nM;
-            for (size_t j = 0; j < cnt; j++) {
+            size_t cnt = kind ? nm : nM, j0 = 0;
+#if EMDI_AVX512 && !EMD_R_IS_F32
+            if (avx2 == 2)
+                scan_refine_avx512(x, pp, vv, cnt, &j0);
+#endif
+            for (size_t j = j0; j < cnt; j++) {
                 size_t q = idxr(pp[j]);
                 R num = (R)0, den = (R)1;
                 if (ridx(q) == pp[j] && x[q - 1] != x[q] && x[q + 1] != x[q]) {
@@ -350,9 +401,9 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
                 s1[j] = num;
                 s2[j] = den;
             }
-            for (size_t j = 0; j < cnt; j++)
+            for (size_t j = j0; j < cnt; j++)
                 s2[j] = s1[j] / s2[j];
-            for (size_t j = 0; j < cnt; j++) {
+            for (size_t j = j0; j < cnt; j++) {
                 if (s1[j] != (R)0) {
                     size_t q = idxr(pp[j]);
                     pp[j] = ridx(q) + s2[j];
