@@ -136,6 +136,44 @@ scan_sel8(scan_v8l m, scan_v8d a, scan_v8d b)
     return (scan_v8d)(((scan_v8l)a & m) | ((scan_v8l)b & ~m));
 }
 
+/* scan()'s second pass with AVX-512 (f64) over the turning points s1[*pj..),
+ * sixteen at a time while a block holds no marker (a block with one stops
+ * it): the even entries to (pa, va), the odd ones to (pb, vb), the values
+ * by gathers, *pna and *pnb advanced by 8; the same stores as scan()'s loop
+ * (a position p >= 0 reads x[idxr(p)]).  *pj: the first entry not done. */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
+scan_split_avx512(const R *x, const R *s1, size_t ne, R *pa, R *va, R *pb, R *vb, size_t *pj,
+                  size_t *pna, size_t *pnb)
+{
+    const scan_v8d zero = {0.0};
+    const scan_v8l ev = {0, 2, 4, 6, 8, 10, 12, 14}, od = ev + 1, lz = {0};
+    size_t j = *pj, na = *pna, nb = *pnb;
+    for (; j + 16 <= ne; j += 16) {
+        scan_v8d lo, hi;
+        __builtin_memcpy(&lo, s1 + j, sizeof lo);
+        __builtin_memcpy(&hi, s1 + j + 8, sizeof hi);
+        /* predicate 0x11: LT_OQ; 4: the current rounding */
+        unsigned neg = __builtin_ia32_cmppd512_mask(lo, zero, 0x11, (unsigned char)0xff, 4) |
+                       __builtin_ia32_cmppd512_mask(hi, zero, 0x11, (unsigned char)0xff, 4);
+        if (neg != 0)
+            break;
+        scan_v8d p = __builtin_shuffle(lo, hi, ev), q = __builtin_shuffle(lo, hi, od);
+        scan_v8l ip = __builtin_ia32_cvttpd2qq512_mask(p, lz, -1, 4);
+        scan_v8l iq = __builtin_ia32_cvttpd2qq512_mask(q, lz, -1, 4);
+        scan_v8d xp = __builtin_ia32_gatherdiv8df(zero, x, ip, -1, 8);
+        scan_v8d xq = __builtin_ia32_gatherdiv8df(zero, x, iq, -1, 8);
+        __builtin_memcpy(pa + na, &p, sizeof p);
+        __builtin_memcpy(va + na, &xp, sizeof xp);
+        __builtin_memcpy(pb + nb, &q, sizeof q);
+        __builtin_memcpy(vb + nb, &xq, sizeof xq);
+        na += 8;
+        nb += 8;
+    }
+    *pj = j;
+    *pna = na;
+    *pnb = nb;
+}
+
 /* scan()'s parabolic refinement of the extrema (pp, vv)[0..cnt) with
  * AVX-512 (f64), eight at a time: the three samples by gathers, then
  * scan()'s operations lane by lane (the same tests, the quotient num/den,
@@ -355,10 +393,14 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
     size_t nM = 0, nm = 0;
     R *pa = first_up ? pM : pm, *va = first_up ? vM : vm;
     R *pb = first_up ? pm : pM, *vb = first_up ? vm : vM;
-    size_t na = 0, nb = 0;
+    size_t na = 0, nb = 0, js = 0;
     /* (size_t) of a half-integer plateau centre is a sample of the plateau;
      * a marker reads x[0] and is not counted */
-    for (size_t j = 0; j + 1 < ne; j += 2) {
+#if EMDI_AVX512 && !EMD_R_IS_F32
+    if (avx2 == 2)
+        scan_split_avx512(x, s1, ne, pa, va, pb, vb, &js, &na, &nb);
+#endif
+    for (size_t j = js; j + 1 < ne; j += 2) {
         R p = s1[j], q = s1[j + 1];
         pa[na] = p;
         va[na] = x[idxr(p > (R)0 ? p : (R)0)];
