@@ -56,11 +56,12 @@ void *memset(void *dst, int c, size_t n);
  * so the results are the same bits (emd_fast_bits compares them with
  * -DEMDI_SIMD_OFF and -DEMDI_HOST_FAST=0).  -DEMDI_SIMD_OFF builds the baseline twins alone;
  * the firmware (EMDI_HOST_FAST = 0) has none of it.
- * A third twin of the scan and the spline loops, `_avx512` (EMDI_AVX512:
+ * A third twin of the f64 scan and spline loops, `_avx512` (EMDI_AVX512:
  * AVX-512 F, VL, BW and DQ, still without FMA: 512-bit vectors and mask
  * registers, the same operations per sample), runs where the CPU and the OS
- * support it; -DEMDI_AVX512_OFF leaves it out (the AVX2 twins then run on
- * such a CPU too: emd_fast_bits tests both). */
+ * support it (the f32 engine keeps its AVX2 twins there: it measured a few
+ * per cent slower with 512-bit vectors); -DEMDI_AVX512_OFF leaves it out
+ * (the AVX2 twins then run on such a CPU too: emd_fast_bits tests both). */
 #if EMDI_HOST_FAST && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
     !defined(EMDI_SIMD_OFF)
 #define EMDI_SIMD 1

@@ -594,7 +594,7 @@ scan_avx2(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R 
     scan_x(x, L, o, want_zc, pM, vM, pm, vm, s1, s2, res, 1);
 }
 
-#if EMDI_AVX512
+#if EMDI_AVX512 && !EMD_R_IS_F32
 static EMDI_TWIN_AVX512 void
 scan_avx512(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1,
             R *s2, scanres *res)

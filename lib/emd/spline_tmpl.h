@@ -455,7 +455,7 @@ spline_sub_half_avx2(const R *t, const R *z, const R *M, const R *ih, size_t k, 
     spline_sub_half(t, z, M, ih, k, x, L);
 }
 
-#if EMDI_AVX512
+#if EMDI_AVX512 && !EMD_R_IS_F32
 static EMDI_TWIN_AVX512 void
 spline_solve2_avx512(const R *tA, const R *zA, R *MA, R *wA, size_t kA, const R *tB, const R *zB,
                      R *MB, R *wB, size_t kB, int natural, int small_natural)
