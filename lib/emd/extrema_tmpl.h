@@ -95,7 +95,8 @@ typedef double scan_v8d __attribute__((vector_size(64)));
  * is flat; the masks of the compares (vcmppd into a mask register) give the
  * turns as scan_p1_avx2's, and vcompresspd (register form) packs the
  * positions i+q of the turning steps into the low lanes, eight lanes stored
- * at s1 + ne (the capacity of s1 holds them: ne < i, i + 9 <= L).  The same
+ * at s1 + ne (ne < i and i + 9 <= L: below s1 + L - 2, within the scratch
+ * of both callers, scan_into's knot region and the lean M/w pair).  The same
  * positions, in the same order, as the scalar steps.  Returns at a block with
  * a flat step or when fewer than 8 steps are left. */
 static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
