@@ -88,6 +88,130 @@ scan_p1_avx2(const R *x, size_t L, size_t *pi, size_t *pup, size_t *pne, R *s1)
 }
 #endif
 
+#if EMDI_AVX512 && !EMD_R_IS_F32
+typedef double scan_v8d __attribute__((vector_size(64)));
+
+/* scan_p1_avx2 with AVX-512 (f64): eight steps at a time while none of them
+ * is flat; the masks of the compares (vcmppd into a mask register) give the
+ * turns as scan_p1_avx2's, and vcompresspd (register form) packs the
+ * positions i+q of the turning steps into the low lanes, eight lanes stored
+ * at s1 + ne (ne < i and i + 9 <= L: below s1 + L - 2, within the scratch
+ * of both callers, scan_into's knot region and the lean M/w pair).  The same
+ * positions, in the same order, as the scalar steps.  Returns at a block with
+ * a flat step or when fewer than 8 steps are left. */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
+scan_p1_avx512(const R *x, size_t L, size_t *pi, size_t *pup, size_t *pne, R *s1)
+{
+    size_t i = *pi, up = *pup, ne = *pne;
+    const scan_v8d lane = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0}, zero = {0.0};
+    while (i + 9 <= L) {
+        scan_v8d a, b;
+        __builtin_memcpy(&a, x + i, sizeof a);
+        __builtin_memcpy(&b, x + i + 1, sizeof b);
+        /* predicates 0: EQ_OQ, 0x1e: GT_OQ; 4: the current rounding */
+        unsigned eq = __builtin_ia32_cmppd512_mask(a, b, 0, (unsigned char)0xff, 4);
+        if (eq != 0)
+            break;
+        unsigned u = __builtin_ia32_cmppd512_mask(b, a, 0x1e, (unsigned char)0xff, 4);
+        unsigned turn = (u ^ ((u << 1) | (unsigned)up)) & 255u;
+        scan_v8d pos = ridx(i) + lane;
+        scan_v8d pk = __builtin_ia32_compressdf512_mask(pos, zero, (unsigned char)turn);
+        __builtin_memcpy(s1 + ne, &pk, sizeof pk);
+        ne += (size_t)__builtin_popcount(turn);
+        up = (u >> 7) & 1u;
+        i += 8;
+    }
+    *pi = i;
+    *pup = up;
+    *pne = ne;
+}
+#endif
+
+#if EMDI_AVX512 && !EMD_R_IS_F32
+typedef long long scan_v8l __attribute__((vector_size(64))); /* as the builtins' */
+
+/* where m, a, else b (m: lanes of all ones or zeros) */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline scan_v8d
+scan_sel8(scan_v8l m, scan_v8d a, scan_v8d b)
+{
+    return (scan_v8d)(((scan_v8l)a & m) | ((scan_v8l)b & ~m));
+}
+
+/* scan()'s second pass with AVX-512 (f64) over the turning points s1[*pj..),
+ * sixteen at a time while a block holds no marker (a block with one stops
+ * it): the even entries to (pa, va), the odd ones to (pb, vb), the values
+ * by gathers, *pna and *pnb advanced by 8; the same stores as scan()'s loop
+ * (a position p >= 0 reads x[idxr(p)]).  *pj: the first entry not done. */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
+scan_split_avx512(const R *x, const R *s1, size_t ne, R *pa, R *va, R *pb, R *vb, size_t *pj,
+                  size_t *pna, size_t *pnb)
+{
+    const scan_v8d zero = {0.0};
+    const scan_v8l ev = {0, 2, 4, 6, 8, 10, 12, 14}, od = ev + 1, lz = {0};
+    size_t j = *pj, na = *pna, nb = *pnb;
+    for (; j + 16 <= ne; j += 16) {
+        scan_v8d lo, hi;
+        __builtin_memcpy(&lo, s1 + j, sizeof lo);
+        __builtin_memcpy(&hi, s1 + j + 8, sizeof hi);
+        /* predicate 0x11: LT_OQ; 4: the current rounding */
+        unsigned neg = __builtin_ia32_cmppd512_mask(lo, zero, 0x11, (unsigned char)0xff, 4) |
+                       __builtin_ia32_cmppd512_mask(hi, zero, 0x11, (unsigned char)0xff, 4);
+        if (neg != 0)
+            break;
+        scan_v8d p = __builtin_shuffle(lo, hi, ev), q = __builtin_shuffle(lo, hi, od);
+        scan_v8l ip = __builtin_ia32_cvttpd2qq512_mask(p, lz, -1, 4);
+        scan_v8l iq = __builtin_ia32_cvttpd2qq512_mask(q, lz, -1, 4);
+        scan_v8d xp = __builtin_ia32_gatherdiv8df(zero, x, ip, -1, 8);
+        scan_v8d xq = __builtin_ia32_gatherdiv8df(zero, x, iq, -1, 8);
+        __builtin_memcpy(pa + na, &p, sizeof p);
+        __builtin_memcpy(va + na, &xp, sizeof xp);
+        __builtin_memcpy(pb + nb, &q, sizeof q);
+        __builtin_memcpy(vb + nb, &xq, sizeof xq);
+        na += 8;
+        nb += 8;
+    }
+    *pj = j;
+    *pna = na;
+    *pnb = nb;
+}
+
+/* scan()'s parabolic refinement of the extrema (pp, vv)[0..cnt) with
+ * AVX-512 (f64), eight at a time: the three samples by gathers, then
+ * scan()'s operations lane by lane (the same tests, the quotient num/den,
+ * the same position and value where num != 0); *pj: the first extremum not
+ * done (fewer than eight left).  Every position lies in [1, L-2]. */
+static __attribute__((target("avx2,avx512f,avx512vl,avx512bw,avx512dq,no-fma"))) inline void
+scan_refine_avx512(const R *x, R *pp, R *vv, size_t cnt, size_t *pj)
+{
+    const scan_v8d zero = {0.0}, half = zero + 0.5, one = zero + 1.0, two = zero + 2.0;
+    const scan_v8l lz = {0}, mag = lz + 0x7fffffffffffffffLL, l1 = lz + 1;
+    size_t j = 0;
+    for (; j + 8 <= cnt; j += 8) {
+        scan_v8d p, v;
+        __builtin_memcpy(&p, pp + j, sizeof p);
+        __builtin_memcpy(&v, vv + j, sizeof v);
+        /* 4: the current rounding; 8: the scale of the gathers */
+        scan_v8l q = __builtin_ia32_cvttpd2qq512_mask(p, lz, -1, 4);
+        scan_v8d pq = __builtin_ia32_cvtqq2pd512_mask(q, zero, -1, 4);
+        scan_v8d xm = __builtin_ia32_gatherdiv8df(zero, x, q - l1, -1, 8);
+        scan_v8d x0 = __builtin_ia32_gatherdiv8df(zero, x, q, -1, 8);
+        scan_v8d xp = __builtin_ia32_gatherdiv8df(zero, x, q + l1, -1, 8);
+        scan_v8d n1 = half * (xm - xp);
+        scan_v8d d1 = xm - two * x0 + xp;
+        scan_v8d an = (scan_v8d)((scan_v8l)n1 & mag), ad = (scan_v8d)((scan_v8l)d1 & mag);
+        scan_v8l ok = (pq == p) & (xm != x0) & (xp != x0) & (d1 != zero) & (an < half * ad);
+        scan_v8d num = scan_sel8(ok, n1, zero), den = scan_sel8(ok, d1, one);
+        scan_v8d quot = num / den;
+        scan_v8l on = num != zero;
+        p = scan_sel8(on, pq + quot, p);
+        v = scan_sel8(on, x0 - half * num * quot, v);
+        __builtin_memcpy(pp + j, &p, sizeof p);
+        __builtin_memcpy(vv + j, &v, sizeof v);
+    }
+    *pj = j;
+}
+#endif
+
 #if EMDI_SIMD && EMD_R_IS_F32
 typedef float scan_v8f __attribute__((vector_size(32)));
 typedef int32_t scan_v8i __attribute__((vector_size(32)));
@@ -174,7 +298,12 @@ scan_p1(const R *x, size_t L, int plat, R *s1, size_t *first_up_out, int avx2)
     while (i + 1 < L) {
 #if EMDI_SIMD
         if (avx2) {
-            scan_p1_avx2(x, L, &i, &up, &ne, s1);
+#if EMDI_AVX512 && !EMD_R_IS_F32
+            if (avx2 == 2)
+                scan_p1_avx512(x, L, &i, &up, &ne, s1);
+            else
+#endif
+                scan_p1_avx2(x, L, &i, &up, &ne, s1);
             if (i + 1 >= L)
                 break;
             xi = x[i];
@@ -240,7 +369,8 @@ scan_p1(const R *x, size_t L, int plat, R *s1, size_t *first_up_out, int avx2)
  * The strict-extremum loop is branch-free (stores are unconditional, the
  * counts advance by the predicate); plateaus take a slow path. */
 #if EMDI_SIMD
-/* avx2 = 1: the first pass in scan_p1_avx2 (only in scan_avx2, below) */
+/* avx2 = 1: the first pass in scan_p1_avx2 (only in scan_avx2, below); 2: in
+ * scan_p1_avx512 (f64; only in scan_avx512) */
 static inline __attribute__((always_inline)) void
 scan_x(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1,
        R *s2, scanres *res, int avx2)
@@ -264,10 +394,14 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
     size_t nM = 0, nm = 0;
     R *pa = first_up ? pM : pm, *va = first_up ? vM : vm;
     R *pb = first_up ? pm : pM, *vb = first_up ? vm : vM;
-    size_t na = 0, nb = 0;
+    size_t na = 0, nb = 0, js = 0;
     /* (size_t) of a half-integer plateau centre is a sample of the plateau;
      * a marker reads x[0] and is not counted */
-    for (size_t j = 0; j + 1 < ne; j += 2) {
+#if EMDI_AVX512 && !EMD_R_IS_F32
+    if (avx2 == 2)
+        scan_split_avx512(x, s1, ne, pa, va, pb, vb, &js, &na, &nb);
+#endif
+    for (size_t j = js; j + 1 < ne; j += 2) {
         R p = s1[j], q = s1[j + 1];
         pa[na] = p;
         va[na] = x[idxr(p > (R)0 ? p : (R)0)];
@@ -291,8 +425,12 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
          * scratch arrays s1 (num) and s2 (den; 1 where not refined). */
         for (int kind = 0; kind < 2; kind++) {
             R *pp = kind ? pm : pM, *vv = kind ? vm : vM;
-            size_t cnt = kind ? nm : nM;
-            for (size_t j = 0; j < cnt; j++) {
+            size_t cnt = kind ? nm : nM, j0 = 0;
+#if EMDI_AVX512 && !EMD_R_IS_F32
+            if (avx2 == 2)
+                scan_refine_avx512(x, pp, vv, cnt, &j0);
+#endif
+            for (size_t j = j0; j < cnt; j++) {
                 size_t q = idxr(pp[j]);
                 R num = (R)0, den = (R)1;
                 if (ridx(q) == pp[j] && x[q - 1] != x[q] && x[q + 1] != x[q]) {
@@ -306,9 +444,9 @@ scan(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, 
                 s1[j] = num;
                 s2[j] = den;
             }
-            for (size_t j = 0; j < cnt; j++)
+            for (size_t j = j0; j < cnt; j++)
                 s2[j] = s1[j] / s2[j];
-            for (size_t j = 0; j < cnt; j++) {
+            for (size_t j = j0; j < cnt; j++) {
                 if (s1[j] != (R)0) {
                     size_t q = idxr(pp[j]);
                     pp[j] = ridx(q) + s2[j];
@@ -457,8 +595,23 @@ scan_avx2(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R 
     scan_x(x, L, o, want_zc, pM, vM, pm, vm, s1, s2, res, 1);
 }
 
+#if EMDI_AVX512 && !EMD_R_IS_F32
+static EMDI_TWIN_AVX512 void
+scan_avx512(const R *x, size_t L, const emd_opts *o, int want_zc, R *pM, R *vM, R *pm, R *vm, R *s1,
+            R *s2, scanres *res)
+{
+    scan_x(x, L, o, want_zc, pM, vM, pm, vm, s1, s2, res, 2);
+}
+
+/* scan() through the context's twin */
+#define SCAN(c, ...)                             \
+    ((c)->avx2 == 2   ? scan_avx512(__VA_ARGS__) \
+     : (c)->avx2 == 1 ? scan_avx2(__VA_ARGS__)   \
+                      : scan_base(__VA_ARGS__))
+#else
 /* scan() through the context's twin */
 #define SCAN(c, ...) ((c)->avx2 ? scan_avx2(__VA_ARGS__) : scan_base(__VA_ARGS__))
+#endif
 #else
 #define SCAN(c, ...) scan(__VA_ARGS__)
 #endif
