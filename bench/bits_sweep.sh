@@ -2,11 +2,14 @@
 # bits_sweep.sh REV [WORKDIR]
 #
 # Are the decompositions of the working tree's libemd bit for bit those of
-# revision REV?  Builds bench/bits_sweep.c and tests/emd/fast_bits.c with the
-# host C compiler (-std=c99 -O2, as gen_vectors) against the lib/emd of REV
-# (git archive) and of the working tree, each as the host code and with
-# -DEMDI_HOST_FAST=0 (the firmware's small code), runs them and compares:
-# exit 0 and "same" when every line of every build equals REV's host code.
+# revision REV?  Builds tests/emd/fast_bits.c with the host C compiler
+# (-std=c99 -O2, as gen_vectors) against the lib/emd of REV (git archive) and
+# of the working tree, each as the host code and with -DEMDI_HOST_FAST=0 (the
+# firmware's small code), runs it twice (`fast_bits`, the CTest set, and
+# `fast_bits --sweep`, the wide sweep of 13 200 lines) and compares: exit 0
+# and "same" when every line of every build equals REV's host code.  The
+# sweep is the working tree's fast_bits.c for every build (REV's may predate
+# --sweep); the CTest set is each tree's own.
 #   sh bench/bits_sweep.sh HEAD~8
 set -eu
 rev=$1
@@ -17,17 +20,23 @@ git -C "$root" archive "$rev" lib/emd include tests/emd/fast_bits.c | tar -x -C 
 sed -e 's/@EMD_VERSION_MAJOR@/0/g' -e 's/@EMD_VERSION_MINOR@/0/g' -e 's/@EMD_VERSION_PATCH@/0/g' \
     -e 's/@EMD_VERSION@/0.0.0/g' "$root/lib/emd/emd_version.h.in" > "$w/gen/emd/emd_version.h"
 cc=${CC:-cc}
-build() { # SRCROOT NAME FLAGS
+compile() { # LIBROOT PROG OUT FLAGS
     s="$1/lib/emd"
-    for prog in "$root/bench/bits_sweep.c" "$1/tests/emd/fast_bits.c"; do
-        p=$(basename "$prog" .c)
-        # shellcheck disable=SC2086
-        "$cc" -std=c99 -O2 -fno-math-errno -DEMD_BUILDING -DEMD_HAVE_F32 -DEMD_HAVE_F64 $3 \
-            -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$1/include" -I"$w/gen" \
-            "$s/emd_common.c" "$s/ens_common.c" "$s/hht_common.c" "$s/emd_f32.c" "$s/emd_f64.c" \
-            "$prog" -lm -o "$w/$2.$p"
-        "$w/$2.$p" > "$w/$2.$p.txt"
-    done
+    # shellcheck disable=SC2086
+    "$cc" -std=c99 -O2 -fno-math-errno -DEMD_BUILDING -DEMD_HAVE_F32 -DEMD_HAVE_F64 $4 \
+        -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$1/include" -I"$w/gen" \
+        "$s/emd_common.c" "$s/ens_common.c" "$s/hht_common.c" "$s/emd_f32.c" "$s/emd_f64.c" \
+        "$2" -lm -o "$3"
+}
+build() { # SRCROOT NAME FLAGS
+    compile "$1" "$root/tests/emd/fast_bits.c" "$w/$2.sweep" "$3"
+    "$w/$2.sweep" --sweep > "$w/$2.bits_sweep.txt"
+    if cmp -s "$1/tests/emd/fast_bits.c" "$root/tests/emd/fast_bits.c"; then
+        cp "$w/$2.sweep" "$w/$2.fast_bits"
+    else
+        compile "$1" "$1/tests/emd/fast_bits.c" "$w/$2.fast_bits" "$3"
+    fi
+    "$w/$2.fast_bits" > "$w/$2.fast_bits.txt"
 }
 build "$w/base" base ""
 build "$root" new ""

@@ -2,11 +2,22 @@
  * for a set of signals (dense noise, three sines, a chirp, a quantised
  * signal with plateaus, a short noise), every preset with its own stop rule
  * and with 10 fixed sifts, f32 and f64, the lean workspace, EEMD and CEEMDAN
- * (with and without the noise-mode cache).  Built twice (tests/emd/
- * CMakeLists.txt): against libemd as shipped and against libemd compiled
- * with -DEMDI_HOST_FAST=0 (the small code of the firmware, without the
- * host-only speed-ups); the test compares the two outputs, which must be
- * equal line for line: the speed-ups keep every bit. */
+ * (with and without the noise-mode cache).  Built three times (tests/emd/
+ * CMakeLists.txt): against libemd as shipped, against libemd built with
+ * -DEMDI_SIMD_OFF and against libemd compiled with -DEMDI_HOST_FAST=0 (the
+ * small code of the firmware, without the host-only speed-ups); the test
+ * compares the outputs, which must be equal line for line: the speed-ups
+ * keep every bit.
+ *
+ * fast_bits --sweep prints the wider sweep instead (not in CTest, about 30 s
+ * of CPU): five signals (the four above and bursts with gaps that IEMD
+ * segments) at n = 1200 and 41, every preset x every end rule x every stop
+ * rule x {as is, plateau DROP, the other spline, the other mean}, f32 and
+ * f64, the full and (classic EMD) the lean workspace: 13 200 lines.
+ * bench/bits_sweep.sh builds it against the lib/emd of a revision and of the
+ * working tree (host code and -DEMDI_HOST_FAST=0, the firmware's code) and
+ * compares the outputs: a change meant to keep every bit must print the same
+ * lines. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -53,6 +64,10 @@ signal(int kind, double *x, size_t n)
             x[i] = sin(2 * M_PI * (f0 * ii + 0.5 * (f1 - f0) * ii * ii / (double)(n - 1)));
             break;
         }
+        case 4: /* intermittent bursts (IEMD segments) */
+            x[i] = 0.3 * sin(2 * M_PI * 9 * t) +
+                   (((i / 97) % 3) == 0 ? sin(2 * M_PI * (double)i / 7.0) : 0.0) + 0.01 * unif();
+            break;
         default: /* quantised: plateaus of every length */
             x[i] = floor(8 * sin(2 * M_PI * 7 * t) + 3 * unif());
             break;
@@ -135,9 +150,64 @@ ens64(const char *tag, const double *x, size_t n, int method, int cached)
     free(mem);
 }
 
-int
-main(void)
+/* the sweep of bench/bits_sweep.sh: its rows print the tag, so that a
+ * changed line names its case */
+static void
+sweep(void)
 {
+    const size_t sizes[2] = {1200, 41};
+    for (int kind = 0; kind < 5; kind++)
+        for (int s = 0; s < 2; s++) {
+            size_t n = sizes[s];
+            double *x = malloc(n * sizeof(double));
+            signal(kind, x, n);
+            for (int p = 0; p < 6; p++)
+                for (int e = 0; e < 5; e++)
+                    for (int st = 0; st < 4; st++)
+                        for (int v = 0; v < 4; v++) {
+                            char tag[96];
+                            emd_opts o;
+                            emd_opts_preset(&o, p);
+                            o.ends = e;
+                            o.stop = st;
+                            if (st == EMD_STOP_FIXED)
+                                o.fixed_sifts = 7;
+                            if (v == 1)
+                                o.plateau = EMD_PLATEAU_DROP;
+                            if (v == 2)
+                                o.spline = 1 - o.spline;
+                            if (v == 3) {
+                                o.mean = 1 - o.mean;
+                                o.mirror_n = 3;
+                            }
+                            if (emd_opts_check(&o) != EMD_OK)
+                                continue;
+                            snprintf(tag, sizeof tag, "k=%d n=%zu p=%d e=%d s=%d v=%d", kind, n, p,
+                                     e, st, v);
+                            emd64(tag, x, n, &o, 0);
+                            emd32(tag, x, n, &o, 0);
+                            if (o.method == EMD_METHOD_EMD && o.mean == EMD_MEAN_ENV &&
+                                o.regroup == 0.0) {
+                                o.flags |= EMD_F_LEAN;
+                                emd64(tag, x, n, &o, 1);
+                                emd32(tag, x, n, &o, 1);
+                            }
+                        }
+            free(x);
+        }
+}
+
+int
+main(int argc, char **argv)
+{
+    if (argc == 2 && strcmp(argv[1], "--sweep") == 0) {
+        sweep();
+        return 0;
+    }
+    if (argc != 1) {
+        fprintf(stderr, "usage: fast_bits [--sweep]\n");
+        return 64;
+    }
     const size_t sizes[2] = {2500, 37};
     const int presets[6] = {EMD_PRESET_IEMD_EFM, EMD_PRESET_IEMD_ENV, EMD_PRESET_EMD,
                             EMD_PRESET_PYEMD,    EMD_PRESET_EEMD,     EMD_PRESET_IEMD};
