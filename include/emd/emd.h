@@ -263,9 +263,11 @@ EMD_API int emd_regroup_f64(emd_f64 *st, double *rows, size_t ld, size_t *n_rows
  *  others: EMD_ESTATE): the same rows, statuses and infos, bit for bit, with
  *  the workspace at about 2 reals per sample (f32: <= 8 n + 456 bytes for
  *  mirror_n 2) because the IMF is sifted in its own row and the next row
- *  (free until it takes the residue) holds the upper envelope.  x must not
- *  overlap the rows (EMD_EINVAL); the code is separate from emd_decompose_*,
- *  so an image that calls only one of them links only its engine. */
+ *  (free until it takes the residue) holds the upper envelope; the rows
+ *  after those returned are scratch (the host code keeps the running
+ *  residue in the last row and uses row k + 2).  x must not overlap the
+ *  rows (EMD_EINVAL); the code is separate from emd_decompose_*, so an
+ *  image that calls only one of them links only its engine. */
 EMD_API int emd_decompose_lean_f32(emd_f32 *st, const float *x, float *rows, size_t ld,
                                    size_t *n_rows, emd_imf_info *info);
 EMD_API int emd_decompose_lean_f64(emd_f64 *st, const double *x, double *rows, size_t ld,

@@ -11,7 +11,10 @@
  * one kind are listed by walking h, with the first and last few extrema of
  * the other kind that the end conditions need.  The residue is not stored:
  * row k starts as x - rows 0..k-1, formed in the order of the full engine's
- * running residue.  Every operation is the full engine's, in its order, so
+ * running residue (host code: from a copy of row k - 1's residue in the last
+ * row while that row is free, one subtraction; and the densest IMFs' lower
+ * knots in row k + 2 while it is free, so that their two solves overlap).
+ * Every operation is the full engine's, in its order, so
  * the rows are identical bit for bit (tests/emd/check_lean.c).
  */
 
@@ -31,6 +34,7 @@ typedef struct lean {
     size_t cap, K, pad;
 #if EMDI_HOST_FAST
     int knots_only; /* lean_env: the knots, no solve (lean_fixed1) */
+    R *row2;        /* NULL or a free row of n reals for this IMF (lean_fixed1) */
 #endif
 } lean;
 
@@ -52,6 +56,7 @@ lean_load(lean *q, ST *st)
     q->dd = q->lv + q->K;
 #if EMDI_HOST_FAST
     q->knots_only = 0;
+    q->row2 = NULL;
 #endif
 }
 
@@ -601,18 +606,28 @@ lean_fixed1(ctx *c, const lean *q, R *h, R *u)
     }
     lscan s = {nM, nm, 0, nM, km, km, 0};
     spl sp;
-    if (nM + nm + 4u * pad <= q->cap) {
+    int fit = nM + nm + 4u * pad <= q->cap;
+    if (fit || (q->row2 != NULL && nm + 2u * pad <= n / 2u)) {
         /* both knot sets fit in the lean arrays (the lower one's t, z, M, w
-         * after the upper one's 2 pad + nM reals of each): both envelopes'
-         * knots from h as it is, the two solves in one (spline_solve2: the
-         * two chains of divisions overlap), then the two subtractions: the
-         * full engine's order and operations */
+         * after the upper one's 2 pad + nM reals of each), or the lower one
+         * fits in a free row (t, z) and the spare row (M, w: the minima
+         * listed there are copied out first): both envelopes' knots from h
+         * as it is, the two solves in one (spline_solve2: the two chains of
+         * divisions overlap), then the two subtractions: the full engine's
+         * order and operations */
         size_t off = nM + 2u * pad;
         lean qb = *q;
-        qb.t = q->t + off;
-        qb.z = q->z + off;
-        qb.M = q->M + off;
-        qb.w = q->w + off;
+        if (fit) {
+            qb.t = q->t + off;
+            qb.z = q->z + off;
+            qb.M = q->M + off;
+            qb.w = q->w + off;
+        } else { /* the densest IMFs */
+            qb.t = q->row2;
+            qb.z = q->row2 + n / 2u;
+            qb.M = u;
+            qb.w = u + n / 2u;
+        }
         qb.fp = fpM;
         qb.fv = fvM;
         qb.lp = lpM;
@@ -728,6 +743,33 @@ lean_res_blk(const R *restrict x, const R *restrict rows, size_t ld, size_t k, s
 }
 #endif
 
+#if EMDI_HOST_FAST
+/* host code, the running residue after an IMF: dst = src - imf (the last
+ * subtraction of lean_residue's sum, src holding the sum before it), also
+ * into keep when keep is not NULL; keep is src or a separate row */
+static void
+lean_next(const R *src, const R *restrict imf, R *restrict dst, R *keep, size_t n)
+{
+    if (keep == NULL) {
+        for (size_t i = 0; i < n; i++)
+            dst[i] = src[i] - imf[i];
+    } else if (keep == src) {
+        for (size_t i = 0; i < n; i++) {
+            keep[i] -= imf[i];
+            dst[i] = keep[i];
+        }
+    } else {
+        const R *restrict s = src;
+        R *restrict kk = keep;
+        for (size_t i = 0; i < n; i++) {
+            R v = s[i] - imf[i];
+            dst[i] = v;
+            kk[i] = v;
+        }
+    }
+}
+#endif
+
 /* row = x - rows[0] - ... - rows[k-1], in the full engine's order */
 static void
 lean_residue(const R *x, const R *rows, size_t ld, size_t k, size_t n, R *row)
@@ -779,6 +821,13 @@ lean_loop(ctx *c, const lean *q, const R *x, R *rows, size_t ld, size_t cap, emd
     size_t n = c->n, cap_imfs = emd_max_rows(n, c->o) - 1u, k = 0;
     int status = EMD_OK;
     memcpy(rows, x, n * sizeof(R));
+#if EMDI_HOST_FAST
+    /* host code: row k's residue before its sift (x for k = 0), kept in the
+     * last row while that row is neither row k nor its spare (k + 2 < cap),
+     * so that the next residue is one subtraction (NULL: the whole sum) */
+    R *keep = rows + (cap - 1u) * ld;
+    const R *prev = x;
+#endif
     for (;;) {
         R *r = rows + k * ld;
         if (k + 1 >= cap || k >= cap_imfs) {
@@ -789,9 +838,22 @@ lean_loop(ctx *c, const lean *q, const R *x, R *rows, size_t ld, size_t cap, emd
         if (lean_residue_done(c, q, r))
             break;
         uint32_t sifts = 0, maxhit = 0;
+#if EMDI_HOST_FAST
+        /* a row free during this IMF's sifts: k + 2, unless it is the last
+         * one and holds the kept residue */
+        lean qk = *q;
+        qk.row2 = k + 2u < cap && rows + (k + 2u) * ld != prev ? rows + (k + 2u) * ld : NULL;
+        int got = lean_sift(c, &qk, r, rows + (k + 1) * ld, &sifts, &maxhit);
+#else
         int got = lean_sift(c, q, r, rows + (k + 1) * ld, &sifts, &maxhit);
-        if (!got) {
-            lean_residue(x, rows, ld, k, n, r); /* r was sifted in place */
+#endif
+        if (!got) { /* r was sifted in place */
+#if EMDI_HOST_FAST
+            if (prev != NULL)
+                memcpy(r, prev, n * sizeof(R));
+            else
+#endif
+                lean_residue(x, rows, ld, k, n, r);
             break;
         }
         if (maxhit && (c->o->flags & EMD_F_STRICT)) {
@@ -804,6 +866,14 @@ lean_loop(ctx *c, const lean *q, const R *x, R *rows, size_t ld, size_t cap, emd
             fill_info(ik, isz, sifts, 1u, 0u, maxhit, 0.0);
         }
         k++;
+#if EMDI_HOST_FAST
+        if (prev != NULL) {
+            R *kp = k + 2u < cap ? keep : NULL;
+            lean_next(prev, r, rows + k * ld, kp, n);
+            prev = kp;
+            continue;
+        }
+#endif
         lean_residue(x, rows, ld, k, n, rows + k * ld);
     }
     *k_out = k;
