@@ -17,6 +17,7 @@
 #include "vtci_params.h"
 #include "vtci_rail.h"
 #include "vtci_sim.h"
+#include "vtci_simd.h"
 #include "vtci_support.h"
 #include "vtci_speed.h"
 
@@ -48,24 +49,32 @@ contact_element(vtc_sim *s, double t, const double *x, double *a)
     const vtc_model *m = s->m;
     int64_t ix[4][4];
     double w[4][4], d[4], gl[4], zr[4], z0[4], P[4];
+    double xw[4], xi[4];
     size_t c[4];
     for (int j = 0; j < 4; j++) {
-        double xw = vtci_wheel_x(s, j, t);
-        c[j] = vtci_rail_shape(m, xw - s->origin, ix[j], w[j], NULL);
+        xw[j] = vtci_wheel_x(s, j, t);
+        xi[j] = xw[j] - s->origin;
+    }
+    vtci_rail_load_points(m, xi, ix, w, c, gl);
+    for (int j = 0; j < 4; j++) {
         zr[j] = 0.0;
         z0[j] = 0.0;
         for (size_t q = 0; q < c[j]; q++)
             zr[j] += w[j][q] * x[ix[j][q]];
-        int rc = vtci_irregs_eval(&m->irr, xw, s->hints + (size_t)j * m->irr.n, &z0[j]);
+        int rc = vtci_irregs_eval(&m->irr, xw[j], s->hints + (size_t)j * m->irr.n, &z0[j]);
         if (rc)
             return rc;
-        vtci_flats_add_z0(&m->flats, j, xw - m->p.x_start_m - m->woff[j], &z0[j]);
+        vtci_flats_add_z0(&m->flats, j, xw[j] - m->p.x_start_m - m->woff[j], &z0[j]);
         d[j] = x[m->iv + 6 + (size_t)j] - zr[j] - z0[j];
-        gl[j] = vtci_rail_local(m, xw - s->origin);
         if (!(gl[j] > 0.0))
             gl[j] = 0.0;
     }
-    vtci_hertz_series_n(4, d, m->G, gl, P);
+#if VTCI_SIMD
+    if (m->simd)
+        vtci_hertz_series4_avx2(d, m->G, gl, P);
+    else
+#endif
+        vtci_hertz_series_n(4, d, m->G, gl, P);
     for (int j = 0; j < 4; j++) {
         if (gl[j] > 0.0)
             zr[j] += gl[j] * P[j]; /* the rail top under the wheel */

@@ -8,6 +8,11 @@
 
 #include "vtci_model.h"
 #include "vtci_rail.h"
+#include "vtci_simd.h"
+
+#if VTCI_SIMD
+#include <immintrin.h>
+#endif
 
 static const double pi = 3.14159265358979323846264338327950288;
 
@@ -228,4 +233,105 @@ vtci_rail_point(const vtc_model *m, double xi, const double *x, double P, double
             zr += w[q] * x[ix[q]];
     }
     return zr;
+}
+
+/* ---- the four wheels' load points together (the element rail's contact) ---- */
+static void
+load_points_one_by_one(const vtc_model *m, const double *xi, int64_t (*ix)[4], double (*w)[4],
+                       size_t *c, double *g)
+{
+    for (int j = 0; j < 4; j++) {
+        c[j] = vtci_rail_shape(m, xi[j], ix[j], w[j], NULL);
+        g[j] = vtci_rail_local(m, xi[j]);
+    }
+}
+
+#if VTCI_SIMD
+/* The Timoshenko element rail's shapes and compliances at four load
+ * points, one per lane: the operations of vtci_rail_shape (timo_shape's
+ * N) and vtci_rail_local on each, in the same order (no FMA: the same
+ * bits). */
+VTCI_AVX2 static void
+load_points_timo_avx2(const vtc_model *m, const double *xi, int64_t (*ix)[4], double (*w)[4],
+                      size_t *c, double *g)
+{
+    const vtc_params *p = &m->p;
+    double h = m->h, phi = m->phi, q = 1.0 / (1.0 + phi);
+    double EI = p->rail_EI_N_m2, A = p->rail_mass_kg_m / p->rail_density_kg_m3;
+    double kGA = p->rail_shear_coefficient * p->rail_shear_modulus_Pa * A;
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vh = _mm256_set1_pd(h);
+    __m256d u = _mm256_div_pd(_mm256_loadu_pd(xi), vh);
+    u = _mm256_blendv_pd(u, zero, _mm256_cmp_pd(u, zero, _CMP_LT_OQ));
+    __m256d kd = _mm256_round_pd(u, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
+    kd = _mm256_min_pd(kd, _mm256_set1_pd((double)(m->nj - 1)));
+    __m256d s = _mm256_sub_pd(u, kd);
+    /* timo_shape's N */
+    __m256d s2 = _mm256_mul_pd(s, s), s3 = _mm256_mul_pd(s2, s), vphi = _mm256_set1_pd(phi);
+    __m256d vq = _mm256_set1_pd(q), qh = _mm256_set1_pd(q * h);
+    __m256d cub = _mm256_sub_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_set1_pd(2.0), s3),
+                                              _mm256_mul_pd(_mm256_set1_pd(3.0), s2)),
+                                _mm256_mul_pd(vphi, s));
+    __m256d N0 = _mm256_mul_pd(vq, _mm256_add_pd(_mm256_add_pd(cub, one), vphi));
+    __m256d N1 = _mm256_mul_pd(
+        qh, _mm256_add_pd(_mm256_sub_pd(s3, _mm256_mul_pd(_mm256_set1_pd(2.0 + 0.5 * phi), s2)),
+                          _mm256_mul_pd(_mm256_set1_pd(1.0 + 0.5 * phi), s)));
+    __m256d N2 = _mm256_mul_pd(_mm256_set1_pd(-q), cub);
+    __m256d N3 = _mm256_mul_pd(
+        qh, _mm256_sub_pd(_mm256_sub_pd(s3, _mm256_mul_pd(_mm256_set1_pd(1.0 - 0.5 * phi), s2)),
+                          _mm256_mul_pd(_mm256_set1_pd(0.5 * phi), s)));
+    /* vtci_rail_local */
+    __m256d ok = _mm256_and_pd(_mm256_cmp_pd(s, _mm256_set1_pd(1e-9), _CMP_GT_OQ),
+                               _mm256_cmp_pd(s, _mm256_set1_pd(1.0 - 1e-9), _CMP_LT_OQ));
+    __m256d a = _mm256_mul_pd(s, vh), b = _mm256_mul_pd(_mm256_sub_pd(one, s), vh);
+    __m256d vk = _mm256_set1_pd(kGA), c12 = _mm256_set1_pd(12.0 * EI), vEI = _mm256_set1_pd(EI);
+    __m256d pa = _mm256_div_pd(c12, _mm256_mul_pd(_mm256_mul_pd(vk, a), a));
+    __m256d pb = _mm256_div_pd(c12, _mm256_mul_pd(_mm256_mul_pd(vk, b), b));
+    __m256d ca = _mm256_div_pd(
+        vEI, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(one, pa), a), a), a));
+    __m256d cb = _mm256_div_pd(
+        vEI, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(one, pb), b), b), b));
+    __m256d k11 = _mm256_mul_pd(_mm256_set1_pd(12.0), _mm256_add_pd(ca, cb));
+    __m256d k12 = _mm256_mul_pd(_mm256_set1_pd(6.0),
+                                _mm256_sub_pd(_mm256_mul_pd(b, cb), _mm256_mul_pd(a, ca)));
+    __m256d four = _mm256_set1_pd(4.0);
+    __m256d k22 = _mm256_add_pd(
+        _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(four, pa), a), a), ca),
+        _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_add_pd(four, pb), b), b), cb));
+    __m256d gv =
+        _mm256_div_pd(k22, _mm256_sub_pd(_mm256_mul_pd(k11, k22), _mm256_mul_pd(k12, k12)));
+    _mm256_storeu_pd(g, _mm256_and_pd(gv, ok));
+    double kk[4], n[4][4];
+    _mm256_storeu_pd(kk, kd);
+    _mm256_storeu_pd(n[0], N0);
+    _mm256_storeu_pd(n[1], N1);
+    _mm256_storeu_pd(n[2], N2);
+    _mm256_storeu_pd(n[3], N3);
+    for (int j = 0; j < 4; j++) {
+        size_t k = (size_t)kk[j];
+        int64_t gi[4] = {vtci_rail_w(m, k), vtci_rail_theta(m, k), vtci_rail_w(m, k + 1),
+                         vtci_rail_theta(m, k + 1)};
+        size_t cnt = 0;
+        for (int r = 0; r < 4; r++) {
+            if (gi[r] < 0)
+                continue;
+            ix[j][cnt] = gi[r];
+            w[j][cnt] = n[r][j];
+            cnt++;
+        }
+        c[j] = cnt;
+    }
+}
+#endif
+
+void
+vtci_rail_load_points(const vtc_model *m, const double *xi, int64_t (*ix)[4], double (*w)[4],
+                      size_t *c, double *g)
+{
+#if VTCI_SIMD
+    if (m->simd && m->rail == VTC_RAIL_ELEMENT && vtci_rail_timoshenko(&m->p)) {
+        load_points_timo_avx2(m, xi, ix, w, c, g);
+        return;
+    }
+#endif
+    load_points_one_by_one(m, xi, ix, w, c, g);
 }

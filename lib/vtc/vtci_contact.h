@@ -101,6 +101,11 @@ vtci_hertz_series_n(size_t n, const double *d, double G, const double *g, double
             P[j] = vtci_hertz_force(del[j], G);
 }
 
+/* vtci_hertz_series_n(4, d, G, g, P) bit for bit with the four wheels in
+ * the lanes of AVX2 vectors (vtci_simd.h: only where VTCI_SIMD and the
+ * processor runs AVX2). */
+void vtci_hertz_series4_avx2(const double *d, double G, const double *g, double *P);
+
 /* One wheel's part of dF/dx added into J (n x n, rows sorted), row r scaled
  * by scale[r] (NULL: 1).  The wheel DOF zw carries -2P, the rail DOFs
  * idx[0..c) carry +P w[a], with P = P(delta), delta = x[zw] - sum w[b]

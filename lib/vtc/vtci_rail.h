@@ -41,4 +41,11 @@ void vtci_rail_element(const vtc_params *p, double h, double ke[4][4], double me
  * modal rail. */
 double vtci_rail_local(const vtc_model *m, double xi);
 
+/* The element rail's four load points xi[0..4) together: for each j,
+ * c[j] = vtci_rail_shape(m, xi[j], ix[j], w[j], NULL) and g[j] =
+ * vtci_rail_local(m, xi[j]), bit for bit (the Timoshenko rail's in the
+ * lanes of AVX2 vectors where m->simd). */
+void vtci_rail_load_points(const vtc_model *m, const double *xi, int64_t (*ix)[4], double (*w)[4],
+                           size_t *c, double *g);
+
 #endif

@@ -7,8 +7,12 @@
  *     state and probes of the tree before the fast paths, bit for bit (a
  *     hash; where the processor has no AVX2 only the baseline copy runs,
  *     and the test says so);
- *   - the four wheels' Hertz forces together (vtci_hertz_series_n) against
- *     one wheel at a time (vtci_hertz_series).
+ *   - the four wheels' Hertz forces together (vtci_hertz_series_n, and its
+ *     AVX2 lanes vtci_hertz_series4_avx2) against one wheel at a time
+ *     (vtci_hertz_series);
+ *   - the four wheels' load points together (vtci_rail_load_points: the
+ *     shapes and the Timoshenko compliance, AVX2 and baseline) against
+ *     vtci_rail_shape and vtci_rail_local one at a time.
  * The models: the default (Euler, lumped mass, 2 per bay), the consistent
  * mass, the Timoshenko rail with 3 per bay, support defects and a flat, a
  * fixed ballast end, 4 per bay, a short section, Zhai's psi != phi. */
@@ -23,6 +27,7 @@
 #include "vtci_assemble.h"
 #include "vtci_contact.h"
 #include "vtci_model.h"
+#include "vtci_rail.h"
 #include "vtci_simd.h"
 
 /* The stencil part of vtci_model_kc_fast before the split, verbatim: the
@@ -255,8 +260,68 @@ START_TEST(hertz_series_n_matches_one_by_one)
             ck_assert_msg(memcmp(&ref, &P[j], sizeof ref) == 0,
                           "d = %.17g, g = %.17g: %.17g, one by one %.17g", d[j], g[j], P[j], ref);
         }
+#if VTCI_SIMD
+        if (vtci_simd_avx2()) {
+            /* the four lanes of AVX2 vectors */
+            double P4[4];
+            vtci_hertz_series4_avx2(d, G, g, P4);
+            for (size_t j = 0; j < 4; j++) {
+                double k, ref = vtci_hertz_series(d[j], G, g[j], &k);
+                ck_assert_msg(memcmp(&ref, &P4[j], sizeof ref) == 0,
+                              "AVX2: d = %.17g, g = %.17g: %.17g, one by one %.17g", d[j], g[j],
+                              P4[j], ref);
+            }
+        }
+#endif
     }
     ck_assert(newton > 10000); /* most of them through the Newton iterations */
+}
+END_TEST
+
+/* ---- the four wheels' load points together ---- */
+START_TEST(load_points_match_one_by_one)
+{
+    /* the Timoshenko rail (case 2) and the Euler rail (case 0) */
+    for (int k = 0; k <= 2; k += 2) {
+        vtc_model *m;
+        ck_assert_int_eq(make_case(k, &m), 0);
+        double L = (double)m->nj * m->h;
+        srand(29u + (unsigned)k);
+        for (int simd = 0; simd <= VTCI_SIMD; simd++) {
+            if (simd && !vtci_simd_avx2())
+                continue;
+            m->simd = simd;
+            for (int rep = 0; rep < 2000; rep++) {
+                double xi[4], w[4][4], g[4];
+                int64_t ix[4][4];
+                size_t c[4];
+                for (int j = 0; j < 4; j++) {
+                    double u = (double)rand() / RAND_MAX;
+                    /* anywhere on the section and a little beyond, some on
+                     * the nodes and next to them */
+                    xi[j] = -0.1 + (L + 0.2) * u;
+                    if (rep % 7 == 1)
+                        xi[j] = m->h * (double)(rand() % (int)m->nj);
+                    if (rep % 7 == 2)
+                        xi[j] = m->h * ((double)(rand() % (int)m->nj) + 1e-10);
+                }
+                vtci_rail_load_points(m, xi, ix, w, c, g);
+                for (int j = 0; j < 4; j++) {
+                    int64_t ir[4];
+                    double wr[4];
+                    size_t cr = vtci_rail_shape(m, xi[j], ir, wr, NULL);
+                    double gr = vtci_rail_local(m, xi[j]);
+                    ck_assert_uint_eq(c[j], cr);
+                    ck_assert_msg(memcmp(ix[j], ir, cr * sizeof *ir) == 0 &&
+                                      memcmp(w[j], wr, cr * sizeof *wr) == 0 &&
+                                      memcmp(&g[j], &gr, sizeof gr) == 0,
+                                  "case %d, simd %d, xi = %.17g: the shape or compliance differs",
+                                  k, simd, xi[j]);
+                }
+            }
+        }
+        vtc_model_free(m);
+    }
 }
 END_TEST
 
@@ -269,6 +334,7 @@ suite(void)
     tcase_add_test(tc, kc_fast_matches_single_loop);
     tcase_add_test(tc, simd_runs_bit_identical);
     tcase_add_test(tc, hertz_series_n_matches_one_by_one);
+    tcase_add_test(tc, load_points_match_one_by_one);
     suite_add_tcase(s, tc);
     return s;
 }
