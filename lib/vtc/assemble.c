@@ -310,7 +310,7 @@ csr_rows(const vtc_model *m, const double *restrict x, const double *restrict v,
  * same operations on the same values as one loop (check_kern). */
 VTCI_KERNEL void
 kc_fast_body(const vtc_model *m, const double *restrict x, const double *restrict v,
-             double *restrict r)
+             double *restrict r, void (*hook)(void *), void *ctx)
 {
     if (!m->structured) {
         memcpy(r, m->fg, m->n * sizeof *r);
@@ -332,11 +332,22 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         k2h2 = (2.0 - ph) * h * h * ct;
     }
     size_t J = m->nj;
-    for (size_t j = 2; j + 2 <= J; j++) {
-        const double *w = x + 2 * j - 1; /* w[0] = w_j, w[1] = theta_j, w[-2] = w_{j-1} ... */
-        r[2 * j - 1] = -(k24 * w[0] - k12 * (w[-2] + w[2]) + k6h * (w[3] - w[-1]));
-        r[2 * j] = -(k6h * (w[-2] - w[2]) + k8h2 * w[1] + k2h2 * (w[-1] + w[3]));
+    /* in four pieces when there is a hook (each piece's rows are
+     * independent of the others') */
+    size_t pieces = hook ? 4 : 1, j0 = 2;
+    for (size_t piece = 1; piece <= pieces; piece++) {
+        size_t j1 = J < 3 ? j0 : 2 + (J - 3) * piece / pieces; /* the last: J - 1 */
+        if (hook)
+            hook(ctx);
+        for (size_t j = j0; j < j1; j++) {
+            const double *w = x + 2 * j - 1; /* w[0] = w_j, w[1] = theta_j, w[-2] = w_{j-1} ... */
+            r[2 * j - 1] = -(k24 * w[0] - k12 * (w[-2] + w[2]) + k6h * (w[3] - w[-1]));
+            r[2 * j] = -(k6h * (w[-2] - w[2]) + k8h2 * w[1] + k2h2 * (w[-1] + w[3]));
+        }
+        j0 = j1;
     }
+    if (hook)
+        hook(ctx);
     double Kp = p->pad_stiffness_N_m, Cp = p->pad_damping_N_s_m;
     double Kb = m->Kb, Cb = p->ballast_damping_N_s_m, Kf = m->Kf, Cf = p->subgrade_damping_N_s_m;
     double Kw = p->ballast_shear_stiffness_N_m, Cw = p->ballast_shear_damping_N_s_m;
@@ -372,6 +383,8 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         double dg = ns == 1 ? 2.0 * (endz - 1.0) : endz; /* one block: both neighbours missing */
         rb[i] = fb - Kf * zb[i] - Cf * vb[i] - Kw * (dg * zb[i] - zn) - Cw * (dg * vb[i] - vn);
     }
+    if (hook)
+        hook(ctx);
     /* the rest through the CSR, starting from gravity; the rows come
      * grouped by length (build_kc), each group with a loop of fixed length */
     const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
@@ -403,7 +416,14 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
 VTCI_AVX2 static void
 kc_fast_avx2(const vtc_model *m, const double *x, const double *v, double *r)
 {
-    kc_fast_body(m, x, v, r);
+    kc_fast_body(m, x, v, r, NULL, NULL);
+}
+
+VTCI_AVX2 static void
+kc_fast_hook_avx2(const vtc_model *m, const double *x, const double *v, double *r,
+                  void (*hook)(void *), void *ctx)
+{
+    kc_fast_body(m, x, v, r, hook, ctx);
 }
 #endif
 
@@ -416,7 +436,20 @@ vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double 
         return;
     }
 #endif
-    kc_fast_body(m, x, v, r);
+    kc_fast_body(m, x, v, r, NULL, NULL);
+}
+
+void
+vtci_model_kc_fast_hook(const vtc_model *m, const double *x, const double *v, double *r,
+                        void (*hook)(void *), void *ctx)
+{
+#if VTCI_SIMD
+    if (m->simd) {
+        kc_fast_hook_avx2(m, x, v, r, hook, ctx);
+        return;
+    }
+#endif
+    kc_fast_body(m, x, v, r, hook, ctx);
 }
 
 /* CSR of K and C on the union of their patterns (both are symmetric, so

@@ -39,53 +39,56 @@ vtci_wheel_x(const vtc_sim *s, int j, double t)
 }
 
 /* The element rail's contact: the four wheels' rail shapes, gaps and
- * compliances first, then their Hertz forces together (the Timoshenko
- * rail's Newton iterations interleaved), then the loads in wheel order --
- * the operations of one wheel after the other, reordered only between
- * wheels, which read x and write a (check_kern). */
+ * compliances first (gaps), then their Hertz forces together (the
+ * Timoshenko rail's Newton iterations interleaved), then the loads in
+ * wheel order (loads) -- the operations of one wheel after the other,
+ * reordered only between wheels, which read x and write a (check_kern). */
+typedef struct contact {
+    int64_t ix[4][4];
+    double w[4][4], d[4], gl[4], zr[4], z0[4];
+    size_t c[4];
+} contact;
+
 static int
-contact_element(vtc_sim *s, double t, const double *x, double *a)
+contact_gaps(vtc_sim *s, double t, const double *x, contact *k)
 {
     const vtc_model *m = s->m;
-    int64_t ix[4][4];
-    double w[4][4], d[4], gl[4], zr[4], z0[4], P[4];
     double xw[4], xi[4];
-    size_t c[4];
     for (int j = 0; j < 4; j++) {
         xw[j] = vtci_wheel_x(s, j, t);
         xi[j] = xw[j] - s->origin;
     }
-    vtci_rail_load_points(m, xi, ix, w, c, gl);
+    vtci_rail_load_points(m, xi, k->ix, k->w, k->c, k->gl);
     for (int j = 0; j < 4; j++) {
-        zr[j] = 0.0;
-        z0[j] = 0.0;
-        for (size_t q = 0; q < c[j]; q++)
-            zr[j] += w[j][q] * x[ix[j][q]];
-        int rc = vtci_irregs_eval(&m->irr, xw[j], s->hints + (size_t)j * m->irr.n, &z0[j]);
+        k->zr[j] = 0.0;
+        k->z0[j] = 0.0;
+        for (size_t q = 0; q < k->c[j]; q++)
+            k->zr[j] += k->w[j][q] * x[k->ix[j][q]];
+        int rc = vtci_irregs_eval(&m->irr, xw[j], s->hints + (size_t)j * m->irr.n, &k->z0[j]);
         if (rc)
             return rc;
-        vtci_flats_add_z0(&m->flats, j, xw[j] - m->p.x_start_m - m->woff[j], &z0[j]);
-        d[j] = x[m->iv + 6 + (size_t)j] - zr[j] - z0[j];
-        if (!(gl[j] > 0.0))
-            gl[j] = 0.0;
-    }
-#if VTCI_SIMD
-    if (m->simd)
-        vtci_hertz_series4_avx2(d, m->G, gl, P);
-    else
-#endif
-        vtci_hertz_series_n(4, d, m->G, gl, P);
-    for (int j = 0; j < 4; j++) {
-        if (gl[j] > 0.0)
-            zr[j] += gl[j] * P[j]; /* the rail top under the wheel */
-        for (size_t q = 0; q < c[j]; q++)
-            a[ix[j][q]] += P[j] * w[j][q];
-        a[m->iv + 6 + (size_t)j] -= 2.0 * P[j];
-        s->P[j] = P[j];
-        s->zr[j] = zr[j];
-        s->z0[j] = z0[j];
+        vtci_flats_add_z0(&m->flats, j, xw[j] - m->p.x_start_m - m->woff[j], &k->z0[j]);
+        k->d[j] = x[m->iv + 6 + (size_t)j] - k->zr[j] - k->z0[j];
+        if (!(k->gl[j] > 0.0))
+            k->gl[j] = 0.0;
     }
     return VTC_OK;
+}
+
+static void
+contact_loads(vtc_sim *s, contact *k, const double *P, double *a)
+{
+    const vtc_model *m = s->m;
+    for (int j = 0; j < 4; j++) {
+        if (k->gl[j] > 0.0)
+            k->zr[j] += k->gl[j] * P[j]; /* the rail top under the wheel */
+        for (size_t q = 0; q < k->c[j]; q++)
+            a[k->ix[j][q]] += P[j] * k->w[j][q];
+        a[m->iv + 6 + (size_t)j] -= 2.0 * P[j];
+        s->P[j] = P[j];
+        s->zr[j] = k->zr[j];
+        s->z0[j] = k->z0[j];
+    }
 }
 
 /* a = M^-1 (F(t, x) - C v - K x); records P, z_r, z0 under the wheels */
@@ -93,15 +96,36 @@ int
 vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
 {
     const vtc_model *m = s->m;
-    vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
-    vtci_support_forces(m, s->origin, x, v, a);
     if (m->rail == VTC_RAIL_ELEMENT) {
-        int rc = contact_element(s, t, x, a);
+        contact k;
+        double P[4];
+        int rc = contact_gaps(s, t, x, &k);
+#if VTCI_SIMD
+        if (!rc && m->simd && (k.gl[0] > 0.0 || k.gl[1] > 0.0 || k.gl[2] > 0.0 || k.gl[3] > 0.0)) {
+            /* the Newton iterations beside the restoring forces: their
+             * chains of divisions and square roots overlap the stencil's
+             * arithmetic (the same values: the loads go in afterwards) */
+            vtci_hertz4 hz;
+            vtci_hertz4_start_avx2(&hz, k.d, m->G, k.gl);
+            vtci_model_kc_fast_hook(m, x, v, a, vtci_hertz4_step_avx2, &hz);
+            vtci_support_forces(m, s->origin, x, v, a);
+            vtci_hertz4_finish_avx2(&hz, P);
+            contact_loads(s, &k, P, a);
+            vtci_model_minv(m, a);
+            return VTC_OK;
+        }
+#endif
+        vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
+        vtci_support_forces(m, s->origin, x, v, a);
         if (rc)
             return rc;
+        vtci_hertz_series_n(4, k.d, m->G, k.gl, P);
+        contact_loads(s, &k, P, a);
         vtci_model_minv(m, a);
         return VTC_OK;
     }
+    vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
+    vtci_support_forces(m, s->origin, x, v, a);
     for (int j = 0; j < 4; j++) {
         double xw = vtci_wheel_x(s, j, t);
         size_t c = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);

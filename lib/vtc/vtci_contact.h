@@ -105,6 +105,18 @@ vtci_hertz_series_n(size_t n, const double *d, double G, const double *g, double
  * the lanes of AVX2 vectors (vtci_simd.h: only where VTCI_SIMD and the
  * processor runs AVX2). */
 void vtci_hertz_series4_avx2(const double *d, double G, const double *g, double *P);
+/* The same in pieces, so that the iterations' long chains of divisions and
+ * square roots can run beside other work: start, then any number of
+ * steps (one iteration of the lanes still active each, none after 60;
+ * a hook for vtci_model_kc_fast_hook), then finish (the iterations still
+ * needed, then the forces).  Any number of steps gives the same P. */
+typedef struct vtci_hertz4 {
+    double d0[4], pos[4], on[4], act[4], del[4], d[4], g[4], td[4], G, gs;
+    int it;
+} vtci_hertz4;
+void vtci_hertz4_start_avx2(vtci_hertz4 *h, const double *d, double G, const double *g);
+void vtci_hertz4_step_avx2(void *h);
+void vtci_hertz4_finish_avx2(vtci_hertz4 *h, double *P);
 
 /* One wheel's part of dF/dx added into J (n x n, rows sorted), row r scaled
  * by scale[r] (NULL: 1).  The wheel DOF zw carries -2P, the rail DOFs

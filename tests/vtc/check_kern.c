@@ -8,8 +8,8 @@
  *     hash; where the processor has no AVX2 only the baseline copy runs,
  *     and the test says so);
  *   - the four wheels' Hertz forces together (vtci_hertz_series_n, and its
- *     AVX2 lanes vtci_hertz_series4_avx2) against one wheel at a time
- *     (vtci_hertz_series);
+ *     AVX2 lanes vtci_hertz_series4_avx2, also in pieces with any number
+ *     of steps) against one wheel at a time (vtci_hertz_series);
  *   - the four wheels' load points together (vtci_rail_load_points: the
  *     shapes and the Timoshenko compliance, AVX2 and baseline) against
  *     vtci_rail_shape and vtci_rail_local one at a time.
@@ -263,13 +263,21 @@ START_TEST(hertz_series_n_matches_one_by_one)
 #if VTCI_SIMD
         if (vtci_simd_avx2()) {
             /* the four lanes of AVX2 vectors */
-            double P4[4];
+            double P4[4], P5[4];
             vtci_hertz_series4_avx2(d, G, g, P4);
+            /* in pieces: 0 to 70 steps before the finish */
+            vtci_hertz4 hz;
+            vtci_hertz4_start_avx2(&hz, d, G, g);
+            for (int it = 0; it < rep % 71; it++)
+                vtci_hertz4_step_avx2(&hz);
+            vtci_hertz4_finish_avx2(&hz, P5);
             for (size_t j = 0; j < 4; j++) {
                 double k, ref = vtci_hertz_series(d[j], G, g[j], &k);
-                ck_assert_msg(memcmp(&ref, &P4[j], sizeof ref) == 0,
-                              "AVX2: d = %.17g, g = %.17g: %.17g, one by one %.17g", d[j], g[j],
-                              P4[j], ref);
+                ck_assert_msg(memcmp(&ref, &P4[j], sizeof ref) == 0 &&
+                                  memcmp(&ref, &P5[j], sizeof ref) == 0,
+                              "AVX2: d = %.17g, g = %.17g: %.17g (%.17g after %d steps), one by "
+                              "one %.17g",
+                              d[j], g[j], P4[j], P5[j], rep % 71, ref);
             }
         }
 #endif
