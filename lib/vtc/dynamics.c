@@ -187,20 +187,59 @@ vtci_shift_array(const vtc_model *m, double *y)
     y[m->ib + ns - 1] = 0.0;
 }
 
+/* The divergence check's sum: x[i]^2 + a[i]^2 1e-12 from i0 on, then
+ * z_r + P of each wheel; only whether it is finite matters. */
+static double
+check_sum(const vtc_sim *s, size_t i0)
+{
+    double sum = 0.0;
+    for (size_t i = i0; i < s->m->n; i++)
+        sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
+    for (int j = 0; j < 4; j++)
+        sum += s->zr[j] + s->P[j];
+    return sum;
+}
+
+static int
+fours_tame(const double *v)
+{
+    return fabs(v[0]) < 1e300 && fabs(v[1]) < 1e300 && fabs(v[2]) < 1e300 && fabs(v[3]) < 1e300;
+}
+
+/* Whether the sum of x[i]^2 + a[i]^2 1e-12 over i < n (the check's terms
+ * of the track, each >= 0), added in any order, is below 1e300 (so each
+ * term is finite).  When it is, and the sum of the other terms is below
+ * 1e300 with each z_r and P below 1e300, every partial sum of the whole
+ * sum in the check's order is below about 1e301: the whole sum is finite,
+ * and the check may leave the track's terms out; otherwise it adds them
+ * all in its order.  Four partial sums here (vectorised); the check's
+ * decision is the same. */
+static int
+state_tame(const double *x, const double *a, size_t n)
+{
+    double p[4] = {0.0, 0.0, 0.0, 0.0};
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+        for (int q = 0; q < 4; q++)
+            p[q] += x[i + q] * x[i + q] + a[i + q] * a[i + q] * 1e-12;
+    for (; i < n; i++)
+        p[0] += x[i] * x[i] + a[i] * a[i] * 1e-12;
+    double t = (p[0] + p[1]) + (p[2] + p[3]);
+    return t < 1e300; /* false for inf and NaN */
+}
+
 int
 vtci_sim_check(vtc_sim *s)
 {
     const vtc_model *m = s->m;
-    size_t n = m->n;
     /* the whole state every 32 steps (a non-finite value anywhere reaches
      * the wheels through the coupling within a few steps); the vehicle,
      * the rail under the wheels and the contact forces every step */
-    double sum = 0.0;
     size_t i0 = (s->step % 32 == 0) ? 0 : m->iv;
-    for (size_t i = i0; i < n; i++)
-        sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
-    for (int j = 0; j < 4; j++)
-        sum += s->zr[j] + s->P[j];
+    int tame = i0 == 0 && state_tame(s->x, s->a, m->iv);
+    double sum = check_sum(s, tame ? m->iv : i0);
+    if (tame && !(fabs(sum) < 1e300 && fours_tame(s->zr) && fours_tame(s->P)))
+        sum = check_sum(s, 0); /* near overflow: the sum as it is, in its order */
     double xw1 = vtci_wheel_x(s, 0, s->t);
     if (!isfinite(sum)) {
         vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t, xw1);

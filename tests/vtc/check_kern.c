@@ -12,7 +12,10 @@
  *     of steps) against one wheel at a time (vtci_hertz_series);
  *   - the four wheels' load points together (vtci_rail_load_points: the
  *     shapes and the Timoshenko compliance, AVX2 and baseline) against
- *     vtci_rail_shape and vtci_rail_local one at a time.
+ *     vtci_rail_shape and vtci_rail_local one at a time;
+ *   - the divergence check (vtci_sim_check, which may leave out the
+ *     track's terms of its sum) against the whole sum's finiteness, around
+ *     its overflow.
  * The models: the default (Euler, lumped mass, 2 per bay), the consistent
  * mass, the Timoshenko rail with 3 per bay, support defects and a flat, a
  * fixed ballast end, 4 per bay, a short section, Zhai's psi != phi. */
@@ -27,7 +30,9 @@
 #include "vtci_assemble.h"
 #include "vtci_contact.h"
 #include "vtci_model.h"
+#include "vtci_dynamics.h"
 #include "vtci_rail.h"
+#include "vtci_sim.h"
 #include "vtci_simd.h"
 
 /* The stencil part of vtci_model_kc_fast before the split, verbatim: the
@@ -333,6 +338,55 @@ START_TEST(load_points_match_one_by_one)
 }
 END_TEST
 
+/* ---- the divergence check's shortcut for the track's terms ---- */
+START_TEST(check_finite_as_the_full_sum)
+{
+    vtc_model *m;
+    vtc_sim *s;
+    ck_assert_int_eq(make_case(2, &m), 0);
+    ck_assert_int_eq(vtc_sim_create(&s, m), VTC_OK);
+    size_t n = m->n;
+    double *x0 = malloc(n * sizeof *x0), *a0 = malloc(n * sizeof *a0);
+    ck_assert(x0 && a0);
+    memcpy(x0, s->x, n * sizeof *x0);
+    memcpy(a0, s->a, n * sizeof *a0);
+    /* values for one track unknown, one vehicle unknown (below runaway_m
+     * unless huge) and a contact force, around the overflow of the sum */
+    const double big[] = {0.0,   1e-3,  1e150,   1e153,    1.3e154,   1.34e154, 1.35e154,
+                          1e160, 1e300, 1.7e308, INFINITY, -INFINITY, NAN};
+    size_t nb = sizeof big / sizeof big[0];
+    for (size_t q = 0; q < nb * nb * nb; q++) {
+        double vt = big[q % nb], vv = big[(q / nb) % nb], vp = big[q / (nb * nb)];
+        memcpy(s->x, x0, n * sizeof *x0);
+        memcpy(s->a, a0, n * sizeof *a0);
+        s->x[7] = vt;
+        s->a[m->iv - 1] = vt;
+        s->x[m->iv + 1] = vv > 1e100 ? vv : 0.0;
+        s->P[2] = vp;
+        s->zr[1] = -vp;
+        for (int full = 0; full <= 1; full++) {
+            s->step = full ? 64 : 65;
+            /* the sum as it was: every term in its order */
+            double sum = 0.0;
+            for (size_t i = full ? 0 : m->iv; i < n; i++)
+                sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
+            for (int j = 0; j < 4; j++)
+                sum += s->zr[j] + s->P[j];
+            int rc = vtci_sim_check(s);
+            int nf = rc == VTC_EDIVERGED && strstr(s->msg, "not finite") != NULL;
+            ck_assert_msg(nf == !isfinite(sum), "track %g, vehicle %g, P %g, full %d: %s", vt, vv,
+                          vp, full, rc ? s->msg : "ok");
+        }
+    }
+    memcpy(s->x, x0, n * sizeof *x0);
+    memcpy(s->a, a0, n * sizeof *a0);
+    free(x0);
+    free(a0);
+    vtc_sim_free(s);
+    vtc_model_free(m);
+}
+END_TEST
+
 static Suite *
 suite(void)
 {
@@ -343,6 +397,7 @@ suite(void)
     tcase_add_test(tc, simd_runs_bit_identical);
     tcase_add_test(tc, hertz_series_n_matches_one_by_one);
     tcase_add_test(tc, load_points_match_one_by_one);
+    tcase_add_test(tc, check_finite_as_the_full_sum);
     suite_add_tcase(s, tc);
     return s;
 }
