@@ -289,11 +289,11 @@ VTCI_KERNEL void
 csr_rows(const vtc_model *m, const double *restrict x, const double *restrict v, double *restrict r,
          size_t t0, size_t t1, size_t len)
 {
-    const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
+    const size_t *rows = m->gen_rows, *first = m->gen_q0;
     const int32_t *col = m->kc_col;
     const double *kk = m->kc_k, *cc = m->kc_c, *fg = m->fg;
     for (size_t t = t0; t < t1; t++) {
-        size_t i = rows[t], q0 = ptr[i];
+        size_t i = rows[t], q0 = first[t];
         double sum = 0.0;
         for (size_t q = q0; q < q0 + len; q++)
             sum += kk[q] * x[col[q]] + cc[q] * v[col[q]];
@@ -387,11 +387,9 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         hook(ctx);
     /* the rest through the CSR, starting from gravity; the rows come
      * grouped by length (build_kc), each group with a loop of fixed length */
-    const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
-    for (size_t t = 0; t < m->ngen;) {
-        size_t len = ptr[rows[t] + 1] - ptr[rows[t]], t1 = t + 1;
-        while (t1 < m->ngen && ptr[rows[t1] + 1] - ptr[rows[t1]] == len)
-            t1++;
+    for (size_t gi = 0; gi < m->ngrp; gi++) {
+        const size_t *gr = m->gen_grp + 3 * gi;
+        size_t t = gr[0], t1 = gr[1], len = gr[2];
         switch (len) {
         case 3:
             csr_rows(m, x, v, r, t, t1, 3);
@@ -408,7 +406,6 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         default:
             csr_rows(m, x, v, r, t, t1, len);
         }
-        t = t1;
     }
 }
 
@@ -515,6 +512,25 @@ build_kc(vtc_model *m)
         }
         m->gen_rows[u] = i;
     }
+    /* each row's first entry, and the runs of one length */
+    m->gen_q0 = malloc((m->ngen ? m->ngen : 1) * sizeof *m->gen_q0);
+    m->gen_grp = malloc(3 * (m->ngen ? m->ngen : 1) * sizeof *m->gen_grp);
+    if (!m->gen_q0 || !m->gen_grp)
+        return VTC_ENOMEM;
+    m->ngrp = 0;
+    for (size_t t = 0; t < m->ngen;) {
+        const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
+        size_t len = ptr[rows[t] + 1] - ptr[rows[t]], t1 = t + 1;
+        while (t1 < m->ngen && ptr[rows[t1] + 1] - ptr[rows[t1]] == len)
+            t1++;
+        size_t *gr = m->gen_grp + 3 * m->ngrp++;
+        gr[0] = t;
+        gr[1] = t1;
+        gr[2] = len;
+        t = t1;
+    }
+    for (size_t t = 0; t < m->ngen; t++)
+        m->gen_q0[t] = m->kc_ptr[m->gen_rows[t]];
     return VTC_OK;
 }
 

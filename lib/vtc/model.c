@@ -227,6 +227,8 @@ vtc_model_free(vtc_model *m)
     free(m->kc_k);
     free(m->kc_c);
     free(m->gen_rows);
+    free(m->gen_q0);
+    free(m->gen_grp);
     free(m->mband.l);
     free(m->fg);
     vtci_irregs_free(&m->irr);

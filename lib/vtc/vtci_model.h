@@ -54,8 +54,11 @@ struct vtc_model {
     double *kc_k, *kc_c;
     size_t *gen_rows; /* rows evaluated through the CSR (all of them for */
     size_t ngen;      /* the modal rail; the rail's end nodes and the vehicle otherwise) */
-    int structured;   /* element rail: interior rail rows, sleepers, ballast by stencil */
-    int simd;         /* the per-step loops' AVX2 copies (vtci_simd.h); 0: the baseline ones */
+    size_t *gen_q0;   /* per row of gen_rows: its first entry in the CSR */
+    size_t *gen_grp;  /* the runs of gen_rows of one length: (first, end, length) each */
+    size_t ngrp;
+    int structured; /* element rail: interior rail rows, sleepers, ballast by stencil */
+    int simd;       /* the per-step loops' AVX2 copies (vtci_simd.h); 0: the baseline ones */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
     vtci_flats flats; /* wheel flats (flat.c) */
