@@ -240,9 +240,9 @@ vtci_sim_check(vtc_sim *s)
     double sum = check_sum(s, tame ? m->iv : i0);
     if (tame && !(fabs(sum) < 1e300 && fours_tame(s->zr) && fours_tame(s->P)))
         sum = check_sum(s, 0); /* near overflow: the sum as it is, in its order */
-    double xw1 = vtci_wheel_x(s, 0, s->t);
     if (!isfinite(sum)) {
-        vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t, xw1);
+        vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t,
+                     vtci_wheel_x(s, 0, s->t));
         return VTC_EDIVERGED;
     }
     double lim = m->p.runaway_m;
@@ -251,7 +251,7 @@ vtci_sim_check(vtc_sim *s)
     for (size_t k = 0; k < VTCI_NV; k++)
         if (fabs(s->x[m->iv + k]) > lim) {
             vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: |%s| = %.4g exceeds runaway_m = %g m",
-                         s->t, xw1, nm[k], fabs(s->x[m->iv + k]), lim);
+                         s->t, vtci_wheel_x(s, 0, s->t), nm[k], fabs(s->x[m->iv + k]), lim);
             return VTC_EDIVERGED;
         }
     for (int j = 0; j < 4; j++)
@@ -259,7 +259,7 @@ vtci_sim_check(vtc_sim *s)
             vtci_sim_msg(
                 s,
                 "diverged at t=%.6g s, x=%.6g m: rail under wheel %d moved %.4g m (runaway_m = %g m)",
-                s->t, xw1, j + 1, fabs(s->zr[j]), lim);
+                s->t, vtci_wheel_x(s, 0, s->t), j + 1, fabs(s->zr[j]), lim);
             return VTC_EDIVERGED;
         }
     return VTC_OK;
