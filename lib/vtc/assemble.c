@@ -332,9 +332,9 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         k2h2 = (2.0 - ph) * h * h * ct;
     }
     size_t J = m->nj;
-    /* in four pieces when there is a hook (each piece's rows are
+    /* in three pieces when there is a hook (each piece's rows are
      * independent of the others') */
-    size_t pieces = hook ? 4 : 1, j0 = 2;
+    size_t pieces = hook ? 3 : 1, j0 = 2;
     for (size_t piece = 1; piece <= pieces; piece++) {
         size_t j1 = J < 3 ? j0 : 2 + (J - 3) * piece / pieces; /* the last: J - 1 */
         if (hook)

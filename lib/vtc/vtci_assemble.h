@@ -16,7 +16,7 @@ void vtci_model_kc(const vtc_model *m, const double *x, const double *v, double 
  * (used by the sim; r is overwritten) */
 void vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double *r);
 /* The same, calling hook(ctx) a few times on the way (the structured
- * model: before each of four pieces of the rail's rows, before the
+ * model: before each of three pieces of the rail's rows, before the
  * supports and before the CSR rows; none otherwise), so that independent
  * work with long latencies can run beside it (the contact's Newton
  * iterations, dynamics.c); the same r. */
