@@ -461,7 +461,8 @@ build_kc(vtc_model *m)
     m->kc_col = malloc(cap * sizeof *m->kc_col);
     m->kc_k = malloc(cap * sizeof *m->kc_k);
     m->kc_c = malloc(cap * sizeof *m->kc_c);
-    m->minv = malloc(n * sizeof *m->minv);
+    m->minv_block = malloc((n + 8) * sizeof *m->minv);
+    m->minv = m->minv_block ? (double *)(((uintptr_t)m->minv_block + 63) & ~(uintptr_t)63) : NULL;
     if (!m->kc_ptr || !m->kc_col || !m->kc_k || !m->kc_c || !m->minv)
         return VTC_ENOMEM;
     size_t w = 0;

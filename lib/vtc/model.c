@@ -221,7 +221,7 @@ vtc_model_free(vtc_model *m)
     vtci_csc_free(&m->C);
     vtci_csc_free(&m->Mcsc);
     free(m->M);
-    free(m->minv);
+    free(m->minv_block);
     free(m->kc_ptr);
     free(m->kc_col);
     free(m->kc_k);

@@ -247,13 +247,35 @@ load_points_one_by_one(const vtc_model *m, const double *xi, int64_t (*ix)[4], d
 }
 
 #if VTCI_SIMD
-/* The Timoshenko element rail's shapes and compliances at four load
- * points, one per lane: the operations of vtci_rail_shape (timo_shape's
- * N) and vtci_rail_local on each, in the same order (no FMA: the same
- * bits). */
+/* the (index, weight) pairs of the four points from their elements kk[j]
+ * and the weights n[r][j] of the element's DOFs, as vtci_rail_shape */
+static void
+scatter_points(const vtc_model *m, const double *kk, double (*n)[4], int64_t (*ix)[4],
+               double (*w)[4], size_t *c)
+{
+    for (int j = 0; j < 4; j++) {
+        size_t k = (size_t)kk[j];
+        int64_t gi[4] = {vtci_rail_w(m, k), vtci_rail_theta(m, k), vtci_rail_w(m, k + 1),
+                         vtci_rail_theta(m, k + 1)};
+        size_t cnt = 0;
+        for (int r = 0; r < 4; r++) {
+            if (gi[r] < 0)
+                continue;
+            ix[j][cnt] = gi[r];
+            w[j][cnt] = n[r][j];
+            cnt++;
+        }
+        c[j] = cnt;
+    }
+}
+
+/* The element rail's shapes and (Timoshenko) compliances at four load
+ * points, one per lane: the operations of vtci_rail_shape (the Hermite
+ * cubics, or timo_shape's N) and vtci_rail_local on each, in the same
+ * order (no FMA: the same bits). */
 VTCI_AVX2 static void
-load_points_timo_avx2(const vtc_model *m, const double *xi, int64_t (*ix)[4], double (*w)[4],
-                      size_t *c, double *g)
+load_points_avx2(const vtc_model *m, const double *xi, int64_t (*ix)[4], double (*w)[4], size_t *c,
+                 double *g)
 {
     const vtc_params *p = &m->p;
     double h = m->h, phi = m->phi, q = 1.0 / (1.0 + phi);
@@ -265,11 +287,30 @@ load_points_timo_avx2(const vtc_model *m, const double *xi, int64_t (*ix)[4], do
     __m256d kd = _mm256_round_pd(u, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC);
     kd = _mm256_min_pd(kd, _mm256_set1_pd((double)(m->nj - 1)));
     __m256d s = _mm256_sub_pd(u, kd);
+    __m256d s2 = _mm256_mul_pd(s, s), s3 = _mm256_mul_pd(s2, s);
+    const __m256d two = _mm256_set1_pd(2.0), three = _mm256_set1_pd(3.0);
+    double kk[4], n[4][4];
+    _mm256_storeu_pd(kk, kd);
+    if (!vtci_rail_timoshenko(p)) {
+        /* the Hermite cubics; no compliance */
+        __m256d N0 =
+            _mm256_add_pd(_mm256_sub_pd(one, _mm256_mul_pd(three, s2)), _mm256_mul_pd(two, s3));
+        __m256d N1 = _mm256_mul_pd(vh, _mm256_add_pd(_mm256_sub_pd(s, _mm256_mul_pd(two, s2)), s3));
+        __m256d N2 = _mm256_sub_pd(_mm256_mul_pd(three, s2), _mm256_mul_pd(two, s3));
+        __m256d N3 = _mm256_mul_pd(vh, _mm256_sub_pd(s3, s2));
+        _mm256_storeu_pd(g, zero);
+        _mm256_storeu_pd(n[0], N0);
+        _mm256_storeu_pd(n[1], N1);
+        _mm256_storeu_pd(n[2], N2);
+        _mm256_storeu_pd(n[3], N3);
+        _mm256_zeroupper(); /* the rest is SSE code (gcc leaves it out here) */
+        scatter_points(m, kk, n, ix, w, c);
+        return;
+    }
     /* timo_shape's N */
-    __m256d s2 = _mm256_mul_pd(s, s), s3 = _mm256_mul_pd(s2, s), vphi = _mm256_set1_pd(phi);
+    __m256d vphi = _mm256_set1_pd(phi);
     __m256d vq = _mm256_set1_pd(q), qh = _mm256_set1_pd(q * h);
-    __m256d cub = _mm256_sub_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_set1_pd(2.0), s3),
-                                              _mm256_mul_pd(_mm256_set1_pd(3.0), s2)),
+    __m256d cub = _mm256_sub_pd(_mm256_sub_pd(_mm256_mul_pd(two, s3), _mm256_mul_pd(three, s2)),
                                 _mm256_mul_pd(vphi, s));
     __m256d N0 = _mm256_mul_pd(vq, _mm256_add_pd(_mm256_add_pd(cub, one), vphi));
     __m256d N1 = _mm256_mul_pd(
@@ -300,26 +341,12 @@ load_points_timo_avx2(const vtc_model *m, const double *xi, int64_t (*ix)[4], do
     __m256d gv =
         _mm256_div_pd(k22, _mm256_sub_pd(_mm256_mul_pd(k11, k22), _mm256_mul_pd(k12, k12)));
     _mm256_storeu_pd(g, _mm256_and_pd(gv, ok));
-    double kk[4], n[4][4];
-    _mm256_storeu_pd(kk, kd);
     _mm256_storeu_pd(n[0], N0);
     _mm256_storeu_pd(n[1], N1);
     _mm256_storeu_pd(n[2], N2);
     _mm256_storeu_pd(n[3], N3);
-    for (int j = 0; j < 4; j++) {
-        size_t k = (size_t)kk[j];
-        int64_t gi[4] = {vtci_rail_w(m, k), vtci_rail_theta(m, k), vtci_rail_w(m, k + 1),
-                         vtci_rail_theta(m, k + 1)};
-        size_t cnt = 0;
-        for (int r = 0; r < 4; r++) {
-            if (gi[r] < 0)
-                continue;
-            ix[j][cnt] = gi[r];
-            w[j][cnt] = n[r][j];
-            cnt++;
-        }
-        c[j] = cnt;
-    }
+    _mm256_zeroupper();
+    scatter_points(m, kk, n, ix, w, c);
 }
 #endif
 
@@ -328,8 +355,8 @@ vtci_rail_load_points(const vtc_model *m, const double *xi, int64_t (*ix)[4], do
                       size_t *c, double *g)
 {
 #if VTCI_SIMD
-    if (m->simd && m->rail == VTC_RAIL_ELEMENT && vtci_rail_timoshenko(&m->p)) {
-        load_points_timo_avx2(m, xi, ix, w, c, g);
+    if (m->simd && m->rail == VTC_RAIL_ELEMENT) {
+        load_points_avx2(m, xi, ix, w, c, g);
         return;
     }
 #endif

@@ -54,10 +54,19 @@ vtc_sim_create(vtc_sim **out, vtc_model *m)
     s->speed = m->p.speed_m_s;
     s->origin = m->origin0;
     size_t n = m->n, cap = m->nr > 4 ? m->nr : 4;
-    s->x = calloc(n, sizeof *s->x);
-    s->v = calloc(n, sizeof *s->v);
-    s->a = calloc(n, sizeof *s->a);
-    s->ao = calloc(n, sizeof *s->ao);
+    /* x, v, a and ao in one block, each starting on a 64-byte line: the
+     * per-step loops' 32-byte loads and stores then never straddle two
+     * lines (with malloc's 16-byte alignment half of them may, which costs
+     * the predictor and M^-1 up to 1.5x) */
+    size_t stride = (n + 7) / 8 * 8;
+    s->state = calloc(4 * stride + 8, sizeof(double));
+    if (s->state) {
+        uintptr_t b = ((uintptr_t)s->state + 63) & ~(uintptr_t)63;
+        s->x = (double *)b;
+        s->v = s->x + stride;
+        s->a = s->v + stride;
+        s->ao = s->a + stride;
+    }
     s->work = calloc(n, sizeof *s->work);
     s->ix = malloc(cap * sizeof *s->ix);
     s->w = malloc(cap * sizeof *s->w);
@@ -103,10 +112,7 @@ vtc_sim_free(vtc_sim *s)
     if (s->counted && s->m->nsims > 0)
         s->m->nsims--;
     vtci_sun_free(s);
-    free(s->x);
-    free(s->v);
-    free(s->a);
-    free(s->ao);
+    free(s->state);
     free(s->work);
     free(s->ix);
     free(s->w);

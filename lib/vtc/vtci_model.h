@@ -57,8 +57,9 @@ struct vtc_model {
     size_t *gen_q0;   /* per row of gen_rows: its first entry in the CSR */
     size_t *gen_grp;  /* the runs of gen_rows of one length: (first, end, length) each */
     size_t ngrp;
-    int structured; /* element rail: interior rail rows, sleepers, ballast by stencil */
-    int simd;       /* the per-step loops' AVX2 copies (vtci_simd.h); 0: the baseline ones */
+    void *minv_block; /* the allocation holding minv, on a 64-byte line */
+    int structured;   /* element rail: interior rail rows, sleepers, ballast by stencil */
+    int simd;         /* the per-step loops' AVX2 copies (vtci_simd.h); 0: the baseline ones */
     double omega_max, zeta_max, dt_limit, dt;
     vtci_irregs irr;
     vtci_flats flats; /* wheel flats (flat.c) */

@@ -19,6 +19,7 @@ struct vtc_sim {
     double t;
     double origin; /* track position of the rail / section start */
     double *x, *v, *a, *ao, *work;
+    void *state; /* the block holding x, v, a, ao, each on a 64-byte line */
     int64_t *ix;
     double *w;
     size_t *hints; /* 4 wheels x irregularities */
