@@ -18,7 +18,7 @@ endfunction()
 
 vtc_check(check_vtc unit)
 # the per-step loops' fast paths (split support loop, AVX2 copies) against
-# their references, bit for bit (~0.2 s, 5 s under valgrind)
+# their references, bit for bit (~0.3 s, 6 s under valgrind)
 vtc_check(check_kern unit)
 # its case "sundials" (the SUNDIALS Jacobian against finite differences) as a
 # test of its own: skipped (77), not passed, without SUNDIALS; no label
