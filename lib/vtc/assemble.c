@@ -300,11 +300,11 @@ VTCI_KERNEL void
 csr_rows(const vtc_model *m, const double *restrict x, const double *restrict v, double *restrict r,
          size_t t0, size_t t1, size_t len)
 {
-    const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
+    const size_t *rows = m->gen_rows, *first = m->gen_q0;
     const int32_t *col = m->kc_col;
     const double *kk = m->kc_k, *cc = m->kc_c, *fg = m->fg;
     for (size_t t = t0; t < t1; t++) {
-        size_t i = rows[t], q0 = ptr[i];
+        size_t i = rows[t], q0 = first[t];
         double sum = 0.0;
         for (size_t q = q0; q < q0 + len; q++)
             sum += kk[q] * x[col[q]] + cc[q] * v[col[q]];
@@ -321,7 +321,7 @@ csr_rows(const vtc_model *m, const double *restrict x, const double *restrict v,
  * same operations on the same values as one loop (check_kern). */
 VTCI_KERNEL void
 kc_fast_body(const vtc_model *m, const double *restrict x, const double *restrict v,
-             double *restrict r)
+             double *restrict r, void (*hook)(void *), void *ctx)
 {
     if (!m->structured) {
         memcpy(r, m->fg, m->n * sizeof *r);
@@ -343,11 +343,22 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         k2h2 = (2.0 - ph) * h * h * ct;
     }
     size_t J = m->nj;
-    for (size_t j = 2; j + 2 <= J; j++) {
-        const double *w = x + 2 * j - 1; /* w[0] = w_j, w[1] = theta_j, w[-2] = w_{j-1} ... */
-        r[2 * j - 1] = -(k24 * w[0] - k12 * (w[-2] + w[2]) + k6h * (w[3] - w[-1]));
-        r[2 * j] = -(k6h * (w[-2] - w[2]) + k8h2 * w[1] + k2h2 * (w[-1] + w[3]));
+    /* in three pieces when there is a hook (each piece's rows are
+     * independent of the others') */
+    size_t pieces = hook ? 3 : 1, j0 = 2;
+    for (size_t piece = 1; piece <= pieces; piece++) {
+        size_t j1 = J < 3 ? j0 : 2 + (J - 3) * piece / pieces; /* the last: J - 1 */
+        if (hook)
+            hook(ctx);
+        for (size_t j = j0; j < j1; j++) {
+            const double *w = x + 2 * j - 1; /* w[0] = w_j, w[1] = theta_j, w[-2] = w_{j-1} ... */
+            r[2 * j - 1] = -(k24 * w[0] - k12 * (w[-2] + w[2]) + k6h * (w[3] - w[-1]));
+            r[2 * j] = -(k6h * (w[-2] - w[2]) + k8h2 * w[1] + k2h2 * (w[-1] + w[3]));
+        }
+        j0 = j1;
     }
+    if (hook)
+        hook(ctx);
     double Kp = p->pad_stiffness_N_m, Cp = p->pad_damping_N_s_m;
     double Kb = m->Kb, Cb = p->ballast_damping_N_s_m, Kf = m->Kf, Cf = p->subgrade_damping_N_s_m;
     double Kw = p->ballast_shear_stiffness_N_m, Cw = p->ballast_shear_damping_N_s_m;
@@ -383,13 +394,13 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         double dg = ns == 1 ? 2.0 * (endz - 1.0) : endz; /* one block: both neighbours missing */
         rb[i] = fb - Kf * zb[i] - Cf * vb[i] - Kw * (dg * zb[i] - zn) - Cw * (dg * vb[i] - vn);
     }
+    if (hook)
+        hook(ctx);
     /* the rest through the CSR, starting from gravity; the rows come
      * grouped by length (build_kc), each group with a loop of fixed length */
-    const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
-    for (size_t t = 0; t < m->ngen;) {
-        size_t len = ptr[rows[t] + 1] - ptr[rows[t]], t1 = t + 1;
-        while (t1 < m->ngen && ptr[rows[t1] + 1] - ptr[rows[t1]] == len)
-            t1++;
+    for (size_t gi = 0; gi < m->ngrp; gi++) {
+        const size_t *gr = m->gen_grp + 3 * gi;
+        size_t t = gr[0], t1 = gr[1], len = gr[2];
         switch (len) {
         case 3:
             csr_rows(m, x, v, r, t, t1, 3);
@@ -406,7 +417,6 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
         default:
             csr_rows(m, x, v, r, t, t1, len);
         }
-        t = t1;
     }
 }
 
@@ -414,7 +424,14 @@ kc_fast_body(const vtc_model *m, const double *restrict x, const double *restric
 VTCI_AVX2 static void
 kc_fast_avx2(const vtc_model *m, const double *x, const double *v, double *r)
 {
-    kc_fast_body(m, x, v, r);
+    kc_fast_body(m, x, v, r, NULL, NULL);
+}
+
+VTCI_AVX2 static void
+kc_fast_hook_avx2(const vtc_model *m, const double *x, const double *v, double *r,
+                  void (*hook)(void *), void *ctx)
+{
+    kc_fast_body(m, x, v, r, hook, ctx);
 }
 #endif
 
@@ -427,7 +444,20 @@ vtci_model_kc_fast(const vtc_model *m, const double *x, const double *v, double 
         return;
     }
 #endif
-    kc_fast_body(m, x, v, r);
+    kc_fast_body(m, x, v, r, NULL, NULL);
+}
+
+void
+vtci_model_kc_fast_hook(const vtc_model *m, const double *x, const double *v, double *r,
+                        void (*hook)(void *), void *ctx)
+{
+#if VTCI_SIMD
+    if (m->simd) {
+        kc_fast_hook_avx2(m, x, v, r, hook, ctx);
+        return;
+    }
+#endif
+    kc_fast_body(m, x, v, r, hook, ctx);
 }
 
 /* CSR of K and C on the union of their patterns (both are symmetric, so
@@ -442,7 +472,8 @@ build_kc(vtc_model *m)
     m->kc_col = malloc(cap * sizeof *m->kc_col);
     m->kc_k = malloc(cap * sizeof *m->kc_k);
     m->kc_c = malloc(cap * sizeof *m->kc_c);
-    m->minv = malloc(n * sizeof *m->minv);
+    m->minv_block = malloc((n + 8) * sizeof *m->minv);
+    m->minv = m->minv_block ? (double *)(((uintptr_t)m->minv_block + 63) & ~(uintptr_t)63) : NULL;
     if (!m->kc_ptr || !m->kc_col || !m->kc_k || !m->kc_c || !m->minv)
         return VTC_ENOMEM;
     size_t w = 0;
@@ -493,6 +524,25 @@ build_kc(vtc_model *m)
         }
         m->gen_rows[u] = i;
     }
+    /* each row's first entry, and the runs of one length */
+    m->gen_q0 = malloc((m->ngen ? m->ngen : 1) * sizeof *m->gen_q0);
+    m->gen_grp = malloc(3 * (m->ngen ? m->ngen : 1) * sizeof *m->gen_grp);
+    if (!m->gen_q0 || !m->gen_grp)
+        return VTC_ENOMEM;
+    m->ngrp = 0;
+    for (size_t t = 0; t < m->ngen;) {
+        const size_t *ptr = m->kc_ptr, *rows = m->gen_rows;
+        size_t len = ptr[rows[t] + 1] - ptr[rows[t]], t1 = t + 1;
+        while (t1 < m->ngen && ptr[rows[t1] + 1] - ptr[rows[t1]] == len)
+            t1++;
+        size_t *gr = m->gen_grp + 3 * m->ngrp++;
+        gr[0] = t;
+        gr[1] = t1;
+        gr[2] = len;
+        t = t1;
+    }
+    for (size_t t = 0; t < m->ngen; t++)
+        m->gen_q0[t] = m->kc_ptr[m->gen_rows[t]];
     return VTC_OK;
 }
 

@@ -17,6 +17,7 @@
 #include "vtci_params.h"
 #include "vtci_rail.h"
 #include "vtci_sim.h"
+#include "vtci_simd.h"
 #include "vtci_support.h"
 #include "vtci_speed.h"
 
@@ -38,45 +39,56 @@ vtci_wheel_x(const vtc_sim *s, int j, double t)
 }
 
 /* The element rail's contact: the four wheels' rail shapes, gaps and
- * compliances first, then their Hertz forces together (the Timoshenko
- * rail's Newton iterations interleaved), then the loads in wheel order --
- * the operations of one wheel after the other, reordered only between
- * wheels, which read x and write a (check_kern). */
+ * compliances first (gaps), then their Hertz forces together (the
+ * Timoshenko rail's Newton iterations interleaved), then the loads in
+ * wheel order (loads) -- the operations of one wheel after the other,
+ * reordered only between wheels, which read x and write a (check_kern). */
+typedef struct contact {
+    int64_t ix[4][4];
+    double w[4][4], d[4], gl[4], zr[4], z0[4];
+    size_t c[4];
+} contact;
+
 static int
-contact_element(vtc_sim *s, double t, const double *x, double *a)
+contact_gaps(vtc_sim *s, double t, const double *x, contact *k)
 {
     const vtc_model *m = s->m;
-    int64_t ix[4][4];
-    double w[4][4], d[4], gl[4], zr[4], z0[4], P[4];
-    size_t c[4];
+    double xw[4], xi[4];
     for (int j = 0; j < 4; j++) {
-        double xw = vtci_wheel_x(s, j, t);
-        c[j] = vtci_rail_shape(m, xw - s->origin, ix[j], w[j], NULL);
-        zr[j] = 0.0;
-        z0[j] = 0.0;
-        for (size_t q = 0; q < c[j]; q++)
-            zr[j] += w[j][q] * x[ix[j][q]];
-        int rc = vtci_irregs_eval(&m->irr, xw, s->hints + (size_t)j * m->irr.n, &z0[j]);
+        xw[j] = vtci_wheel_x(s, j, t);
+        xi[j] = xw[j] - s->origin;
+    }
+    vtci_rail_load_points(m, xi, k->ix, k->w, k->c, k->gl);
+    for (int j = 0; j < 4; j++) {
+        k->zr[j] = 0.0;
+        k->z0[j] = 0.0;
+        for (size_t q = 0; q < k->c[j]; q++)
+            k->zr[j] += k->w[j][q] * x[k->ix[j][q]];
+        int rc = vtci_irregs_eval(&m->irr, xw[j], s->hints + (size_t)j * m->irr.n, &k->z0[j]);
         if (rc)
             return rc;
-        vtci_flats_add_z0(&m->flats, j, xw - m->p.x_start_m - m->woff[j], &z0[j]);
-        d[j] = x[m->iv + 6 + (size_t)j] - zr[j] - z0[j];
-        gl[j] = vtci_rail_local(m, xw - s->origin);
-        if (!(gl[j] > 0.0))
-            gl[j] = 0.0;
-    }
-    vtci_hertz_series_n(4, d, m->G, gl, P);
-    for (int j = 0; j < 4; j++) {
-        if (gl[j] > 0.0)
-            zr[j] += gl[j] * P[j]; /* the rail top under the wheel */
-        for (size_t q = 0; q < c[j]; q++)
-            a[ix[j][q]] += P[j] * w[j][q];
-        a[m->iv + 6 + (size_t)j] -= 2.0 * P[j];
-        s->P[j] = P[j];
-        s->zr[j] = zr[j];
-        s->z0[j] = z0[j];
+        vtci_flats_add_z0(&m->flats, j, xw[j] - m->p.x_start_m - m->woff[j], &k->z0[j]);
+        k->d[j] = x[m->iv + 6 + (size_t)j] - k->zr[j] - k->z0[j];
+        if (!(k->gl[j] > 0.0))
+            k->gl[j] = 0.0;
     }
     return VTC_OK;
+}
+
+static void
+contact_loads(vtc_sim *s, contact *k, const double *P, double *a)
+{
+    const vtc_model *m = s->m;
+    for (int j = 0; j < 4; j++) {
+        if (k->gl[j] > 0.0)
+            k->zr[j] += k->gl[j] * P[j]; /* the rail top under the wheel */
+        for (size_t q = 0; q < k->c[j]; q++)
+            a[k->ix[j][q]] += P[j] * k->w[j][q];
+        a[m->iv + 6 + (size_t)j] -= 2.0 * P[j];
+        s->P[j] = P[j];
+        s->zr[j] = k->zr[j];
+        s->z0[j] = k->z0[j];
+    }
 }
 
 /* a = M^-1 (F(t, x) - C v - K x); records P, z_r, z0 under the wheels */
@@ -84,15 +96,36 @@ int
 vtci_sim_accel(vtc_sim *s, double t, const double *x, const double *v, double *a)
 {
     const vtc_model *m = s->m;
-    vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
-    vtci_support_forces(m, s->origin, x, v, a);
     if (m->rail == VTC_RAIL_ELEMENT) {
-        int rc = contact_element(s, t, x, a);
+        contact k;
+        double P[4];
+        int rc = contact_gaps(s, t, x, &k);
+#if VTCI_SIMD
+        if (!rc && m->simd && (k.gl[0] > 0.0 || k.gl[1] > 0.0 || k.gl[2] > 0.0 || k.gl[3] > 0.0)) {
+            /* the Newton iterations beside the restoring forces: their
+             * chains of divisions and square roots overlap the stencil's
+             * arithmetic (the same values: the loads go in afterwards) */
+            vtci_hertz4 hz;
+            vtci_hertz4_start_avx2(&hz, k.d, m->G, k.gl);
+            vtci_model_kc_fast_hook(m, x, v, a, vtci_hertz4_step_avx2, &hz);
+            vtci_support_forces(m, s->origin, x, v, a);
+            vtci_hertz4_finish_avx2(&hz, P);
+            contact_loads(s, &k, P, a);
+            vtci_model_minv(m, a);
+            return VTC_OK;
+        }
+#endif
+        vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
+        vtci_support_forces(m, s->origin, x, v, a);
         if (rc)
             return rc;
+        vtci_hertz_series_n(4, k.d, m->G, k.gl, P);
+        contact_loads(s, &k, P, a);
         vtci_model_minv(m, a);
         return VTC_OK;
     }
+    vtci_model_kc_fast(m, x, v, a); /* a = F_g - K x - C v */
+    vtci_support_forces(m, s->origin, x, v, a);
     for (int j = 0; j < 4; j++) {
         double xw = vtci_wheel_x(s, j, t);
         size_t c = vtci_rail_shape(m, xw - s->origin, s->ix, s->w, NULL);
@@ -154,23 +187,62 @@ vtci_shift_array(const vtc_model *m, double *y)
     y[m->ib + ns - 1] = 0.0;
 }
 
+/* The divergence check's sum: x[i]^2 + a[i]^2 1e-12 from i0 on, then
+ * z_r + P of each wheel; only whether it is finite matters. */
+static double
+check_sum(const vtc_sim *s, size_t i0)
+{
+    double sum = 0.0;
+    for (size_t i = i0; i < s->m->n; i++)
+        sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
+    for (int j = 0; j < 4; j++)
+        sum += s->zr[j] + s->P[j];
+    return sum;
+}
+
+static int
+fours_tame(const double *v)
+{
+    return fabs(v[0]) < 1e300 && fabs(v[1]) < 1e300 && fabs(v[2]) < 1e300 && fabs(v[3]) < 1e300;
+}
+
+/* Whether the sum of x[i]^2 + a[i]^2 1e-12 over i < n (the check's terms
+ * of the track, each >= 0), added in any order, is below 1e300 (so each
+ * term is finite).  When it is, and the sum of the other terms is below
+ * 1e300 with each z_r and P below 1e300, every partial sum of the whole
+ * sum in the check's order is below about 1e301: the whole sum is finite,
+ * and the check may leave the track's terms out; otherwise it adds them
+ * all in its order.  Four partial sums here (vectorised); the check's
+ * decision is the same. */
+static int
+state_tame(const double *x, const double *a, size_t n)
+{
+    double p[4] = {0.0, 0.0, 0.0, 0.0};
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+        for (int q = 0; q < 4; q++)
+            p[q] += x[i + q] * x[i + q] + a[i + q] * a[i + q] * 1e-12;
+    for (; i < n; i++)
+        p[0] += x[i] * x[i] + a[i] * a[i] * 1e-12;
+    double t = (p[0] + p[1]) + (p[2] + p[3]);
+    return t < 1e300; /* false for inf and NaN */
+}
+
 int
 vtci_sim_check(vtc_sim *s)
 {
     const vtc_model *m = s->m;
-    size_t n = m->n;
     /* the whole state every 32 steps (a non-finite value anywhere reaches
      * the wheels through the coupling within a few steps); the vehicle,
      * the rail under the wheels and the contact forces every step */
-    double sum = 0.0;
     size_t i0 = (s->step % 32 == 0) ? 0 : m->iv;
-    for (size_t i = i0; i < n; i++)
-        sum += s->x[i] * s->x[i] + s->a[i] * s->a[i] * 1e-12;
-    for (int j = 0; j < 4; j++)
-        sum += s->zr[j] + s->P[j];
-    double xw1 = vtci_wheel_x(s, 0, s->t);
+    int tame = i0 == 0 && state_tame(s->x, s->a, m->iv);
+    double sum = check_sum(s, tame ? m->iv : i0);
+    if (tame && !(fabs(sum) < 1e300 && fours_tame(s->zr) && fours_tame(s->P)))
+        sum = check_sum(s, 0); /* near overflow: the sum as it is, in its order */
     if (!isfinite(sum)) {
-        vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t, xw1);
+        vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: the state is not finite", s->t,
+                     vtci_wheel_x(s, 0, s->t));
         return VTC_EDIVERGED;
     }
     double lim = m->p.runaway_m;
@@ -179,7 +251,7 @@ vtci_sim_check(vtc_sim *s)
     for (size_t k = 0; k < VTCI_NV; k++)
         if (fabs(s->x[m->iv + k]) > lim) {
             vtci_sim_msg(s, "diverged at t=%.6g s, x=%.6g m: |%s| = %.4g exceeds runaway_m = %g m",
-                         s->t, xw1, nm[k], fabs(s->x[m->iv + k]), lim);
+                         s->t, vtci_wheel_x(s, 0, s->t), nm[k], fabs(s->x[m->iv + k]), lim);
             return VTC_EDIVERGED;
         }
     for (int j = 0; j < 4; j++)
@@ -187,7 +259,7 @@ vtci_sim_check(vtc_sim *s)
             vtci_sim_msg(
                 s,
                 "diverged at t=%.6g s, x=%.6g m: rail under wheel %d moved %.4g m (runaway_m = %g m)",
-                s->t, xw1, j + 1, fabs(s->zr[j]), lim);
+                s->t, vtci_wheel_x(s, 0, s->t), j + 1, fabs(s->zr[j]), lim);
             return VTC_EDIVERGED;
         }
     return VTC_OK;

@@ -221,12 +221,14 @@ vtc_model_free(vtc_model *m)
     vtci_csc_free(&m->C);
     vtci_csc_free(&m->Mcsc);
     free(m->M);
-    free(m->minv);
+    free(m->minv_block);
     free(m->kc_ptr);
     free(m->kc_col);
     free(m->kc_k);
     free(m->kc_c);
     free(m->gen_rows);
+    free(m->gen_q0);
+    free(m->gen_grp);
     free(m->mband.l);
     free(m->fg);
     vtci_irregs_free(&m->irr);
