@@ -300,6 +300,15 @@ decompose_block(struct column *col, const emd_opts *o, const struct prec *p)
 {
     const struct config *cfg = &G.cfg;
     size_t N = cfg->block, M = cfg->overlap, rows = iemd_block_rows(cfg), n = G.n;
+    /* a stream shorter than one block is one partial block, which flush
+     * decomposes whole whatever the block's length: the buffers are sized
+     * for the stream, not for a --block of up to 2^32 - 1 samples (the rows
+     * stay those of the block asked for) */
+    if (N > n) {
+        N = n + 1 < EMD_MIN_SAMPLES ? EMD_MIN_SAMPLES : n + 1;
+        if (M > N / 2)
+            M = N / 2;
+    }
     size_t bytes = p->block_size(N, M, rows, o);
     size_t pos = 0, done = 0, k, i;
     struct bufs b = {NULL, NULL, NULL};

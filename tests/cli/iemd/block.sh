@@ -1,12 +1,17 @@
 #!/bin/sh
 # --block N --overlap M (libemd emd_block_*): a record of at most one block
-# is the whole decomposition byte for byte; longer records: the stitched
+# is the whole decomposition byte for byte, whatever the block's length;
+# longer records: the stitched
 # rows sum to the signal (double and --float); -n fixes the rows per block;
 # --show-opts lists the block settings
 x="$DATA/signals/axlebox_x_m.csv"
 iemd -m emd -n 5 "$x" > whole.csv
 iemd -m emd -n 5 --block 2000 --overlap 500 "$x" > one.csv
 cmp whole.csv one.csv && echo "one block: identical"
+# a block far longer than the record (4e9 samples): the buffers are the
+# record's, the rows the same bytes
+iemd -m emd -n 5 --block 4000000000 "$x" > huge.csv
+cmp whole.csv huge.csv && echo "a block of 4e9 samples: identical"
 iemd -m emd -n 4 --block 512 --overlap 128 "$x" > b.csv
 echo "exit $?"
 head -n 1 b.csv
