@@ -92,7 +92,7 @@ assemble(vtc_model *m)
         /* Phi_s^T Phi_s (docs/vtc-model.md §8.4): with modes <= supports it is
          * diagonal (the sines at the bays' midpoints are orthogonal, a DST-II
          * basis), so only the diagonal is summed (ns nm operations, not ns nm^2:
-         * a 2 km rail's 3 400 supports took 30 s); more modes than supports
+         * 3 517 supports and modes took 29 s); more modes than supports
          * alias, and the whole matrix is summed */
         int diag = m->nm <= (int32_t)m->ns;
         size_t ndk = diag ? (size_t)m->nm : (size_t)m->nm * (size_t)m->nm;
