@@ -242,9 +242,26 @@ starts(const char *s, size_t n, const char *prefix)
     return n >= k && memcmp(s, prefix, k) == 0;
 }
 
-/* standard error (err[n]) after a run that ended with code */
+/* a "prog: warning: ..." line, unless it is "prog: ARG..." for an argument
+ * ARG that itself begins with "warning:" (a file named so: the error line) */
+static int
+is_warning(const char *s, size_t n, const char *warn, const char *prefix, int argc, char **argv)
+{
+    if (!starts(s, n, warn))
+        return 0;
+    for (int j = 1; j < argc; j++) {
+        size_t lp = strlen(prefix), la = strlen(argv[j]);
+        if (strncmp(argv[j], "warning:", 8) == 0 && n >= lp + la &&
+            memcmp(s + lp, argv[j], la) == 0)
+            return 0;
+    }
+    return 1;
+}
+
+/* standard error (err[n]) after a run of argv[argc] that ended with code */
 static void
-check_stderr(const struct fuzz_argv_prog *p, int code, const char *err, size_t n)
+check_stderr(const struct fuzz_argv_prog *p, int code, const char *err, size_t n, int argc,
+             char **argv)
 {
     char prefix[64], warn[80], usage[80], try_line[96];
     const char *line[FUZZ_ARGV_MAX + 8];
@@ -282,13 +299,13 @@ check_stderr(const struct fuzz_argv_prog *p, int code, const char *err, size_t n
         if (!starts(line[i], len[i], prefix) || len[i] == strlen(prefix))
             fuzz_fail("%s: exit %d: a line on standard error is not '%s...': \"%.*s\"", p->name,
                       code, prefix, (int)(len[i] > 200 ? 200 : len[i]), line[i]);
-        if (!starts(line[i], len[i], warn))
+        if (!is_warning(line[i], len[i], warn, prefix, argc, argv))
             errs++;
     }
     if (code == 0 && errs > 0)
         fuzz_fail("%s: exit 0 with an error on standard error: \"%.*s\"", p->name,
                   (int)(len[0] > 200 ? 200 : len[0]), line[0]);
-    if (code != 0 && (errs != 1 || starts(line[k - 1], len[k - 1], warn)))
+    if (code != 0 && (errs != 1 || is_warning(line[k - 1], len[k - 1], warn, prefix, argc, argv)))
         fuzz_fail("%s: exit %d with %zu error lines on standard error (one wanted, last)", p->name,
                   code, errs);
 }
@@ -418,7 +435,7 @@ fuzz_argv_run(const struct fuzz_argv_prog *p, const uint8_t *data, size_t size)
             fuzz_fail("%s: exit 70 (internal error)", p->name);
         if (code != 0 && err_len == 0)
             fuzz_fail("%s: exit %d with nothing on standard error", p->name, code);
-        check_stderr(p, code, err_buf, err_len);
+        check_stderr(p, code, err_buf, err_len, argc, argv);
     }
     free(err_buf);
     free(in_buf);
